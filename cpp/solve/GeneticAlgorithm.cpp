@@ -78,12 +78,14 @@ int GaParams::presetGenerations(const std::string& preset) {
 }
 
 void GaParams::validate() const {
-    if (populationSize < 2) throw InputError("population_size", "must be at least 2");
+    if (populationSize < 1) throw InputError("population_size", "must be at least 1");
     if (genomeLength < 0) throw InputError("genome_length", "must be >= 0 (0 = automatic)");
     checkRate(crossoverRate, "crossover_rate");
     checkRate(swapMutationRate, "swap_mutation_rate");
     checkRate(replaceMutationRate, "replace_mutation_rate");
-    if (eliteCount < 0 || eliteCount >= populationSize)
+    // A population of one is local search alone (no selection or crossover),
+    // whatever the elite count.
+    if (eliteCount < 0 || (populationSize > 1 && eliteCount >= populationSize))
         throw InputError("elite_count", "must be >= 0 and less than population_size");
     if (localSearchIterations < 0) throw InputError("local_search_iterations", "must be >= 0");
     if (maxRepeats < 1 || maxRepeats > 3) throw InputError("max_repeats", "must be 1, 2 or 3");
@@ -137,6 +139,12 @@ public:
 
     /// One generation; returns whether the best-so-far improved.
     bool generation() {
+        // A population of one: local search alone, the memetic step on the
+        // one genome (the "local search" of the paper's Fig. 6).
+        if (n_ == 1) {
+            localSearch();
+            return updateBest();
+        }
         const bool graded = params_.gradedFitness;
         rankWeights(fit_, graded, weights_, order_);
 

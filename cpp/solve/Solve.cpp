@@ -14,7 +14,7 @@ void SolveOptions::validate() const {
         throw InputError("--preset", "unknown preset '" + preset + "' (choose default or paper)");
     if (!(timeLimit > 0)) throw InputError("--time-limit", "must be a positive number of seconds");
     if (generations < -1) throw InputError("--generations", "must be >= 0");
-    if (population != -1 && population < 2) throw InputError("--population", "must be at least 2");
+    if (population != -1 && population < 1) throw InputError("--population", "must be at least 1");
     if (genomeLength < -1) throw InputError("--genome-length", "must be >= 0 (0 = automatic)");
     if (noImprovement != -1 && noImprovement < 1) throw InputError("--no-improvement", "must be at least 1");
     if (threads < 1 || threads > 1024) throw InputError("--threads", "must be between 1 and 1024");

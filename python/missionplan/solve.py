@@ -85,7 +85,7 @@ def _options(
     if generations is not None:
         o.generations = _int("generations", generations, 0)
     if population is not None:
-        o.population = _int("population", population, 2)
+        o.population = _int("population", population, 1)
     if genome_length is not None:
         o.genome_length = _int("genome_length", genome_length, 0)
     if no_improvement is not None:
@@ -139,7 +139,10 @@ def solve(
     generations, population, preset, genome_length, no_improvement
         GA settings; ``None`` means the preset's (``"default"`` or
         ``"paper"``: population 150, 100 generations, plain infinity for
-        invalid genomes).
+        invalid genomes). A population of 1 is local search alone: no
+        selection or crossover; each generation improves the one genome
+        (``paper``: its memetic step of swap and replace mutations kept when
+        better) or plan (``default``: ruin and recreate, then local search).
     max_states
         The exact solvers give up after storing this many states.
     threads

@@ -390,7 +390,7 @@ TEST(GaParams, PresetsAndValidation) {
         }
         return std::string("(accepted)");
     };
-    EXPECT_EQ(fieldOf([](GaParams& p) { p.populationSize = 1; }), "population_size");
+    EXPECT_EQ(fieldOf([](GaParams& p) { p.populationSize = 0; }), "population_size");
     EXPECT_EQ(fieldOf([](GaParams& p) { p.genomeLength = -1; }), "genome_length");
     EXPECT_EQ(fieldOf([](GaParams& p) { p.crossoverRate = 1.5; }), "crossover_rate");
     EXPECT_EQ(fieldOf([](GaParams& p) { p.swapMutationRate = -0.1; }), "swap_mutation_rate");
@@ -442,6 +442,33 @@ TEST(GeneticAlgorithm, ReachesTheHandComputedOptimum) {
             EXPECT_NEAR(check.cost, r.cost, 1e-9);
         }
     }
+}
+
+TEST(GeneticAlgorithm, PopulationOfOneIsLocalSearchAlone) {
+    // No selection, crossover or plain mutation: each generation is the
+    // memetic step alone on the one genome, localSearchIterations evaluations.
+    const Problem p = handProblem();
+    GaParams paper = GaParams::paper();
+    paper.populationSize = 1;
+    paper.validate();
+    int optimal = 0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+        const Result r = runGa(p, paper, MaxGenerations(40), seed);
+        ASSERT_EQ(r.history.size(), 40u);
+        for (std::size_t g = 0; g < r.history.size(); ++g) {
+            EXPECT_EQ(r.history[g].evaluations, 1u + (g + 1) * static_cast<std::uint64_t>(paper.localSearchIterations));
+            EXPECT_LE(r.history[g].validCount, 1);
+            if (g > 0) EXPECT_LE(r.history[g].bestCost, r.history[g - 1].bestCost);
+        }
+        if (r.valid && std::abs(r.cost - 18.0) < 1e-9) ++optimal;
+    }
+    EXPECT_GE(optimal, 5);
+    // The default preset's plan search with one plan: iterated local search.
+    GaParams def = GaParams::defaults();
+    def.populationSize = 1;
+    const Result d = runGa(p, def, MaxGenerations(20), 1);
+    EXPECT_TRUE(d.valid);
+    EXPECT_NEAR(d.cost, 18.0, 1e-9);
 }
 
 TEST(GeneticAlgorithm, SameSeedSamePlan) {

@@ -191,7 +191,7 @@ def test_unsatisfiable_task_is_reported_by_number(spec_dict):
         ({"seed": 1.5}, "seed"),
         ({"time_limit": 0}, "time_limit"),
         ({"time_limit": "1"}, "time_limit"),
-        ({"population": 1}, "population"),
+        ({"population": 0}, "population"),
         ({"generations": -1}, "generations"),
         ({"generations": 10**12}, "generations"),
         ({"no_improvement": 0}, "no_improvement"),
@@ -240,6 +240,19 @@ def test_result_json_keys_in_order(spec_problem):
     auto = mp.solve(spec_problem)
     assert auto.solver == "exact" and auto.optimal and auto.selected_by == "auto"
     assert list(auto.to_dict()) == RESULT_KEYS_EXACT + ["selected_by"]
+
+
+def test_population_of_one_is_local_search_alone():
+    # The paper's Fig. 6 baseline: no population, only the memetic step
+    # (5 mutations of the one genome per generation, kept when better).
+    p = mp.Problem.from_dict(grid_problem(10))
+    r = mp.solve(p, solver="ga", preset="paper", population=1, generations=30, seed=4)
+    assert r.valid
+    assert [h.evaluations for h in r.history] == [1 + 5 * g for g in range(1, 31)]
+    costs = [h.best_cost for h in r.history]
+    assert costs == sorted(costs, reverse=True)
+    again = mp.solve(p, solver="ga", preset="paper", population=1, generations=30, seed=4)
+    assert again.plan == r.plan
 
 
 def test_invalid_result_has_null_cost():

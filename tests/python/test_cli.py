@@ -66,7 +66,7 @@ def test_warnings_go_to_stderr(cli, write_json):
         (["--seed", "x"], "--seed"),
         (["--time-limit", "0"], "--time-limit"),
         (["--time-limit", "-2"], "--time-limit"),
-        (["--population", "1"], "--population"),
+        (["--population", "0"], "--population"),
         (["--generations", "-1"], "--generations"),
         (["--no-improvement", "0"], "--no-improvement"),
         (["--max-states", "0"], "--max-states"),

@@ -13,10 +13,10 @@ a summary table. ``quick`` runs finish in a few minutes on 2 cores.
 - ``exact`` : ``ucs`` against ``exact``: time and states by size until each
   gives up.
 
-"Local search alone" is approximated: the Python API exposes neither the
-crossover rate nor the GA's memetic step on its own, so it runs the GA with a
-population of 2 (the elite plus one child per generation), leaving the 20
-memetic local-search steps per generation to do nearly all the work.
+"Local search alone" is the paper preset with a population of one: no
+selection, crossover or mutation of a population, only the memetic step
+(5 swap-and-replace mutations of the one genome per generation, each kept
+when it is better), from a random permutation of the sites.
 """
 
 from __future__ import annotations
@@ -66,7 +66,7 @@ def convergence(opts: Options) -> str:
     # generation).
     methods = {
         "ga (paper)": ({"preset": "paper", "population": 150}, generations),
-        "local search (paper, pop. 2)": ({"preset": "paper", "population": 2}, generations),
+        "local search alone (paper, pop. 1)": ({"preset": "paper", "population": 1}, generations),
         "ga (default preset)": ({"population": 150}, min(generations, 200)),
     }
     jobs = [
