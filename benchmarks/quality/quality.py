@@ -15,7 +15,9 @@ Three suites, each printing its figures and writing a CSV to
   in ``missionplan bench public`` (targets: <= 3 % at 1 s, <= 1 % at 10 s).
 
 ``--paper`` also runs the paper preset at the same time per run (the default
-must never be worse). ``--threads N`` passes threads to the solver where the
+must never be worse); ``--peers ortools,elkai`` runs OR-Tools and LKH on the
+missions they can express (``tour``: both; ``and-of-ors``: OR-Tools), and the
+suite writes a report by shape and size (``missions_<time>s.md``). ``--threads N`` passes threads to the solver where the
 installed core supports it. Examples::
 
     python benchmarks/quality/quality.py missions --time 2 --seeds 3
@@ -67,6 +69,8 @@ def _run(problem, preset: str, seed: int, time_limit: float, threads: int):
             if h.best_cost <= r.cost + 1e-9 * (1 + abs(r.cost)):
                 t_best = h.elapsed
                 break
+        if t_best is None:  # the final post-processing found it, at the end
+            t_best = wall
     return r, wall, t_best
 
 
@@ -121,35 +125,125 @@ def _optima(path: Path, specs, exact_time: float) -> dict[tuple, float | None]:
     return cache
 
 
+def _peer_run(peer: str, problem, time_limit: float):
+    from missionplan.bench import peers
+
+    r = peers.solve_mission(peer, problem, time_limit=time_limit)
+    if r.get("skipped"):
+        return None
+    return r
+
+
+# A plan within 1e-6 of the optimum counts as optimal: the peers work on
+# integer costs (OR-Tools scaled to about 1e-8 per arc, LKH to about 1e-6).
+HIT_TOL = 1e-6
+
+
+def _hits(gaps: list[float], tol: float = HIT_TOL) -> int:
+    return sum(g <= tol for g in gaps)
+
+
+def _cell(rows: list[dict]) -> str:
+    """hits/n, mean gap, worst gap, median time to the best plan."""
+    if not rows:
+        return "-"
+    gaps = [max(r["gap"], 0.0) for r in rows]
+    finite = [g for g in gaps if math.isfinite(g)]
+    mean = statistics.fmean(finite) if len(finite) == len(gaps) else math.inf
+    worst = max(gaps)
+    tb = [r["time_to_best_s"] for r in rows if r["time_to_best_s"] is not None]
+    med = f"{statistics.median(tb):.2g} s" if tb else "-"
+
+    def pct(g: float) -> str:
+        return "no plan" if not math.isfinite(g) else f"{100 * g:.2f} %"
+
+    return f"{_hits(gaps)}/{len(gaps)}, {pct(mean)}, {pct(worst)}, {med}"
+
+
+def _report(rows: list[dict], solvers: list[str], shapes: list[str], sizes: list[int], header: str) -> str:
+    """Markdown: one row per shape and size (and per shape over all sizes),
+    one column per solver."""
+    lines = [header, "",
+             "| shape | sites | missions | " + " | ".join(solvers) + " |",
+             "|---|---:|---:|" + "---|" * len(solvers)]  # fmt: skip
+    for shape in shapes:
+        for n in sizes + [None]:
+            sel = [r for r in rows if r["shape"] == shape and (n is None or r["sites"] == n)]
+            if not sel:
+                continue
+            missions = len({(r["sites"], r["seed"]) for r in sel})
+            cells = [_cell([r for r in sel if r["solver"] == sv]) for sv in solvers]
+            label = str(n) if n is not None else "**all**"
+            lines.append(f"| {shape} | {label} | {missions} | " + " | ".join(cells) + " |")
+    sel = rows
+    cells = [_cell([r for r in sel if r["solver"] == sv]) for sv in solvers]
+    lines.append(f"| **all** | | {len({(r['shape'], r['sites'], r['seed']) for r in sel})} | " + " | ".join(cells) + " |")
+    lines += ["", "Each cell: optimum hits (within 1e-6 of the proven optimum) / runs, mean gap, worst gap, "
+              "median time to the best plan (elkai reports only its total time)."]  # fmt: skip
+    return "\n".join(lines) + "\n"
+
+
 def missions(args) -> None:
     sizes = [int(x) for x in args.sizes.split(",")]
     shapes = args.shapes.split(",")
+    peers = [x for x in args.peers.split(",") if x]
     specs = [(sh, n, s) for sh in shapes for n in sizes for s in range(1, args.seeds + 1)]
     optima = _optima(args.out / "mission_optima.csv", specs, args.exact_time)
-    rows, by = [], {}
+    presets = ["default"] + (["paper"] if args.paper else [])
+    where = _machine()  # the load average at the start
+    rows = []
+    skipped: set[str] = set()
     for shape, n, s in specs:
         opt = optima.get((shape, n, s))
         if opt is None:
             continue
         p = generator.random_problem(n, s, shape)
-        presets = ["default"] + (["paper"] if args.paper else [])
+        base = {"shape": shape, "sites": n, "seed": s, "optimum": opt}
         for preset in presets:
             r, wall, t_best = _run(p, preset, args.run_seed, args.time, args.threads)
             g = _gap(r.cost, opt)
-            rows.append({"shape": shape, "sites": n, "seed": s, "preset": preset, "optimum": opt, "cost": r.cost,
-                         "gap": g, "time_s": wall, "time_to_best_s": t_best, "generations": r.generations})  # fmt: skip
-            by.setdefault((preset, shape), []).append(g)
+            rows.append(dict(base, solver=preset, cost=r.cost, gap=g, time_s=wall,
+                             time_to_best_s=t_best, generations=r.generations))  # fmt: skip
             if preset == "default" and g > 1e-9:
                 print(f"  miss {shape} {n} s{s}: {r.cost} vs {opt} (+{100 * g:.2f} %)", flush=True)
+        for peer in peers:
+            r = _peer_run(peer, p, args.time)
+            if r is None:
+                skipped.add(peer)
+                continue
+            rows.append(dict(base, solver=peer, cost=r["cost"], gap=_gap(r["cost"], opt), time_s=r["time_s"],
+                             time_to_best_s=r["time_to_best_s"], generations=None))  # fmt: skip
+        print(f"  {shape} {n} s{s} done", flush=True)
     _write(args.out / f"missions_{args.time:g}s.csv", rows)
-    for preset in ["default"] + (["paper"] if args.paper else []):
+    solvers = presets + [pe for pe in peers if any(r["solver"] == pe for r in rows)]
+    for sv in solvers:
         for shape in shapes:
-            print(_summary(f"{preset:8s} {shape:11s}", by.get((preset, shape), [])))
-        print(_summary(f"{preset:8s} all        ", [g for (pr, _), gs in by.items() if pr == preset for g in gs]))
+            print(_summary(f"{sv:8s} {shape:11s}", [r["gap"] for r in rows if r["solver"] == sv and r["shape"] == shape]))
+        print(_summary(f"{sv:8s} all        ", [r["gap"] for r in rows if r["solver"] == sv]))
     if args.paper:
-        worse = [(r["shape"], r["sites"], r["seed"]) for r, q in zip(rows[::2], rows[1::2])
-                 if r["gap"] > q["gap"] + 1e-9]  # fmt: skip
+        by = {(r["shape"], r["sites"], r["seed"], r["solver"]): r["gap"] for r in rows}
+        worse = [k[:3] for k in by if k[3] == "default" and by[k] > by[k[:3] + ("paper",)] + 1e-9]
         print(f"default worse than paper on {len(worse)} missions {worse[:10]}")
+    header = (f"`python benchmarks/quality/quality.py missions --time {args.time:g} --seeds {args.seeds}"
+              f" --sizes {args.sizes}" + (" --paper" if args.paper else "")
+              + (f" --peers {args.peers}" if peers else "") + (f" --threads {args.threads}" if args.threads > 1 else "")
+              + f"`: {args.time:g} s per run, run seed {args.run_seed}; {where}")  # fmt: skip
+    md = _report(rows, solvers, shapes, sizes, header)
+    if skipped:
+        md += f"\nPeers run only on the TSP- and GTSP-shaped missions (`tour`, `and-of-ors`).\n"
+    path = args.out / f"missions_{args.time:g}s.md"
+    path.write_text(md)
+    print(md)
+    print(f"wrote {path}")
+
+
+def _machine() -> str:
+    try:
+        from missionplan.bench.common import machine
+
+        return machine()
+    except Exception:  # noqa: BLE001 - the description is informative only
+        return ""
 
 
 # -- TSPLIB / GTSPLIB -----------------------------------------------------------------------
@@ -192,6 +286,8 @@ def main(argv=None) -> None:
     ap.add_argument("suite", choices=["missions", "tsp", "gtsp"])
     ap.add_argument("--time", type=float, default=2.0, help="seconds per run")
     ap.add_argument("--paper", action="store_true", help="also run the paper preset at equal time")
+    ap.add_argument("--peers", default="", help="missions: comma-separated peers (ortools, elkai) on the "
+                    "TSP- and GTSP-shaped missions, same time per run")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--run-seed", type=int, default=1)
     ap.add_argument("--out", type=Path, default=HERE / "results")

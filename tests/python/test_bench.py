@@ -90,6 +90,63 @@ def test_ortools_gtsp_disjunctions():
     assert row["valid"] and row["cost"] == optimum
 
 
+def test_routing_shape_recognises_tsp_and_gtsp_missions():
+    import missionplan as mp
+    from missionplan.bench.generator import random_problem
+    from missionplan.bench.peers import routing_shape
+
+    tour = routing_shape(random_problem(8, 1, "tour"))
+    assert tour is not None and tour.is_tsp and len(tour.groups) == 7
+    assert tour.end == 7  # the dock, last of the generator's sites
+    gtsp = routing_shape(random_problem(12, 2, "and-of-ors"))
+    assert gtsp is not None and gtsp.end is None and not gtsp.is_tsp
+    assert sorted(i for g in gtsp.groups for i in g) == list(range(12))
+    for shape in ("errand", "mixed", "staged"):
+        assert routing_shape(random_problem(12, 1, shape)) is None, shape
+
+    def shape_of(mission):
+        sites = ["a", "b", "c", "d"]
+        return routing_shape(mp.Problem(sites=sites, start=(0, 0), coordinates=[(1, 0), (2, 0), (3, 0), (4, 0)],
+                                        mission=mission))  # fmt: skip
+
+    assert shape_of("a & (b | c) ; d").groups == ((0,), (1, 2))
+    assert shape_of("(a | b) & (c | d)").groups == ((0, 1), (2, 3))
+    assert shape_of("a & !b") is None  # negation
+    assert shape_of("atleast(2, a, b, c)") is None
+    assert shape_of("a & (b | c) ; c") is None  # the end site is in a group
+    assert shape_of("a ; b ; c") is None  # three tasks
+    assert shape_of("a ; b & c") is None  # the last task is not one site
+    assert shape_of("(a & b) | c") is None  # an OR of ANDs
+
+
+@pytest.mark.parametrize("shape,peer", [("tour", "ortools"), ("tour", "elkai"), ("and-of-ors", "ortools")])
+def test_peers_on_generator_missions_find_the_optimum(shape, peer):
+    pytest.importorskip({"ortools": "ortools", "elkai": "elkai"}[peer], reason=f"{peer} not installed")
+    import missionplan as mp
+    from missionplan.bench.generator import random_problem
+    from missionplan.bench.peers import solve_mission
+
+    for seed in (1, 2):
+        p = random_problem(10, seed, shape)
+        opt = mp.solve(p, solver="exact")
+        assert opt.optimal
+        r = solve_mission(peer, p, time_limit=0.3)
+        assert r["valid"], r
+        assert mp.verify(p, r["plan"]).valid
+        assert r["cost"] == pytest.approx(opt.cost, rel=1e-9)
+        assert 0 <= r["time_to_best_s"] <= r["time_s"]
+
+
+def test_peers_skip_missions_they_cannot_express():
+    from missionplan.bench.generator import random_problem
+    from missionplan.bench.peers import solve_mission
+
+    r = solve_mission("ortools", random_problem(10, 1, "errand"))
+    assert r["skipped"] and not r["valid"]
+    r = solve_mission("elkai", random_problem(10, 1, "and-of-ors"))
+    assert "plain TSPs" in r["skipped"]
+
+
 def test_deap_ga_runs():
     pytest.importorskip("deap", reason="deap not installed")
     from missionplan.bench.generator import random_problem

@@ -13,6 +13,12 @@
 
 Each is imported only when used; :func:`available` says which are installed
 and why the others are not.
+
+:func:`solve_mission` runs a peer on a *mission* rather than on a TSPLIB file:
+on missions whose shape a routing model can express (:func:`routing_shape`:
+one task that is a conjunction of sites and either-groups, optionally
+followed by a task of one site to end at), so that the generator's ``tour``
+and ``and-of-ors`` missions can be compared with the peers at equal time.
 """
 
 from __future__ import annotations
@@ -21,9 +27,10 @@ import importlib
 import math
 import random
 import time
+from dataclasses import dataclass
 from typing import Any
 
-__all__ = ["available", "deap_ga", "run_peer"]
+__all__ = ["RoutingShape", "available", "deap_ga", "routing_shape", "run_peer", "solve_mission"]
 
 PEERS = ("ortools", "elkai")
 _MODULES = {"ortools": "ortools.constraint_solver.pywrapcp", "elkai": "elkai", "deap": "deap"}
@@ -104,6 +111,197 @@ def _ortools(inst, m, spec, time_limit: float) -> float | None:
     params.time_limit.FromMilliseconds(max(1, int(1000 * time_limit)))
     sol = routing.SolveWithParameters(params)
     return float(sol.ObjectiveValue()) if sol else None
+
+
+# -- peers on missions ----------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RoutingShape:
+    """A mission a routing solver can express: from the start, visit one site
+    of each group (a group of one is a site to visit), then, if ``end`` is set,
+    end at that site. Site indices into the problem's sites."""
+
+    groups: tuple[tuple[int, ...], ...]
+    end: int | None
+
+    @property
+    def is_tsp(self) -> bool:
+        return all(len(g) == 1 for g in self.groups)
+
+
+def _postfix_tree(postfix: str, index: dict[str, int]):
+    """('atom', i) / ('and', [...]) / ('or', [...]) from a task's postfix, or
+    None when it uses anything else (negation, atleast, constants)."""
+    stack: list[Any] = []
+    for tok in postfix.split():
+        if tok in ("&", "|"):
+            if len(stack) < 2:
+                return None
+            b, a = stack.pop(), stack.pop()
+            op = "and" if tok == "&" else "or"
+            kids = [x for c in (a, b) for x in (c[1] if c[0] == op else [c])]
+            stack.append((op, kids))
+        elif tok in index:
+            stack.append(("atom", index[tok]))
+        else:
+            return None
+    return stack[0] if len(stack) == 1 else None
+
+
+def routing_shape(problem) -> RoutingShape | None:
+    """The routing model of a TSP- or GTSP-shaped mission (see
+    :class:`RoutingShape`), or None when the mission has another shape:
+    more than two tasks, a second task that is not one site, negation,
+    ``atleast``, a site in two groups, or the end site inside a group."""
+    tasks = problem.mission.tasks
+    if not 1 <= len(tasks) <= 2:
+        return None
+    index = {name: i for i, name in enumerate(problem.sites)}
+    root = _postfix_tree(tasks[0].postfix, index)
+    if root is None:
+        return None
+    groups: list[tuple[int, ...]] = []
+    for c in root[1] if root[0] == "and" else [root]:
+        if c[0] == "atom":
+            groups.append((c[1],))
+        elif c[0] == "or" and all(k[0] == "atom" for k in c[1]):
+            groups.append(tuple(k[1] for k in c[1]))
+        else:
+            return None
+    used = [i for g in groups for i in g]
+    if len(used) != len(set(used)):
+        return None
+    end = None
+    if len(tasks) == 2:
+        last = _postfix_tree(tasks[1].postfix, index)
+        if last is None or last[0] != "atom" or last[1] in used:
+            return None
+        end = last[1]
+    return RoutingShape(tuple(groups), end)
+
+
+def solve_mission(peer: str, problem, time_limit: float = 1.0, seed: int = 1) -> dict[str, Any]:
+    """Runs ``peer`` on a routing-shaped mission (:func:`routing_shape`).
+
+    Returns valid, cost (recomputed from the problem's costs), plan (site
+    names, checked by the core's verifier), time_s and time_to_best_s (when
+    the final plan was first found; elkai reports no intermediate tours, so
+    there it is the run's time), or ``skipped`` with the reason."""
+    from ..verify import verify
+
+    shape = routing_shape(problem)
+    if shape is None:
+        return {"valid": False, "cost": None, "skipped": f"{peer} runs TSP/GTSP-shaped missions only"}
+    if peer == "elkai" and not shape.is_tsp:
+        return {"valid": False, "cost": None, "skipped": "elkai solves plain TSPs only"}
+    if peer not in PEERS:
+        raise ValueError(f"peer: unknown peer {peer!r} (expected one of {', '.join(PEERS)})")
+    ok, why = available(peer)
+    if not ok:
+        return {"valid": False, "cost": None, "skipped": why}
+    # Nodes: 0 the start, then the groups' sites, then the end site (or a
+    # free dummy end when the mission may end anywhere).
+    sites = [i for g in shape.groups for i in g]
+    costs, from_start = problem.costs, problem.start_costs
+    n = len(sites) + 2
+
+    def cost(a: int, b: int) -> float:
+        if shape.end is None and n - 1 in (a, b):
+            return 0.0
+        sb = shape.end if b == n - 1 else sites[b - 1] if b > 0 else None
+        if sb is None:  # into the start: never part of an open path
+            return 0.0
+        if a == 0:
+            return float(from_start[sb])
+        sa = shape.end if a == n - 1 else sites[a - 1]
+        return float(costs[sa, sb])
+
+    t0 = time.perf_counter()
+    if peer == "ortools":
+        order, t_best = _ortools_path(n, cost, shape, time_limit, t0)
+    else:
+        order, t_best = _elkai_path(n, cost)
+    elapsed = time.perf_counter() - t0
+    if order is None:
+        return {"valid": False, "cost": None, "time_s": elapsed}
+    plan = [problem.sites[sites[k - 1]] for k in order]
+    if shape.end is not None:
+        plan.append(problem.sites[shape.end])
+    v = verify(problem, plan)
+    return {"valid": bool(v.valid), "cost": float(v.cost) if v.valid else None, "plan": plan,
+            "time_s": elapsed, "time_to_best_s": t_best if t_best is not None else elapsed}  # fmt: skip
+
+
+def _ortools_path(n, cost, shape: RoutingShape, time_limit: float, t0: float):
+    """The visited inner nodes in order, and the time the final route was
+    first found. Arc costs are scaled to integers (1e-4 resolution relative
+    to the largest cost, far below any gap reported)."""
+    from ortools.constraint_solver import pywrapcp, routing_enums_pb2
+
+    top = max(max(cost(a, b) for a in range(n) for b in range(n)), 1e-12)
+    scale = 1e9 / (top * n)
+    manager = pywrapcp.RoutingIndexManager(n, 1, [0], [n - 1])
+    routing = pywrapcp.RoutingModel(manager)
+    arcs = [[int(round(cost(a, b) * scale)) for b in range(n)] for a in range(n)]
+    cb = routing.RegisterTransitCallback(lambda i, j: arcs[manager.IndexToNode(i)][manager.IndexToNode(j)])
+    routing.SetArcCostEvaluatorOfAllVehicles(cb)
+    k = 1
+    for g in shape.groups:
+        if len(g) > 1:  # no penalty: exactly one node of the group is visited
+            routing.AddDisjunction([manager.NodeToIndex(k + j) for j in range(len(g))])
+        k += len(g)
+    found: list[tuple[float, int]] = []
+    routing.AddAtSolutionCallback(lambda: found.append((time.perf_counter() - t0, routing.CostVar().Value())))
+    params = pywrapcp.DefaultRoutingSearchParameters()
+    params.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
+    params.local_search_metaheuristic = routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
+    params.time_limit.FromMilliseconds(max(1, int(1000 * time_limit)))
+    sol = routing.SolveWithParameters(params)
+    if not sol:
+        return None, None
+    order, i = [], routing.Start(0)
+    while not routing.IsEnd(i):
+        node = manager.IndexToNode(i)
+        if node != 0:
+            order.append(node)
+        i = sol.Value(routing.NextVar(i))
+    final = sol.ObjectiveValue()
+    t_best = next((t for t, c in found if c <= final), None)
+    return order, t_best
+
+
+def _elkai_path(n, cost):
+    """LKH on the asymmetric matrix that forces the arc end -> start, so that
+    the tour read from the start is the open path start -> ... -> end. LKH
+    reads integer weights and, for an ATSP, needs them below about 1e7
+    (INT_MAX / 2 / its precision 100): costs are scaled so that the forcing
+    weight, more than any path, stays at 5e6 (about 1e-6 relative resolution
+    on missions of 40 sites)."""
+    import elkai
+
+    top = max(max(cost(a, b) for a in range(n) for b in range(n)), 1e-12)
+    scale = 5e6 / (top * (n + 1))
+    big = int(top * scale * n) + 1  # more than any path without the forced arc
+    m = [[0] * n for _ in range(n)]
+    for a in range(n):
+        for b in range(n):
+            if a == b:
+                continue
+            if b == 0:
+                m[a][b] = 0 if a == n - 1 else big
+            elif a == n - 1:
+                m[a][b] = big
+            else:
+                m[a][b] = int(round(cost(a, b) * scale))
+    tour = elkai.DistanceMatrix(m).solve_tsp(runs=10)
+    if tour and tour[-1] == tour[0]:
+        tour = tour[:-1]
+    k = tour.index(0)
+    tour = tour[k:] + tour[:k]
+    if tour[-1] != n - 1:  # LKH ignored the forced arc: not a valid path
+        return None, None
+    return [v for v in tour[1:-1]], None
 
 
 # -- the paper's GA in DEAP -----------------------------------------------------
