@@ -144,20 +144,20 @@ def _hits(gaps: list[float], tol: float = HIT_TOL) -> int:
 
 
 def _cell(rows: list[dict]) -> str:
-    """hits/n, mean gap, worst gap, median time to the best plan."""
+    """hits/n, mean and worst gap over the runs with a plan (and how many
+    ended without one), median time to the best plan."""
     if not rows:
         return "-"
     gaps = [max(r["gap"], 0.0) for r in rows]
     finite = [g for g in gaps if math.isfinite(g)]
-    mean = statistics.fmean(finite) if len(finite) == len(gaps) else math.inf
-    worst = max(gaps)
-    tb = [r["time_to_best_s"] for r in rows if r["time_to_best_s"] is not None]
+    tb = [r["time_to_best_s"] for r in rows if r["time_to_best_s"] is not None and math.isfinite(r["gap"])]
     med = f"{statistics.median(tb):.2g} s" if tb else "-"
-
-    def pct(g: float) -> str:
-        return "no plan" if not math.isfinite(g) else f"{100 * g:.2f} %"
-
-    return f"{_hits(gaps)}/{len(gaps)}, {pct(mean)}, {pct(worst)}, {med}"
+    if not finite:
+        return f"0/{len(gaps)}, no plan"
+    out = f"{_hits(gaps)}/{len(gaps)}, {100 * statistics.fmean(finite):.2f} %, {100 * max(finite):.2f} %, {med}"
+    if len(finite) < len(gaps):
+        out += f"; no plan on {len(gaps) - len(finite)}"
+    return out
 
 
 def _report(rows: list[dict], solvers: list[str], shapes: list[str], sizes: list[int], header: str) -> str:
@@ -237,6 +237,28 @@ def missions(args) -> None:
     print(f"wrote {path}")
 
 
+def report(args) -> None:
+    """Rewrites the report of an earlier missions run from its CSV; the
+    header's machine line is kept from the old report."""
+    path = args.out / f"missions_{args.time:g}s.csv"
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        r["sites"] = int(r["sites"])
+        r["gap"] = float(r["gap"])
+        r["time_to_best_s"] = float(r["time_to_best_s"]) if r["time_to_best_s"] else None
+    sizes = sorted({r["sites"] for r in rows})
+    shapes = list(dict.fromkeys(r["shape"] for r in rows))
+    solvers = list(dict.fromkeys(r["solver"] for r in rows))
+    md_path = args.out / f"missions_{args.time:g}s.md"
+    header = md_path.read_text().splitlines()[0] if md_path.exists() else f"from {path.name}"
+    md = _report(rows, solvers, shapes, sizes, header)
+    if any(sv in ("ortools", "elkai") for sv in solvers):
+        md += "\nPeers run only on the TSP- and GTSP-shaped missions (`tour`, `and-of-ors`).\n"
+    md_path.write_text(md)
+    print(md)
+
+
 def _machine() -> str:
     try:
         from missionplan.bench.common import machine
@@ -283,7 +305,8 @@ def public(args, family: str) -> None:
 
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("suite", choices=["missions", "tsp", "gtsp"])
+    ap.add_argument("suite", choices=["missions", "tsp", "gtsp", "report"],
+                    help="report: rewrite missions_<time>s.md from its CSV (with --time and the run's flags)")
     ap.add_argument("--time", type=float, default=2.0, help="seconds per run")
     ap.add_argument("--paper", action="store_true", help="also run the paper preset at equal time")
     ap.add_argument("--peers", default="", help="missions: comma-separated peers (ortools, elkai) on the "
@@ -302,6 +325,8 @@ def main(argv=None) -> None:
     os.environ.setdefault("SKBUILD_EDITABLE_VERBOSE", "0")
     if args.suite == "missions":
         missions(args)
+    elif args.suite == "report":
+        report(args)
     else:
         if args.suite == "tsp" and args.min_n == 0:
             args.min_n = 51
