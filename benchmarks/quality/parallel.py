@@ -113,10 +113,10 @@ def main(argv=None) -> None:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    head = ["instance", "reference", "threads"] + [f"within {100 * lv:g} %" for lv in LEVELS] + ["median final gap",
-                                                                                                  "generations"]
-    lines = [f"`python benchmarks/quality/parallel.py --time {args.time:g} --seeds {args.seeds}"
-             f" --threads {args.threads}`; {where}", "",
+    levels = [f"within {100 * lv:g} %" for lv in LEVELS]
+    head = ["instance", "reference", "threads", *levels, "median final gap", "generations"]
+    lines = [(f"`python benchmarks/quality/parallel.py --time {args.time:g} --seeds {args.seeds}"
+              f" --threads {args.threads}`; {where}"), "",
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]  # fmt: skip
     for name in dict.fromkeys(r["instance"] for r in rows):
         for threads in counts:
@@ -130,8 +130,8 @@ def main(argv=None) -> None:
             cells.append(f"{100 * statistics.median(r['final_gap'] for r in sel):.3f} %")
             cells.append(f"{statistics.median(r['generations'] for r in sel):.0f}")
             lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", "Each level: runs that reached it / runs, median time to reach it (a `+`: some runs never "
-              "did and count as the full budget)."]  # fmt: skip
+    lines += ["", ("Each level: runs that reached it / runs, median time to reach it (a `+`: some runs "
+                   "never did and count as the full budget).")]  # fmt: skip
     md = "\n".join(lines) + "\n"
     (args.out / f"parallel_{args.time:g}s.md").write_text(md)
     print(md)

@@ -178,8 +178,8 @@ def _report(rows: list[dict], solvers: list[str], shapes: list[str], sizes: list
     sel = rows
     cells = [_cell([r for r in sel if r["solver"] == sv]) for sv in solvers]
     lines.append(f"| **all** | | {len({(r['shape'], r['sites'], r['seed']) for r in sel})} | " + " | ".join(cells) + " |")
-    lines += ["", "Each cell: optimum hits (within 1e-6 of the proven optimum) / runs, mean gap, worst gap, "
-              "median time to the best plan (elkai reports only its total time)."]  # fmt: skip
+    lines += ["", ("Each cell: optimum hits (within 1e-6 of the proven optimum) / runs, mean gap, "
+                   "worst gap, median time to the best plan (elkai reports only its total time).")]  # fmt: skip
     return "\n".join(lines) + "\n"
 
 
@@ -230,7 +230,7 @@ def missions(args) -> None:
               + f"`: {args.time:g} s per run, run seed {args.run_seed}; {where}")  # fmt: skip
     md = _report(rows, solvers, shapes, sizes, header)
     if skipped:
-        md += f"\nPeers run only on the TSP- and GTSP-shaped missions (`tour`, `and-of-ors`).\n"
+        md += "\nPeers run only on the TSP- and GTSP-shaped missions (`tour`, `and-of-ors`).\n"
     path = args.out / f"missions_{args.time:g}s.md"
     path.write_text(md)
     print(md)

@@ -42,8 +42,9 @@ SolveCommand::SolveCommand(CLI::App& app) {
         ->check(numberAtLeast(0, true, false, "> 0"));
     cmd_->add_option("--generations", options_.generations, "Generations (ga; default: the preset's)")
         ->check(numberAtLeast(0, false, true, ">= 0"));
-    cmd_->add_option("--population", options_.population, "Population size (ga; default: the preset's)")
-        ->check(numberAtLeast(2, false, true, ">= 2"));
+    cmd_->add_option("--population", options_.population,
+                     "Population size (ga; default: the preset's; 1 = local search alone)")
+        ->check(numberAtLeast(1, false, true, ">= 1"));
     cmd_->add_option("--preset", options_.preset, "GA preset")
         ->check(CLI::IsMember({"default", "paper"}))
         ->capture_default_str();

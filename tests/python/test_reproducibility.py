@@ -62,8 +62,10 @@ def test_same_plan_from_python_and_both_command_lines(path) -> None:
         (("--preset", "paper", "--generations", "10"), dict(preset="paper", generations=10)),
         (("--population", "12", "--generations", "15"), dict(population=12, generations=15)),
         (("--genome-length", "9", "--generations", "15"), dict(genome_length=9, generations=15)),
+        (("--preset", "paper", "--population", "1", "--generations", "40"),
+         dict(preset="paper", population=1, generations=40)),
     ],
-    ids=["paper", "population", "genome-length"],
+    ids=["paper", "population", "genome-length", "local-search-alone"],
 )
 def test_options_reach_the_solver_the_same_way_everywhere(flags, kwargs) -> None:
     path = DATA / "prop_avoid_atleast.json"

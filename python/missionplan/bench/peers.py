@@ -243,7 +243,7 @@ def _ortools_path(n, cost, shape: RoutingShape, time_limit: float, t0: float):
     scale = 1e9 / (top * n)
     manager = pywrapcp.RoutingIndexManager(n, 1, [0], [n - 1])
     routing = pywrapcp.RoutingModel(manager)
-    arcs = [[int(round(cost(a, b) * scale)) for b in range(n)] for a in range(n)]
+    arcs = [[round(cost(a, b) * scale) for b in range(n)] for a in range(n)]
     cb = routing.RegisterTransitCallback(lambda i, j: arcs[manager.IndexToNode(i)][manager.IndexToNode(j)])
     routing.SetArcCostEvaluatorOfAllVehicles(cb)
     k = 1
@@ -293,7 +293,7 @@ def _elkai_path(n, cost):
             elif a == n - 1:
                 m[a][b] = big
             else:
-                m[a][b] = int(round(cost(a, b) * scale))
+                m[a][b] = round(cost(a, b) * scale)
     tour = elkai.DistanceMatrix(m).solve_tsp(runs=10)
     if tour and tour[-1] == tour[0]:
         tour = tour[:-1]

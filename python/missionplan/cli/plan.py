@@ -35,7 +35,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=1, help="the solver's random seed (default: 1)")
     p.add_argument("--time-limit", type=float, metavar="S", help="solver time limit in seconds")
     p.add_argument("--generations", type=int, metavar="N", help="generations (ga)")
-    p.add_argument("--population", type=int, metavar="N", help="population size (ga)")
+    p.add_argument("--population", type=int, metavar="N", help="population size (ga; 1 = local search alone)")
     p.add_argument("--preset", choices=["default", "paper"], default="default", help="GA preset")
     p.add_argument("--no-improvement", type=int, metavar="N",
                    help="stop after N generations without improvement (ga)")  # fmt: skip

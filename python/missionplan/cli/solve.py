@@ -48,7 +48,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--time-limit", type=float, metavar="S", help="time limit in seconds (default: none)"
     )
     p.add_argument("--generations", type=int, metavar="N", help="generations (ga; default: the preset's)")
-    p.add_argument("--population", type=int, metavar="N", help="population size (ga; default: the preset's)")
+    p.add_argument(
+        "--population", type=int, metavar="N",
+        help="population size (ga; default: the preset's; 1 = local search alone)",
+    )  # fmt: skip
     p.add_argument("--preset", choices=["default", "paper"], default="default", help="GA preset")
     p.add_argument(
         "--genome-length", type=int, metavar="N",
