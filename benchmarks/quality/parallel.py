@@ -10,7 +10,8 @@ It prints, per instance and thread count, how many runs reached each level
 and the median time to it (runs that never reached it count as the full
 budget, so the median is an upper bound when some did not), and the median
 final gap; it writes ``parallel_<budget>s.csv`` (one row per run) and
-``parallel_<budget>s.md`` to ``--out``.
+``parallel_<budget>s.md`` to ``--out`` and ``parallel_<budget>s.png`` to
+``--img-dir`` (``--from-csv`` redraws the plot from an earlier CSV).
 
 Run it on an otherwise idle machine: two threads on two cores only help when
 both cores are free. Example::
@@ -79,7 +80,12 @@ def main(argv=None) -> None:
     ap.add_argument("--missions", default=",".join(f"{s}:{n}" for s, n in MISSIONS),
                     help="generator missions as shape:sites, seed 1")  # fmt: skip
     ap.add_argument("--out", type=Path, default=HERE / "results")
+    ap.add_argument("--img-dir", type=Path, default=None, help="PNG directory (default: --out)")
+    ap.add_argument("--from-csv", action="store_true",
+                    help="rewrite the report and plot from parallel_<time>s.csv without running")  # fmt: skip
     args = ap.parse_args(argv)
+    if args.from_csv:
+        return _from_csv(args)
     os.environ.setdefault("SKBUILD_EDITABLE_VERBOSE", "0")
     from missionplan.bench.common import machine
 
@@ -136,6 +142,59 @@ def main(argv=None) -> None:
     (args.out / f"parallel_{args.time:g}s.md").write_text(md)
     print(md)
     print(f"wrote {csv_path}")
+    _plot(rows, args)
+
+
+def _from_csv(args) -> None:
+    with open(args.out / f"parallel_{args.time:g}s.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        r["threads"] = int(r["threads"])
+        for lv in LEVELS:
+            k = f"t_{100 * lv:g}%"
+            r[k] = float(r[k]) if r[k] else None
+    _plot(rows, args)
+
+
+def _plot(rows, args) -> None:
+    """One panel per level: the median time to reach it per instance, one bar
+    per thread count (a hatched bar: some runs never reached it)."""
+    from matplotlib.patches import Patch
+
+    from missionplan.bench.common import pyplot
+
+    plt = pyplot()
+    names = list(dict.fromkeys(r["instance"] for r in rows))
+    counts = sorted({r["threads"] for r in rows})
+    fig, axes = plt.subplots(1, len(LEVELS), figsize=(4.2 * len(LEVELS), 3.6), sharey=True)
+    width = 0.8 / len(counts)
+    for ax, lv in zip(axes, LEVELS):
+        key = f"t_{100 * lv:g}%"
+        for k, th in enumerate(counts):
+            meds, partial = [], []
+            for name in names:
+                ts = [r[key] for r in rows if r["instance"] == name and r["threads"] == th]
+                meds.append(statistics.median([t if t is not None else args.time for t in ts]))
+                partial.append(any(t is None for t in ts))
+            xs = [i + (k - (len(counts) - 1) / 2) * width for i in range(len(names))]
+            bars = ax.bar(xs, meds, width, color=f"C{k}")
+            for b, part in zip(bars, partial):
+                if part:
+                    b.set_hatch("//")
+        ax.set_yscale("log")
+        ax.set_title(f"time to within {100 * lv:g} % (median)")
+        ax.set_xticks(range(len(names)))
+        ax.set_xticklabels(names, rotation=60, ha="right", fontsize=7)
+        ax.legend(handles=[Patch(color=f"C{k}", label=f"{th} thread{'s' if th > 1 else ''}") for k, th in enumerate(counts)]
+                  + [Patch(facecolor="white", edgecolor="black", hatch="//", label="some runs never did")],
+                  fontsize=7)  # fmt: skip
+    axes[0].set_ylabel("seconds")
+    fig.tight_layout()
+    path = (args.img_dir or args.out) / f"parallel_{args.time:g}s.png"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print(f"wrote {path}")
 
 
 if __name__ == "__main__":

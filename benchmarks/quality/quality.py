@@ -183,6 +183,36 @@ def _report(rows: list[dict], solvers: list[str], shapes: list[str], sizes: list
     return "\n".join(lines) + "\n"
 
 
+def _plot(rows: list[dict], solvers: list[str], shapes: list[str], path: Path) -> None:
+    """One panel per shape: mean gap (over runs with a plan) against size,
+    a line per solver; the share of runs at the optimum in the legend."""
+    from missionplan.bench.common import pyplot
+
+    plt = pyplot()
+    fig, axes = plt.subplots(1, len(shapes), figsize=(3.2 * len(shapes), 3.2), sharey=True, squeeze=False)
+    for ax, shape in zip(axes[0], shapes):
+        for k, sv in enumerate(solvers):
+            sel = [r for r in rows if r["shape"] == shape and r["solver"] == sv]
+            if not sel:
+                continue
+            sizes = sorted({r["sites"] for r in sel})
+            ys = []
+            for n in sizes:
+                gs = [max(r["gap"], 0.0) for r in sel if r["sites"] == n and math.isfinite(r["gap"])]
+                ys.append(100 * statistics.fmean(gs) if gs else math.nan)
+            hits = _hits([max(r["gap"], 0.0) for r in sel])
+            ax.plot(sizes, ys, "o-", color=f"C{k}", label=f"{sv} ({hits}/{len(sel)} optimal)")
+        ax.set_title(shape)
+        ax.set_xlabel("sites")
+        ax.legend(fontsize=7)
+    axes[0][0].set_ylabel("mean gap to the optimum (%)")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print(f"wrote {path}")
+
+
 def missions(args) -> None:
     sizes = [int(x) for x in args.sizes.split(",")]
     shapes = args.shapes.split(",")
@@ -235,6 +265,7 @@ def missions(args) -> None:
     path.write_text(md)
     print(md)
     print(f"wrote {path}")
+    _plot(rows, solvers, shapes, (args.img_dir or args.out) / f"quality_missions_{args.time:g}s.png")
 
 
 def report(args) -> None:
@@ -257,6 +288,7 @@ def report(args) -> None:
         md += "\nPeers run only on the TSP- and GTSP-shaped missions (`tour`, `and-of-ors`).\n"
     md_path.write_text(md)
     print(md)
+    _plot(rows, solvers, shapes, (args.img_dir or args.out) / f"quality_missions_{args.time:g}s.png")
 
 
 def _machine() -> str:
@@ -314,6 +346,7 @@ def main(argv=None) -> None:
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--run-seed", type=int, default=1)
     ap.add_argument("--out", type=Path, default=HERE / "results")
+    ap.add_argument("--img-dir", type=Path, default=None, help="missions: PNG directory (default: --out)")
     ap.add_argument("--sizes", default="8,12,16,20,30,40")
     ap.add_argument("--shapes", default=",".join(SHAPES))
     ap.add_argument("--seeds", type=int, default=4, help="missions per shape and size")
