@@ -146,7 +146,10 @@ def main(argv=None) -> None:
 
 
 def _from_csv(args) -> None:
-    with open(args.out / f"parallel_{args.time:g}s.csv", newline="") as f:
+    path = args.out / f"parallel_{args.time:g}s.csv"
+    if not path.exists():
+        raise SystemExit(f"{path}: not found (run without --from-csv first, with the same --time)")
+    with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     for r in rows:
         r["threads"] = int(r["threads"])
@@ -160,7 +163,6 @@ def _plot(rows, args) -> None:
     """One panel per level: the median time to reach it per instance, one bar
     per thread count (a hatched bar: some runs never reached it)."""
     from matplotlib.patches import Patch
-
     from missionplan.bench.common import pyplot
 
     plt = pyplot()

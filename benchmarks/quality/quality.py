@@ -272,6 +272,8 @@ def report(args) -> None:
     """Rewrites the report of an earlier missions run from its CSV; the
     header's machine line is kept from the old report."""
     path = args.out / f"missions_{args.time:g}s.csv"
+    if not path.exists():
+        raise SystemExit(f"{path}: not found (run the missions suite first, with the same --time)")
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     for r in rows:
