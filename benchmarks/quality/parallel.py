@@ -22,7 +22,6 @@ both cores are free. Example::
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import os
 import statistics
@@ -30,6 +29,10 @@ from pathlib import Path
 
 import missionplan
 from missionplan.bench import generator, tsplib
+from quality import (  # this folder's other script (on sys.path as the script's own folder)
+    _read,
+    _write,
+)
 
 HERE = Path(__file__).resolve().parent
 LEVELS = (0.01, 0.005, 0.001, 0.0)
@@ -113,12 +116,8 @@ def main(argv=None) -> None:
             for lv in LEVELS:
                 row[f"t_{100 * lv:g}%"] = _time_to(r.history, ref * (1 + lv) + 1e-9 * abs(ref), args.time)
             rows.append(row)
-    args.out.mkdir(parents=True, exist_ok=True)
     csv_path = args.out / f"parallel_{args.time:g}s.csv"
-    with open(csv_path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    _write(csv_path, rows)
     levels = [f"within {100 * lv:g} %" for lv in LEVELS]
     head = ["instance", "reference", "threads", *levels, "median final gap", "generations"]
     lines = [(f"`python benchmarks/quality/parallel.py --time {args.time:g} --seeds {args.seeds}"
@@ -141,16 +140,11 @@ def main(argv=None) -> None:
     md = "\n".join(lines) + "\n"
     (args.out / f"parallel_{args.time:g}s.md").write_text(md)
     print(md)
-    print(f"wrote {csv_path}")
     _plot(rows, args)
 
 
 def _from_csv(args) -> None:
-    path = args.out / f"parallel_{args.time:g}s.csv"
-    if not path.exists():
-        raise SystemExit(f"{path}: not found (run without --from-csv first, with the same --time)")
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = _read(args.out / f"parallel_{args.time:g}s.csv", "run without --from-csv first, with the same --time")
     for r in rows:
         r["threads"] = int(r["threads"])
         for lv in LEVELS:

@@ -55,6 +55,14 @@ def _write(path: Path, rows: list[dict]) -> None:
     print(f"wrote {path}")
 
 
+def _read(path: Path, hint: str) -> list[dict]:
+    """The rows of a CSV this script wrote, or a clear exit when it is missing."""
+    if not path.exists():
+        raise SystemExit(f"{path}: not found ({hint})")
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
 def _run(problem, preset: str, seed: int, time_limit: float, threads: int):
     kwargs = dict(solver="ga", preset=preset, seed=seed, time_limit=time_limit)
     if threads > 1:
@@ -272,10 +280,7 @@ def report(args) -> None:
     """Rewrites the report of an earlier missions run from its CSV; the
     header's machine line is kept from the old report."""
     path = args.out / f"missions_{args.time:g}s.csv"
-    if not path.exists():
-        raise SystemExit(f"{path}: not found (run the missions suite first, with the same --time)")
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = _read(path, "run the missions suite first, with the same --time")
     for r in rows:
         r["sites"] = int(r["sites"])
         r["gap"] = float(r["gap"])

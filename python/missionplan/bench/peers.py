@@ -201,27 +201,25 @@ def solve_mission(peer: str, problem, time_limit: float = 1.0, seed: int = 1) ->
     if not ok:
         return {"valid": False, "cost": None, "skipped": why}
     # Nodes: 0 the start, then the groups' sites, then the end site (or a
-    # free dummy end when the mission may end anywhere).
-    sites = [i for g in shape.groups for i in g]
-    costs, from_start = problem.costs, problem.start_costs
-    n = len(sites) + 2
+    # free dummy end when the mission may end anywhere). Arcs into the start
+    # and out of the end are never part of an open path: 0.
+    import numpy as np
 
-    def cost(a: int, b: int) -> float:
-        if shape.end is None and n - 1 in (a, b):
-            return 0.0
-        sb = shape.end if b == n - 1 else sites[b - 1] if b > 0 else None
-        if sb is None:  # into the start: never part of an open path
-            return 0.0
-        if a == 0:
-            return float(from_start[sb])
-        sa = shape.end if a == n - 1 else sites[a - 1]
-        return float(costs[sa, sb])
+    sites = [i for g in shape.groups for i in g]
+    n = len(sites) + 2
+    c = np.zeros((n, n))
+    c[0, 1:-1] = problem.start_costs[sites]
+    c[1:-1, 1:-1] = problem.costs[np.ix_(sites, sites)]
+    if shape.end is not None:
+        c[0, -1] = problem.start_costs[shape.end]
+        c[1:-1, -1] = problem.costs[sites, shape.end]
+    np.fill_diagonal(c, 0.0)
 
     t0 = time.perf_counter()
     if peer == "ortools":
-        order, t_best = _ortools_path(n, cost, shape, time_limit, t0)
+        order, t_best = _ortools_path(c, shape, time_limit, t0)
     else:
-        order, t_best = _elkai_path(n, cost)
+        order, t_best = _elkai_path(c)
     elapsed = time.perf_counter() - t0
     if order is None:
         return {"valid": False, "cost": None, "time_s": elapsed}
@@ -233,17 +231,17 @@ def solve_mission(peer: str, problem, time_limit: float = 1.0, seed: int = 1) ->
             "time_s": elapsed, "time_to_best_s": t_best if t_best is not None else elapsed}  # fmt: skip
 
 
-def _ortools_path(n, cost, shape: RoutingShape, time_limit: float, t0: float):
+def _ortools_path(c, shape: RoutingShape, time_limit: float, t0: float):
     """The visited inner nodes in order, and the time the final route was
-    first found. Arc costs are scaled to integers (1e-4 resolution relative
-    to the largest cost, far below any gap reported)."""
+    first found. Arc costs are scaled to integers so that any path costs at
+    most about 1e9 (a resolution of 1e-9 * n relative to the largest arc)."""
     from ortools.constraint_solver import pywrapcp, routing_enums_pb2
 
-    top = max(max(cost(a, b) for a in range(n) for b in range(n)), 1e-12)
-    scale = 1e9 / (top * n)
+    n = len(c)
+    scale = 1e9 / (max(float(c.max()), 1e-12) * n)
     manager = pywrapcp.RoutingIndexManager(n, 1, [0], [n - 1])
     routing = pywrapcp.RoutingModel(manager)
-    arcs = [[round(cost(a, b) * scale) for b in range(n)] for a in range(n)]
+    arcs = (c * scale).round().astype(int).tolist()
     cb = routing.RegisterTransitCallback(lambda i, j: arcs[manager.IndexToNode(i)][manager.IndexToNode(j)])
     routing.SetArcCostEvaluatorOfAllVehicles(cb)
     k = 1
@@ -271,7 +269,7 @@ def _ortools_path(n, cost, shape: RoutingShape, time_limit: float, t0: float):
     return order, t_best
 
 
-def _elkai_path(n, cost):
+def _elkai_path(c):
     """LKH on the asymmetric matrix that forces the arc end -> start, so that
     the tour read from the start is the open path start -> ... -> end. LKH
     reads integer weights and, for an ATSP, needs them below about 1e7
@@ -279,22 +277,18 @@ def _elkai_path(n, cost):
     weight, more than any path, stays at 5e6 (about 1e-6 relative resolution
     on missions of 40 sites)."""
     import elkai
+    import numpy as np
 
-    top = max(max(cost(a, b) for a in range(n) for b in range(n)), 1e-12)
+    n = len(c)
+    top = max(float(c.max()), 1e-12)
     scale = 5e6 / (top * (n + 1))
     big = int(top * scale * n) + 1  # more than any path without the forced arc
-    m = [[0] * n for _ in range(n)]
-    for a in range(n):
-        for b in range(n):
-            if a == b:
-                continue
-            if b == 0:
-                m[a][b] = 0 if a == n - 1 else big
-            elif a == n - 1:
-                m[a][b] = big
-            else:
-                m[a][b] = round(cost(a, b) * scale)
-    tour = elkai.DistanceMatrix(m).solve_tsp(runs=10)
+    m = (c * scale).round().astype(int)
+    m[:, 0] = big  # into the start only from the end
+    m[-1, :] = big  # out of the end only to the start
+    m[-1, 0] = 0
+    np.fill_diagonal(m, 0)
+    tour = elkai.DistanceMatrix(m.tolist()).solve_tsp(runs=10)
     if tour and tour[-1] == tour[0]:
         tour = tour[:-1]
     k = tour.index(0)
