@@ -4,6 +4,7 @@
 
 #include "bindings/Bind.h"
 #include "common/Error.h"
+#include "common/Limits.h"
 
 namespace py = pybind11;
 
@@ -31,6 +32,23 @@ void bindCommon(py::module_& m) {
     inputErrorType = inputError.inc_ref().ptr();
     syntaxErrorType = syntaxError.inc_ref().ptr();
     limitReachedType = limitReached.inc_ref().ptr();
+
+    // The input limits (cpp/common/Limits.h), for the checks Python makes
+    // itself and for docs/limits.md's test.
+    py::dict lim;
+    lim["mission_bytes"] = limits::kMaxMissionBytes;
+    lim["mission_nesting"] = limits::kMaxMissionNesting;
+    lim["tasks"] = limits::kMaxTasks;
+    lim["sites"] = limits::kMaxSites;
+    lim["population"] = limits::kMaxPopulation;
+    lim["genome_length"] = limits::kMaxGenomeLength;
+    lim["genome_cells"] = limits::kMaxGenomeCells;
+    lim["milestones"] = limits::kMaxMilestones;
+    lim["k_neighbors"] = limits::kMaxNeighbors;
+    lim["map_pixels"] = limits::kMaxMapPixels;
+    lim["json_depth"] = limits::kMaxJsonDepth;
+    lim["seed"] = limits::kMaxSeed;
+    m.attr("limits") = py::module_::import("types").attr("MappingProxyType")(lim);
 
     py::register_exception_translator([](std::exception_ptr p) {
         try {

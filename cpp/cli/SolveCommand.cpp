@@ -1,8 +1,14 @@
 #include "cli/SolveCommand.h"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
 #include "cli/Interrupt.h"
 #include "cli/Output.h"
 #include "cli/ProgressDisplay.h"
+#include "common/Limits.h"
 #include "problem/ProblemIO.h"
 
 namespace missionplan::cli {
@@ -14,15 +20,31 @@ namespace {
 // conversion (and rejects "abc" or an out-of-range integer).
 CLI::Validator numberAtLeast(double lo, bool strict, bool integer, const std::string& desc) {
     const std::string requirement =
-        std::string(integer ? "an integer " : "a number ") + (strict ? "> " : ">= ") + CLI::detail::to_string(lo);
+        std::string(integer ? "an integer " : "a finite number ") + (strict ? "> " : ">= ") + CLI::detail::to_string(lo);
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             double v = 0;
-            if (!CLI::detail::lexical_cast(text, v) || !(strict ? v > lo : v >= lo))
+            if (!CLI::detail::lexical_cast(text, v) || !(strict ? v > lo : v >= lo) || !std::isfinite(v))
                 return "must be " + requirement + " (got " + text + ")";
             return {};
         },
         desc);
+}
+
+// The seed: every integer 0 .. 2^64 - 1 and nothing else. CLI11's own
+// conversion saturates (36893488147419103232 became 2^64 - 1), Python refuses.
+CLI::Validator seedRange() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const std::string why = "must be an integer between 0 and " + std::to_string(limits::kMaxSeed) +
+                                    " (got " + text + ")";
+            if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return why;
+            errno = 0;
+            const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+            if (errno == ERANGE || v > limits::kMaxSeed) return why;
+            return {};
+        },
+        ">= 0");
 }
 
 }  // namespace
@@ -36,7 +58,7 @@ SolveCommand::SolveCommand(CLI::App& app) {
         ->check(CLI::IsMember({"auto", "ga", "exact", "ucs"}))
         ->capture_default_str();
     cmd_->add_option("--seed", options_.seed, "Random seed (ga)")
-        ->check(numberAtLeast(0, false, true, ">= 0"))
+        ->check(seedRange())
         ->capture_default_str();
     cmd_->add_option("--time-limit", options_.timeLimit, "Time limit in seconds (default: none)")
         ->check(numberAtLeast(0, true, false, "> 0"));

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "common/Error.h"
+#include "common/Limits.h"
 #include "mission/Lexer.h"
 #include "mission/Parser.h"
 #include "mission/SiteTable.h"
@@ -23,10 +24,8 @@ using language::Node;
 using language::NodeKind;
 using language::Token;
 
-// Far above any real mission; keeps hostile input cheap to reject.
-constexpr std::size_t kMaxMissionBytes = 1u << 20;
-// A Mission keeps a tasks x sites table; no real mission comes near this.
-constexpr std::size_t kMaxTasks = 10000;
+using limits::kMaxMissionBytes;
+using limits::kMaxTasks;
 constexpr std::size_t kMaxWarnings = 20;
 
 std::string trim(std::string_view s) {

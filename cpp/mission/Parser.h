@@ -8,13 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "common/Limits.h"
 #include "mission/Lexer.h"
 #include "mission/SiteTable.h"
 
 namespace missionplan::language {
 
 /// Deepest nesting of parentheses and atleast(...) accepted.
-constexpr int kMaxNesting = 1000;
+inline constexpr int kMaxNesting = limits::kMaxMissionNesting;
 
 enum class NodeKind : std::uint8_t {
     Atom,     // `a`, `<>a`, `F a`, `◇a`

@@ -63,16 +63,36 @@ void Task::buildCircuit() {
             }
             case Op::And:
             case Op::Or: {
-                int r = stack.back();
+                const int r = stack.back();
                 stack.pop_back();
-                int l = stack.back();
+                const int l = stack.back();
+                // Every node has one parent, so a flattened child's list is
+                // moved, never copied: a chain `a | b | c | ...` of m operands
+                // (postfix `a b | c | ...`) costs O(m), not O(m^2) time and memory.
+                Node& left = nodes[static_cast<std::size_t>(l)];
+                Node& right = nodes[static_cast<std::size_t>(r)];
                 Node n{in.op, 0, {}};
-                for (int x : {l, r}) {
-                    if (nodes[static_cast<std::size_t>(x)].kind == in.op)
-                        n.kids.insert(n.kids.end(), nodes[static_cast<std::size_t>(x)].kids.begin(),
-                                      nodes[static_cast<std::size_t>(x)].kids.end());
-                    else
-                        n.kids.push_back(x);
+                if (left.kind == in.op) {
+                    n.kids = std::move(left.kids);
+                    left.kids.clear();
+                } else if (right.kind == in.op) {
+                    // Only parentheses make a right-nested chain, and they
+                    // nest at most limits::kMaxMissionNesting deep.
+                    n.kids = std::move(right.kids);
+                    right.kids.clear();
+                    n.kids.insert(n.kids.begin(), l);
+                    stack.back() = static_cast<int>(nodes.size());
+                    nodes.push_back(std::move(n));
+                    break;
+                } else {
+                    n.kids.push_back(l);
+                }
+                if (right.kind == in.op) {
+                    n.kids.insert(n.kids.end(), right.kids.begin(), right.kids.end());
+                    right.kids.clear();
+                    right.kids.shrink_to_fit();
+                } else {
+                    n.kids.push_back(r);
                 }
                 stack.back() = static_cast<int>(nodes.size());
                 nodes.push_back(std::move(n));
@@ -99,6 +119,7 @@ void Task::buildCircuit() {
     // before the gate they feed) and record each atom's gates.
     std::vector<int> gateOf(nodes.size(), -1);
     std::vector<std::pair<int, int>> atomEdges;  // (atom, gate)
+    std::vector<int> atomMark(atoms_.size(), -1);  // the last gate each atom was added to
     std::vector<std::pair<int, std::size_t>> work{{root, 0}};
     while (!work.empty()) {
         auto& [id, next] = work.back();
@@ -108,23 +129,33 @@ void Task::buildCircuit() {
             if (nodes[static_cast<std::size_t>(kid)].kind != Op::Atom) work.push_back({kid, 0});
             continue;
         }
+        const int gi = static_cast<int>(gates_.size());
+        gateOf[static_cast<std::size_t>(id)] = gi;
+        // An atom named twice under one And or Or counts once (a | a is a),
+        // so `a | a | ... | a` is one gate of one input. Under atleast the
+        // multiplicity is part of the meaning and stays.
+        const bool idempotent = n.kind == Op::And || n.kind == Op::Or;
+        int inputs = 0;
+        for (int kid : n.kids) {
+            const Node& kn = nodes[static_cast<std::size_t>(kid)];
+            if (kn.kind == Op::Atom) {
+                int& mark = atomMark[static_cast<std::size_t>(kn.k)];
+                if (idempotent && mark == gi) continue;
+                mark = gi;
+                atomEdges.push_back({kn.k, gi});
+            } else {
+                gates_[static_cast<std::size_t>(gateOf[static_cast<std::size_t>(kid)])].parent = gi;
+            }
+            ++inputs;
+        }
         Gate g;
         switch (n.kind) {
-            case Op::And: g.threshold = static_cast<int>(n.kids.size()); break;
+            case Op::And: g.threshold = inputs; break;
             case Op::Or: g.threshold = 1; break;
             case Op::AtLeast: g.threshold = n.k; break;
             case Op::Not: g.threshold = 1; g.negate = true; break;
             case Op::Const: g.threshold = n.k ? 0 : 1; break;
             case Op::Atom: break;
-        }
-        const int gi = static_cast<int>(gates_.size());
-        gateOf[static_cast<std::size_t>(id)] = gi;
-        for (int kid : n.kids) {
-            const Node& kn = nodes[static_cast<std::size_t>(kid)];
-            if (kn.kind == Op::Atom)
-                atomEdges.push_back({kn.k, gi});
-            else
-                gates_[static_cast<std::size_t>(gateOf[static_cast<std::size_t>(kid)])].parent = gi;
         }
         gates_.push_back(g);
         work.pop_back();

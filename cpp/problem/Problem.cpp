@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "common/Error.h"
+#include "common/Limits.h"
 #include "mission/Compiler.h"
 
 namespace missionplan {
@@ -39,11 +40,19 @@ void checkCost(double c, const std::string& field) {
                                     "); to forbid a site, list it in avoid");
 }
 
+// Before any n x n allocation.
+void checkSiteCount(std::size_t n) {
+    if (n > limits::kMaxSites)
+        throw InputError("sites", "too many sites (" + std::to_string(n) + "; the limit is " +
+                                      std::to_string(limits::kMaxSites) + ")");
+}
+
 }  // namespace
 
 Problem::Problem(std::vector<std::string> sites, std::vector<double> startCosts,
                  std::vector<std::vector<double>> costs, std::string mission, std::vector<std::string> avoid) {
     const std::size_t n = sites.size();
+    checkSiteCount(n);
     if (startCosts.size() != n)
         throw InputError("start_costs", "expected " + std::to_string(n) + " entries (one per site), got " +
                                             std::to_string(startCosts.size()));
@@ -65,6 +74,7 @@ Problem Problem::fromCoordinates(std::vector<std::string> sites, std::array<doub
                                  std::vector<std::array<double, 2>> coordinates, std::string mission,
                                  std::vector<std::string> avoid) {
     const std::size_t n = sites.size();
+    checkSiteCount(n);
     if (coordinates.size() != n)
         throw InputError("coordinates", "expected " + std::to_string(n) + " points (one per site), got " +
                                             std::to_string(coordinates.size()));

@@ -9,8 +9,10 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <unordered_set>
 
 #include "common/Error.h"
+#include "common/Limits.h"
 
 namespace missionplan {
 
@@ -171,8 +173,38 @@ std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::siz
 // Builds the DOM like nlohmann's parser, but records where an error happened
 // instead of throwing: the number-overflow error (406) carries no position in
 // its message, and we want one message format for every syntax error.
+//
+// It also refuses what nlohmann accepts but Python's json module does not:
+// nesting deeper than limits::kMaxJsonDepth, and a key given twice in one
+// object (nlohmann and Python would both keep the last one silently).
 struct LocatingParser : nlohmann::detail::json_sax_dom_parser<json> {
-    explicit LocatingParser(json& root) : nlohmann::detail::json_sax_dom_parser<json>(root, false) {}
+    using Base = nlohmann::detail::json_sax_dom_parser<json>;
+    explicit LocatingParser(json& root) : Base(root, false) {}
+
+    bool start_object(std::size_t n) {
+        keys_.emplace_back();
+        return deeper() && Base::start_object(n);
+    }
+    bool end_object() {
+        keys_.pop_back();
+        return Base::end_object();
+    }
+    bool start_array(std::size_t n) {
+        keys_.emplace_back();  // unused: keeps one entry per open container
+        return deeper() && Base::start_array(n);
+    }
+    bool end_array() {
+        keys_.pop_back();
+        return Base::end_array();
+    }
+    bool key(json::string_t& k) {
+        if (!keys_.back().insert(k).second) {
+            structural = true;
+            reason = "duplicate key \"" + validUtf8(k) + "\" in a JSON object (each key may appear only once)";
+            return false;
+        }
+        return Base::key(k);
+    }
 
     template <class Exception>
     bool parse_error(std::size_t position, const std::string& token, const Exception& ex) {
@@ -200,9 +232,18 @@ struct LocatingParser : nlohmann::detail::json_sax_dom_parser<json> {
     }
 
     bool failed = false;
+    bool structural = false;  // refused by the checks above: no position to report
     std::string reason;
 
 private:
+    bool deeper() {
+        if (keys_.size() <= static_cast<std::size_t>(limits::kMaxJsonDepth)) return true;
+        structural = true;
+        reason = "JSON nested deeper than " + std::to_string(limits::kMaxJsonDepth) + " levels";
+        return false;
+    }
+
+    std::vector<std::unordered_set<std::string>> keys_;
     std::size_t position_ = 0;
     std::string token_;
     bool overflow_ = false;
@@ -297,6 +338,7 @@ Problem readProblemFile(const std::string& path) {
     json j;
     LocatingParser parser(j);
     json::sax_parse(text, &parser);
+    if (parser.structural) throw InputError(path, parser.reason);
     if (parser.failed) {
         const auto [line, column] = lineColumn(text, parser.offset(text));
         throw InputError(path, "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +

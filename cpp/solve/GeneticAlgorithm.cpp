@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/Error.h"
+#include "common/Limits.h"
 #include "solve/GaOperators.h"
 #include "solve/Islands.h"
 #include "solve/Rng.h"
@@ -79,7 +80,11 @@ int GaParams::presetGenerations(const std::string& preset) {
 
 void GaParams::validate() const {
     if (populationSize < 1) throw InputError("population_size", "must be at least 1");
+    if (populationSize > limits::kMaxPopulation)
+        throw InputError("population_size", "must be at most " + std::to_string(limits::kMaxPopulation));
     if (genomeLength < 0) throw InputError("genome_length", "must be >= 0 (0 = automatic)");
+    if (genomeLength > limits::kMaxGenomeLength)
+        throw InputError("genome_length", "must be at most " + std::to_string(limits::kMaxGenomeLength));
     checkRate(crossoverRate, "crossover_rate");
     checkRate(swapMutationRate, "swap_mutation_rate");
     checkRate(replaceMutationRate, "replace_mutation_rate");
@@ -94,9 +99,21 @@ void GaParams::validate() const {
     if (restartAfter < 1) throw InputError("restart_after", "must be at least 1");
 }
 
+std::int64_t GaParams::genomeCells(const Problem& problem) const {
+    const std::int64_t g = genomeLength > 0 ? genomeLength
+                                            : std::max<std::int64_t>(static_cast<std::int64_t>(
+                                                                         problem.mission().namedSites().size()),
+                                                                     1);
+    return static_cast<std::int64_t>(populationSize) * g * std::max(threads, 1);
+}
+
 GeneticAlgorithm::GeneticAlgorithm(const Problem& problem, GaParams params)
     : problem_(&problem), params_(params) {
     params_.validate();
+    if (params_.genomeCells(problem) > limits::kMaxGenomeCells)
+        throw InputError("population_size", "population x genome length x threads is " +
+                                                std::to_string(params_.genomeCells(problem)) + "; the limit is " +
+                                                std::to_string(limits::kMaxGenomeCells));
 }
 
 namespace {

@@ -57,6 +57,10 @@ struct GaParams {
     static int presetGenerations(const std::string& preset);
 
     void validate() const;
+    /// Sites the populations hold: population x genome length (the
+    /// mission's distinct sites when automatic) x threads; at most
+    /// limits::kMaxGenomeCells.
+    std::int64_t genomeCells(const Problem& problem) const;
 };
 
 class GeneticAlgorithm {

@@ -9,6 +9,7 @@
 
 #include "common/Error.h"
 #include "mission/Compiler.h"
+#include "mission/TaskCircuit.h"
 
 using namespace missionplan;
 
@@ -381,6 +382,40 @@ TEST(Compiler, LongFlatInputIsFine) {
     deep += "<>(H)";
     deep += std::string(400, ')');
     EXPECT_EQ(compile(deep).numTasks(), 401);
+}
+
+// Chains of one operator become one gate whatever their length or
+// bracketing, and an atom named twice under one '|' or '&' is one input
+// (issue 15: `A1 | A1 | ...` with 200,000 operands used to copy the chain
+// once per operator, quadratic memory).
+TEST(Compiler, LongChainsAreOneGate) {
+    for (const char* op : {" | ", " & "}) {
+        std::string flat = "A1";
+        for (int i = 1; i < 150000; ++i) flat += std::string(op) + (i % 3 == 0 ? "A1" : i % 3 == 1 ? "A2" : "A3");
+        const Task t = compile(flat).task(0);
+        ASSERT_EQ(t.gates().size(), 1u) << op;
+        EXPECT_EQ(t.gates()[0].threshold, std::string(op) == " | " ? 1 : 3) << op;
+        for (int a = 0; a < t.numAtoms(); ++a) EXPECT_EQ(t.atomGatesEnd(a) - t.atomGatesBegin(a), 1) << op;
+        // The same chain bracketed to the right, as deep as the nesting allows.
+        std::string right;
+        for (int i = 0; i < 999; ++i) right += std::string(i % 2 ? "A1" : "A2") + op + "(";
+        right += "A3" + std::string(999, ')');
+        const Task r = compile(right).task(0);
+        ASSERT_EQ(r.gates().size(), 1u) << op;
+        EXPECT_EQ(r.gates()[0].threshold, std::string(op) == " | " ? 1 : 3) << op;
+    }
+    // Under atleast a repeated atom still counts twice (local atom 0 is A1).
+    const Task twice = compile("atleast(2, A1, A1, A2)").task(0);
+    TaskCircuit c;
+    c.reserve(2, twice.gates().size());
+    c.reset(twice);
+    EXPECT_TRUE(c.see(0));
+    c.reset(twice);
+    EXPECT_FALSE(c.see(1));
+    // Distinct sub-formulas stay distinct gates: 50,000 Or gates under one And.
+    std::string pairs = "(A1 | A2)";
+    for (int i = 1; i < 50000; ++i) pairs += " & (A1 | A2)";
+    EXPECT_EQ(compile(pairs).task(0).gates().size(), 50001u);
 }
 
 TEST(Compiler, InputLengthIsCapped) {
