@@ -1,5 +1,5 @@
 # Hand-written stubs for the C++ extension module missionplan._core.
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -10,6 +10,8 @@ from .errors import LimitReached as LimitReached
 from .errors import MissionSyntaxError as MissionSyntaxError
 
 __version__: str
+#: The input size limits (cpp/common/Limits.h), e.g. limits["sites"].
+limits: Mapping[str, int]
 
 # -- mission ------------------------------------------------------------------
 

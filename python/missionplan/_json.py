@@ -2,7 +2,9 @@
 
 ``"PATH: line L, column C: reason"`` for syntax errors (C counts characters),
 like the C++ reader. NaN, Infinity and numbers that overflow a double are
-syntax errors too, as they are for the C++ reader.
+syntax errors too, as they are for the C++ reader. So are, as for the C++
+reader, nesting deeper than ``_core.limits["json_depth"]`` levels and a key
+given twice in one object (both readers would otherwise keep the last).
 """
 
 from __future__ import annotations
@@ -10,8 +12,12 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 from typing import Any
 
+import numpy as np
+
+from . import _core
 from .errors import InputError
 
 
@@ -24,6 +30,39 @@ class _BadLiteral(Exception):
 
 def _reject_constant(token: str) -> Any:
     raise _BadLiteral(token, f"'{token}' is not valid JSON (numbers must be finite)")
+
+
+class _Structural(Exception):
+    """Refused by the depth or duplicate-key check: reported without a position."""
+
+
+MAX_DEPTH = _core.limits["json_depth"]
+
+_STRING_RE = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
+
+
+def _depth(text: str) -> int:
+    """The deepest nesting of arrays and objects, counted outside strings."""
+    if "[" not in text and "{" not in text:
+        return 0
+    code = np.frombuffer(_STRING_RE.sub("", text).encode("utf-8", "replace"), dtype=np.uint8)
+    opens = (code == ord("[")) | (code == ord("{"))
+    closes = (code == ord("]")) | (code == ord("}"))
+    level = np.cumsum(opens.astype(np.int64) - closes.astype(np.int64))
+    return int(level.max()) if level.size else 0
+
+
+def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    out = dict(pairs)
+    if len(out) != len(pairs):
+        seen: set[str] = set()
+        for key, _ in pairs:
+            if key in seen:
+                raise _Structural(
+                    f'duplicate key "{key}" in a JSON object (each key may appear only once)'
+                )
+            seen.add(key)
+    return out
 
 
 def _parse_float(token: str) -> float:
@@ -65,9 +104,17 @@ def _locate(text: str, token: str) -> tuple[int, int]:
 def loads(text: str, path: str) -> Any:
     """Parses ``text`` (read from ``path``); raises InputError on bad JSON."""
     try:
+        if _depth(text) > MAX_DEPTH:
+            raise _Structural(f"JSON nested deeper than {MAX_DEPTH} levels")
         return json.loads(
-            text, parse_constant=_reject_constant, parse_float=_parse_float, parse_int=_parse_int
+            text,
+            parse_constant=_reject_constant,
+            parse_float=_parse_float,
+            parse_int=_parse_int,
+            object_pairs_hook=_no_duplicates,
         )
+    except _Structural as e:
+        raise InputError(f"{path}: {e}", "", str(e), path) from None
     except json.JSONDecodeError as e:
         raise InputError(
             f"{path}: line {e.lineno}, column {e.colno}: {e.msg}", "", e.msg, path

@@ -37,6 +37,7 @@ from __future__ import annotations
 import hashlib
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -182,17 +183,20 @@ def classify(
 ) -> np.ndarray:
     """map_server's classification of grey values (2-D uint8, any row order)
     into FREE / OCCUPIED / UNKNOWN (int8, same shape)."""
-    v = pixels.astype(np.float64)
+    # The rule applied to the 256 grey values once, then looked up: one byte
+    # per pixel instead of two float64 copies of the image.
+    v = np.arange(256, dtype=np.float64)
     if mode == "raw":
         p = v / 100.0
         unknown = v > 100
     else:
         p = v / 255.0 if negate else (255.0 - v) / 255.0
         unknown = np.zeros(v.shape, dtype=bool)
-    out = np.full(v.shape, UNKNOWN, dtype=np.int8)
-    out[p < free_thresh] = FREE
-    out[p > occupied_thresh] = OCCUPIED
-    out[unknown] = UNKNOWN
+    lut = np.full(v.shape, UNKNOWN, dtype=np.int8)
+    lut[p < free_thresh] = FREE
+    lut[p > occupied_thresh] = OCCUPIED
+    lut[unknown] = UNKNOWN
+    out = lut[np.asarray(pixels, dtype=np.uint8)]
     if alpha is not None and mode != "raw":
         out[alpha == 0] = UNKNOWN
     return out
@@ -256,12 +260,30 @@ def _read_yaml_text(path: str) -> tuple[str, bytes]:
         raise MapError.at(path, f"not a text (UTF-8) YAML file (byte {e.start})") from None
 
 
+def _yaml_loader() -> type:
+    """PyYAML's SafeLoader, also reading numbers as YAML 1.2 (and ROS's
+    yaml-cpp) write them: ``5e-2``, ``1E3``, ``0e0`` (YAML 1.1 wants a dot and
+    a signed exponent, so PyYAML reads those as strings)."""
+    import yaml
+
+    class Loader(yaml.SafeLoader):
+        pass
+
+    Loader.add_implicit_resolver(
+        "tag:yaml.org,2002:float",
+        re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?$"),
+        list("-+0123456789."),
+    )
+    return Loader
+
+
 def _parse_yaml(path: str, text: str) -> tuple[Any, dict[str, tuple[int, int]]]:
     import yaml
 
+    loader = _yaml_loader()
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
+        node = yaml.compose(text, Loader=loader)
+        data = yaml.load(text, Loader=loader)  # noqa: S506 (a SafeLoader)
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
         reason = f"malformed YAML: {e.problem or e.context}"
@@ -377,11 +399,27 @@ def _read_image(
             yaml_path, f"cannot read the image {image_path}: {e.strerror or e}", line, col, "image"
         ) from None
     import io
+    import warnings
 
     from PIL import Image, UnidentifiedImageError
 
+    from . import _core
+
+    max_pixels = _core.limits["map_pixels"]
     try:
-        with Image.open(io.BytesIO(data)) as im:
+        with warnings.catch_warnings():
+            # Our own limit (below) is lower than Pillow's bomb check.
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            im_cm = Image.open(io.BytesIO(data))
+        with im_cm as im:
+            # The header's size, before anything is decoded.
+            width, height = im.size
+            if width * height > max_pixels:
+                raise MapError.at(
+                    image_path,
+                    f"the image is {width} x {height} = {width * height} pixels; the limit is "
+                    f"{max_pixels} (map_pixels, docs/limits.md)",
+                )
             im.load()
             bands = im.getbands()
             alpha = None
@@ -394,12 +432,25 @@ def _read_image(
             if im.mode in ("L", "LA", "P", "PA", "1"):
                 grey = np.asarray(im.convert("L"), dtype=np.uint8)
             else:
-                rgb = np.asarray(im.convert("RGB"), dtype=np.float64)
-                grey = np.rint(rgb.mean(axis=2)).astype(np.uint8)
+                # The rounded mean of the three channels, in integers: a
+                # third's fraction is never one half, so (sum + 1) // 3 is
+                # exactly rint(mean) with a quarter of the float's memory.
+                rgb = np.asarray(im.convert("RGB"))
+                total = rgb.sum(axis=2, dtype=np.uint16)
+                del rgb
+                total += 1
+                total //= 3
+                grey = total.astype(np.uint8)
     except UnidentifiedImageError:
         raise MapError.at(
             image_path, "not an image Pillow can read (PGM or PNG expected)"
         ) from None
+    except Image.DecompressionBombError:
+        raise MapError.at(
+            image_path, f"the image has more than {max_pixels} pixels (map_pixels, docs/limits.md)"
+        ) from None
+    except MapError:
+        raise
     except (OSError, ValueError) as e:
         raise MapError.at(image_path, f"cannot decode the image: {e}") from None
     if grey.ndim != 2 or grey.size == 0:

@@ -45,8 +45,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..bench.generator import random_problem
 
+    from .. import _core
+
     if args.sites < 1:
         raise InputError.of("--sites", f"must be >= 1 (got {args.sites})")
+    max_sites = _core.limits["sites"]
+    if args.sites > max_sites:
+        raise InputError.of("--sites", f"must be at most {max_sites} (got {args.sites})")
     if args.seed < 0:
         raise InputError.of("--seed", f"must be >= 0 (got {args.seed})")
     if not args.side > 0:
@@ -56,8 +61,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         problem = random_problem(args.sites, args.seed, args.shape, args.side)
     except ValueError as e:
-        field, _, reason = str(e).partition(": ")
-        raise InputError.of("--" + field.replace("num_", ""), reason) from None
+        raise _as_flag_error(e) from None
     if args.output:
         problem.write(args.output)
     else:
@@ -78,11 +82,27 @@ def _scenario(args: argparse.Namespace) -> int:
     try:
         text = scenario_text(args.map, args.sites, args.seed, args.shape, args.robot_radius, map_ref=ref)
     except ValueError as e:
-        field, _, reason = str(e).partition(": ")
-        raise InputError.of("--" + field.replace("num_", ""), reason) from None
+        raise _as_flag_error(e) from None
     if args.output:
         with open(args.output, "w", encoding="utf-8") as f:
             f.write(text)
     else:
         sys.stdout.write(text)
     return EXIT_OK
+
+
+def _as_flag_error(e: ValueError) -> InputError:
+    """The generator's error under the flag that caused it: its own fields
+    (``num_sites``, ``seed``, ``shape``) are flags; the problem's fields are
+    not (``coordinates[0]`` means the side was too large, anything else names
+    what was generated from ``--sites``)."""
+    field = getattr(e, "field", "")
+    reason = getattr(e, "reason", None)
+    if not field:
+        field, _, reason = str(e).partition(": ")
+    flag = field.replace("num_", "")
+    if flag in ("sites", "seed", "shape", "side", "robot_radius", "map"):
+        return InputError.of("--" + flag.replace("_", "-"), reason or str(e))
+    if field.startswith(("coordinates", "start")):
+        return InputError.of("--side", f"the generated {field} is invalid: {reason}")
+    return InputError.of("--sites", f"cannot generate this problem ({field}: {reason})")

@@ -12,6 +12,7 @@ import math
 import os
 import re
 
+from .. import _core
 from ..errors import InputError
 from ..maps import MapError, OccupancyMap, load_map
 from .errors import Location, ScenarioError
@@ -105,13 +106,17 @@ class _Values:
             raise self.error(f"{what} is too large: {t.text}", t.column)
         return value
 
-    def integer(self, what: str, minimum: int) -> int:
+    def integer(self, what: str, minimum: int, maximum: int | None = None) -> int:
         t = self.peek()
         value = self.number(what)
         if not value.is_integer():
             raise self.error(f"expected a whole number ({what}), found '{t.text}'", t.column)
         if value < minimum:
             raise self.error(f"{what} must be at least {minimum}, found {t.text}", t.column)
+        if maximum is not None and value > maximum:
+            raise self.error(
+                f"{what} must be at most {maximum} (docs/limits.md), found {t.text}", t.column
+            )
         if value > 2**31 - 1:
             raise self.error(f"{what} is too large: {t.text}", t.column)
         return int(value)
@@ -319,6 +324,13 @@ class _Parser:
                 f"found {v.found()}"
             )
         v.i += 1
+        if len(self.sites) >= _core.limits["sites"]:
+            raise line.error(
+                t.column,
+                f"too many sites: a scenario may have at most {_core.limits['sites']} "
+                "(docs/limits.md)",
+                "site",
+            )
         if t.text in self.site_lines:
             first = self.site_lines[t.text]
             raise line.error(
@@ -421,16 +433,17 @@ class _Parser:
         col = col0 + rest
         v = _Values(line, tokenize(line.text[rest:], col), line.indent + len(line.text) + 1, word)
         p = self.planner
+        lim = _core.limits
         if word == "milestones":
-            p.milestones = v.integer("milestones", 1)
+            p.milestones = v.integer("milestones", 1, lim["milestones"])
         elif word == "neighbors":
-            p.neighbors = v.integer("neighbors (k)", 1)
+            p.neighbors = v.integer("neighbors (k)", 1, lim["k_neighbors"])
         elif word == "seed":
             p.seed = v.integer("seed", 0)
         elif word == "expansion":
-            p.expansion = v.integer("expansion milestones", 0)
+            p.expansion = v.integer("expansion milestones", 0, lim["milestones"])
         elif word == "attach":
-            p.attach = v.integer("attach (k)", 1)
+            p.attach = v.integer("attach (k)", 1, lim["k_neighbors"])
         elif word == "shortcut":
             t = v.peek()
             value = t.text.lower() if t else ""
