@@ -13,6 +13,7 @@
 #include "common/Error.h"
 #include "geometry/CostMatrixBuilder.h"
 #include "geometry/RoadmapBuilder.h"
+#include "geometry/RoadmapCheck.h"
 
 namespace py = pybind11;
 
@@ -334,6 +335,29 @@ void bindGeometry(py::module_& m) {
         "The PRM roadmap; required_points[0] is the start, the rest the sites (names for error messages). "
         "Same seed, same roadmap. Raises InputError for a point off the map or in an obstacle; required "
         "points left unconnected are listed in roadmap.stats['unconnected'].");
+
+    m.def(
+        "check_roadmap",
+        [](const Roadmap& roadmap, const Workspace& ws, std::size_t edgeSamples, const py::handle& requiredPoints,
+           const py::handle& names) {
+            std::vector<NamedPoint> req;
+            if (!requiredPoints.is_none()) {
+                const std::vector<Point2> pts = toPoints(requiredPoints, "required_points");
+                std::vector<std::string> n;
+                if (!names.is_none()) n = names.cast<std::vector<std::string>>();
+                if (!n.empty() && n.size() != pts.size())
+                    throw InputError("names", "expected one name per required point");
+                for (std::size_t i = 0; i < pts.size(); ++i)
+                    req.push_back({n.empty() ? "point " + std::to_string(i) : n[i], pts[i]});
+            }
+            py::gil_scoped_release release;
+            return checkRoadmap(roadmap, ws, edgeSamples, req);
+        },
+        py::arg("roadmap"), py::arg("workspace"), py::arg("edge_samples") = 0,
+        py::arg("required_points") = py::none(), py::arg("names") = py::none(),
+        "'' when every vertex is valid in the workspace, every edge length is the distance between its ends "
+        "and the sampled edges (edge_samples of them spread over the list; 0 = all) are collision-free, "
+        "and each required point is a vertex; else the first reason the roadmap does not fit.");
 
     py::class_<CostMatrixResult>(m, "CostMatrixResult",
                                  "Travel costs and leg paths: start_costs (n), costs (n, n), start_paths[i] (S -> i) "

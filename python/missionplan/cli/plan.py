@@ -65,6 +65,8 @@ def make_planner(args: argparse.Namespace) -> ScenarioPlanner:
         raise InputError.of(
             "--roadmap-seed", f"must be between 0 and 4294967295 (got {args.roadmap_seed})"
         )
+    if args.cache_dir is not None and not args.cache_dir.strip():
+        raise InputError.of("--cache-dir", "is empty (give a directory, or --no-cache)")
     scenario = load_scenario(args.scenario)
     for w in scenario.warnings:
         warn(w)
@@ -73,6 +75,8 @@ def make_planner(args: argparse.Namespace) -> ScenarioPlanner:
     params = planner.params
     with Stage(f"roadmap: {params.milestones} milestones, seed {params.seed}"):
         _ = planner.roadmap
+    for notice in cache.notices:
+        warn(notice)
     with Stage(f"travel costs: {len(scenario.sites)} sites"):
         _ = planner.costs
     return planner
