@@ -14,7 +14,8 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternal = 1;  ///< a bug or an unexpected failure
 inline constexpr int kExitBadInput = 2;  ///< any bad flag, file, JSON or field
 
-/// Prints `j` on stdout, indented by 2, followed by a newline.
+/// Prints `j` on stdout, indented by 2, followed by a newline. Throws
+/// InputError("stdout", ...) when the write fails (exit status 2).
 void printJson(const nlohmann::ordered_json& j);
 
 /// Prints the mission compiler's warnings on stderr, each as

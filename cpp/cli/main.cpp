@@ -3,7 +3,8 @@
 //
 // Exit status: 0 success (also when no valid plan was found: the JSON says
 // "valid": false), 2 any bad input (flags, file, JSON, fields, an
-// unsatisfiable task), 1 an internal error, 130 a second Ctrl-C.
+// unsatisfiable task) or output that could not be written (a full disk),
+// 1 an internal error, 130 a second Ctrl-C.
 
 #include <exception>
 #include <iostream>

@@ -125,7 +125,9 @@ def loads(text: str, path: str) -> Any:
             f"{path}: line {line}, column {column}: {e.reason}", "", e.reason, path
         ) from None
     except RecursionError:
-        raise InputError(f"{path}: JSON nested too deeply", "", "JSON nested too deeply", path) from None
+        raise InputError(
+            f"{path}: JSON nested too deeply", "", "JSON nested too deeply", path
+        ) from None
 
 
 def read(path: str | os.PathLike[str]) -> Any:

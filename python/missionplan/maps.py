@@ -283,7 +283,7 @@ def _parse_yaml(path: str, text: str) -> tuple[Any, dict[str, tuple[int, int]]]:
     loader = _yaml_loader()
     try:
         node = yaml.compose(text, Loader=loader)
-        data = yaml.load(text, Loader=loader)  # noqa: S506 (a SafeLoader)
+        data = yaml.load(text, Loader=loader)  # a SafeLoader
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
         reason = f"malformed YAML: {e.problem or e.context}"

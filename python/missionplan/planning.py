@@ -152,7 +152,9 @@ class RoadmapCache:
             fd, tmp = tempfile.mkstemp(dir=self.directory, suffix=".tmp")
             try:
                 body = roadmap.to_bytes()
-                header = b" ".join([_CACHE_MAGIC, key.encode(), hashlib.sha256(body).hexdigest().encode()])
+                header = b" ".join(
+                    [_CACHE_MAGIC, key.encode(), hashlib.sha256(body).hexdigest().encode()]
+                )
                 with os.fdopen(fd, "wb") as f:
                     f.write(header + b"\n" + body)
                     f.flush()

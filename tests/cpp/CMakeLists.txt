@@ -53,4 +53,18 @@ if(TARGET missionplan-cli)
   missionplan_cli_test(cli_no_subcommand 2 "" "-DEXPECT_STDERR=subcommand")
   missionplan_cli_test(cli_verify_unknown_site 2 "verify|${cli_data}/cli_small.json|A1|Nowhere"
     "-DEXPECT_STDERR=unknown site 'Nowhere'")
+  missionplan_cli_test(cli_seed_too_large 2 "solve|${cli_data}/cli_small.json|--seed|36893488147419103232"
+    "-DEXPECT_STDERR=--seed: must be an integer between 0 and 18446744073709551615")
+  missionplan_cli_test(cli_time_limit_inf 2 "solve|${cli_data}/cli_small.json|--time-limit|inf"
+    "-DEXPECT_STDERR=--time-limit: must be a finite number")
+  missionplan_cli_test(cli_population_too_large 2 "solve|${cli_data}/cli_small.json|--population|1000000000"
+    "-DEXPECT_STDERR=--population: must be at most 100000")
+  if(EXISTS /dev/full)
+    # Lost output is an error (exit 2), not success.
+    add_test(NAME cli_stdout_full
+             COMMAND sh -c "\"$1\" solve \"$2\" > /dev/full 2>&1; echo \"exit status $?\"" sh
+                     $<TARGET_FILE:missionplan-cli> ${cli_data}/cli_small.json)
+    set_tests_properties(cli_stdout_full PROPERTIES
+      PASS_REGULAR_EXPRESSION "^exit status 2")
+  endif()
 endif()

@@ -77,7 +77,10 @@ def test_mission_text_over_the_limit_exits_2(tmp_path):
     [
         (["--population", "1000000000"], "--population: must be at most 100000"),
         (["--genome-length", "1000000000"], "--genome-length: must be at most 100000"),
-        (["--population", "100000", "--genome-length", "1000"], "--genome-length: population x genome"),
+        (
+            ["--population", "100000", "--genome-length", "1000"],
+            "--genome-length: population x genome",
+        ),
         (["--seed", str(2**65)], "--seed"),
         (["--seed", "-1"], "--seed"),
         (["--time-limit", "inf"], "--time-limit"),
@@ -187,7 +190,9 @@ def test_map_images_over_the_pixel_limit_are_refused_from_the_header(tmp_path, i
     (tmp_path / image).write_bytes(data)
     yaml_path = tmp_path / "map.yaml"
     yaml_path.write_text(f"image: {image}\nresolution: 0.05\norigin: [0, 0, 0]\n")
-    with pytest.raises(MapError, match=f"{image}: the image .*limit is|more than {LIMITS['map_pixels']}"):
+    with pytest.raises(
+        MapError, match=f"{image}: the image .*limit is|more than {LIMITS['map_pixels']}"
+    ):
         load_map(yaml_path)
     scenario = tmp_path / "s.mission"
     scenario.write_text("map: map.yaml\nrobot radius: 0.3\nstart: 1 1\nsite A: 2 2\nmission: A\n")
@@ -249,7 +254,7 @@ def test_scenario_milestones_over_the_limit_names_the_line(cli, tmp_path):
 
 def test_docs_table_lists_every_limit_with_its_value():
     table = (ROOT / "docs" / "limits.md").read_text(encoding="utf-8")
-    rows = dict(re.findall(r"^\| `(\w+)` \| ([0-9,^ -]+?) \|", table, re.M))
+    rows = dict(re.findall(r"^\| `(\w+)` \| ([0-9,^ -]+?) \|", table, re.MULTILINE))
     assert set(rows) == set(LIMITS), set(rows) ^ set(LIMITS)
     for key, value in LIMITS.items():
         shown = rows[key].replace(",", "").strip()

@@ -41,7 +41,7 @@ def split(path: Path) -> tuple[list[bytes], bytes]:
 
 
 def rewrite(path: Path, body: bytes, fix_checksum: bool) -> None:
-    fields, old = split(path)
+    fields, _ = split(path)
     if fix_checksum:  # what a careful forger (or a buggy writer) would do
         fields[2] = hashlib.sha256(body).hexdigest().encode()
     path.write_bytes(b" ".join(fields) + b"\n" + body)
@@ -81,7 +81,15 @@ def plan_with(cache: RoadmapCache, text: str = TWO_ROOMS):
         (lambda b: b[: len(b) // 2], True, "cannot be parsed"),
         (lambda b: b"", True, "cannot be parsed"),
     ],
-    ids=["shift", "shift-resummed", "bit", "bit-resummed", "truncate", "truncate-resummed", "empty"],
+    ids=[
+        "shift",
+        "shift-resummed",
+        "bit",
+        "bit-resummed",
+        "truncate",
+        "truncate-resummed",
+        "empty",
+    ],
 )
 def test_damaged_cache_files_are_rebuilt_with_a_notice(tmp_path, damage, fix_checksum, notice):
     cache = RoadmapCache(tmp_path / "c")
@@ -108,7 +116,7 @@ def test_a_vertex_moved_into_a_wall_is_caught_by_the_map_check(tmp_path):
     rm, ws = planner.roadmap, planner.workspace
     assert _core.check_roadmap(rm, ws) == ""
     text = rm.to_bytes().decode().split("\n")
-    x, y = text[5].split()
+    y = text[5].split()[1]
     text[5] = f"6.0 {y}"
     moved = _core.Roadmap.from_bytes("\n".join(text).encode())
     reason = _core.check_roadmap(moved, ws)
@@ -163,7 +171,16 @@ def test_old_format_files_are_rebuilt(tmp_path):
 def test_the_command_line_prints_the_notice(tmp_path):
     path = write(tmp_path)
     cache_dir = tmp_path / "c"
-    args = [sys.executable, "-m", "missionplan", "plan", path, "--cache-dir", str(cache_dir), "--json"]
+    args = [
+        sys.executable,
+        "-m",
+        "missionplan",
+        "plan",
+        path,
+        "--cache-dir",
+        str(cache_dir),
+        "--json",
+    ]
     first = subprocess.run(args, capture_output=True, text=True, timeout=120)
     assert first.returncode == 0, first.stderr
     f = next(cache_dir.glob("*.roadmap"))
@@ -179,8 +196,20 @@ def test_the_command_line_prints_the_notice(tmp_path):
 def test_concurrent_writers_leave_one_good_file(tmp_path):
     path = write(tmp_path)
     cache_dir = tmp_path / "c"
-    args = [sys.executable, "-m", "missionplan", "plan", path, "--cache-dir", str(cache_dir), "--json"]
-    procs = [subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for _ in range(3)]
+    args = [
+        sys.executable,
+        "-m",
+        "missionplan",
+        "plan",
+        path,
+        "--cache-dir",
+        str(cache_dir),
+        "--json",
+    ]
+    procs = [
+        subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        for _ in range(3)
+    ]
     outs = [p.communicate(timeout=120) for p in procs]
     assert [p.returncode for p in procs] == [0, 0, 0], [e for _, e in outs]
     assert len({json.loads(o)["cost"] for o, _ in outs}) == 1

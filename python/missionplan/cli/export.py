@@ -5,9 +5,9 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
 from .common import EXIT_OK
+from .outputs import Output, check_outputs, write_stdout, write_text
 from .plan import add_roadmap_flags, make_planner
 
 
@@ -27,10 +27,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    problem = make_planner(args).problem
+    outputs = [Output("-o", args.output, stdout_ok=True)]
+    check_outputs(outputs, [args.scenario])
+    problem = make_planner(args, outputs).problem
     if args.output == "-":
-        sys.stdout.write(problem.to_json() + "\n")
-        sys.stdout.flush()
+        write_stdout(problem.to_json() + "\n")
     else:
-        problem.write(args.output)
+        write_text(args.output, problem.to_json() + "\n", "-o")
     return EXIT_OK

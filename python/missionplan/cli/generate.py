@@ -4,10 +4,10 @@ write a random, satisfiable mission problem (random Euclidean sites)."""
 from __future__ import annotations
 
 import argparse
-import sys
 
 from ..errors import InputError
 from .common import EXIT_OK
+from .outputs import Output, check_outputs, write_stdout, write_text
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -56,6 +56,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError.of("--seed", f"must be >= 0 (got {args.seed})")
     if not args.side > 0:
         raise InputError.of("--side", f"must be > 0 (got {args.side})")
+    check_outputs([Output("-o", args.output)], [args.map])
     if args.map:
         return _scenario(args)
     try:
@@ -63,9 +64,9 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as e:
         raise _as_flag_error(e) from None
     if args.output:
-        problem.write(args.output)
+        write_text(args.output, problem.to_json() + "\n", "-o")
     else:
-        sys.stdout.write(problem.to_json() + "\n")
+        write_stdout(problem.to_json() + "\n")
     return EXIT_OK
 
 
@@ -84,10 +85,9 @@ def _scenario(args: argparse.Namespace) -> int:
     except ValueError as e:
         raise _as_flag_error(e) from None
     if args.output:
-        with open(args.output, "w", encoding="utf-8") as f:
-            f.write(text)
+        write_text(args.output, text, "-o")
     else:
-        sys.stdout.write(text)
+        write_stdout(text)
     return EXIT_OK
 
 

@@ -66,7 +66,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         error(str(e))
         return EXIT_BAD_INPUT
     except IsADirectoryError as e:
-        error(f"{e.filename}: is a directory, not a problem file")
+        # Output paths are checked before the run (cli/outputs.py), so this
+        # is an input given as a directory.
+        error(f"{e.filename}: is a directory, not an input file")
         return EXIT_BAD_INPUT
     except OSError as e:
         if isinstance(e, BrokenPipeError):

@@ -14,6 +14,7 @@ from ..errors import InputError
 from ..planning import RoadmapCache, ScenarioPlanner
 from ..scenario import load_scenario
 from .common import EXIT_OK, warn
+from .outputs import PLOT_EXTENSIONS, Output, check_outputs, replace_atomically, write_stdout
 from .progress import ProgressLine
 from .solve import _ARG_TO_FLAG  # the solve command's flag names, shared
 
@@ -58,9 +59,19 @@ def add_roadmap_flags(p: argparse.ArgumentParser) -> None:
     )
 
 
-def make_planner(args: argparse.Namespace) -> ScenarioPlanner:
-    """Loads the scenario, prints its warnings, and builds the roadmap and
-    costs with a progress line on a terminal."""
+def scenario_inputs(args: argparse.Namespace, scenario) -> list[str]:
+    """The files a scenario command reads (none may be an output)."""
+    files = [args.scenario, getattr(args, "config", None)]
+    for m in (scenario.map, scenario.keepout):
+        if m is not None:
+            files += [m.yaml_path, m.image_path]
+    return [f for f in files if f]
+
+
+def make_planner(args: argparse.Namespace, outputs: list[Output] | None = None) -> ScenarioPlanner:
+    """Loads the scenario, prints its warnings, checks the output paths
+    against it, and builds the roadmap and costs with a progress line on a
+    terminal."""
     if args.roadmap_seed is not None and not 0 <= args.roadmap_seed <= 2**32 - 1:
         raise InputError.of(
             "--roadmap-seed", f"must be between 0 and 4294967295 (got {args.roadmap_seed})"
@@ -70,6 +81,7 @@ def make_planner(args: argparse.Namespace) -> ScenarioPlanner:
     scenario = load_scenario(args.scenario)
     for w in scenario.warnings:
         warn(w)
+    check_outputs(outputs or [], scenario_inputs(args, scenario))
     cache = RoadmapCache(args.cache_dir, enabled=not args.no_cache)
     planner = ScenarioPlanner(scenario, cache=cache, roadmap_seed=args.roadmap_seed)
     params = planner.params
@@ -90,7 +102,9 @@ def run(args: argparse.Namespace) -> int:
             require_matplotlib()
         except PlotUnavailable as e:
             raise InputError.of("--plot", str(e)) from None
-    planner = make_planner(args)
+    outputs = [Output("--plot", args.plot, PLOT_EXTENSIONS)]
+    check_outputs(outputs, [args.scenario])  # before the scenario is read, too
+    planner = make_planner(args, outputs)
     display = ProgressLine(args.solver)
     try:
         planned = planner.plan(
@@ -113,15 +127,16 @@ def run(args: argparse.Namespace) -> int:
     if planned.result.interrupted:
         warn("interrupted: this is the best plan found so far")
     if args.plot:
-        planned.plot(args.plot)
+        with replace_atomically(args.plot, "--plot") as tmp:
+            planned.plot(tmp)
     if args.json:
-        sys.stdout.write(planned.to_json() + "\n")
+        write_stdout(planned.to_json() + "\n")
     else:
         sc = planner.scenario
-        sys.stdout.write(f"Scenario: {sc.name or sc.path}\n" + planned.summary() + "\n")
+        text = f"Scenario: {sc.name or sc.path}\n" + planned.summary() + "\n"
         if args.plot:
-            sys.stdout.write(f"Picture: {args.plot}\n")
-    sys.stdout.flush()
+            text += f"Picture: {args.plot}\n"
+        write_stdout(text)
     return EXIT_OK
 
 

@@ -5,12 +5,12 @@ robots, and print what happened (see docs/simulation.md)."""
 from __future__ import annotations
 
 import argparse
-import sys
 
 from ..errors import InputError
 from ..planning import RoadmapCache
 from .common import EXIT_OK, warn
-from .plan import add_roadmap_flags
+from .outputs import ANIMATION_EXTENSIONS, PLOT_EXTENSIONS, Output, check_outputs, write_stdout
+from .plan import add_roadmap_flags, scenario_inputs
 
 # SimConfig fields set by flags, to name the flag in an error.
 _FLAGS = {
@@ -99,10 +99,17 @@ def run(args: argparse.Namespace) -> int:
     from ..scenario import load_scenario
     from ..sim import simulate
 
+    outputs = [
+        Output("--animate", args.animate, ANIMATION_EXTENSIONS),
+        Output("--plot", args.plot, PLOT_EXTENSIONS),
+        Output("--log", args.log),
+    ]
+    check_outputs(outputs, [args.scenario, args.config])
     config = _config(args)
     scenario = load_scenario(args.scenario)
     for w in scenario.warnings:
         warn(w)
+    check_outputs(outputs, scenario_inputs(args, scenario))
     for site in config.unavailable:
         if site not in scenario.site_names:
             raise InputError.of("--unavailable", f"unknown site {site!r}")
@@ -120,7 +127,7 @@ def run(args: argparse.Namespace) -> int:
         raise
     m = result.metrics
     if args.json:
-        sys.stdout.write(m.to_json() + "\n")
+        write_stdout(m.to_json() + "\n")
     else:
         sc = result.scenario
         out = [f"Scenario: {sc.name or sc.path}", f"Plan: {' '.join(m.plan)} (cost {m.plan_cost:.2f})",
@@ -128,6 +135,5 @@ def run(args: argparse.Namespace) -> int:
         for flag, path in (("Animation", args.animate), ("Picture", args.plot), ("Log", args.log)):
             if path:
                 out.append(f"{flag}: {path}")
-        sys.stdout.write("\n".join(out) + "\n")
-    sys.stdout.flush()
+        write_stdout("\n".join(out) + "\n")
     return EXIT_OK

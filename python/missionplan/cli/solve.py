@@ -4,11 +4,11 @@ a readable report (or, with ``--json``, the result JSON alone on stdout)."""
 from __future__ import annotations
 
 import argparse
-import sys
 
 from ..errors import InputError
 from ..solve import solve
 from .common import EXIT_OK, load_problem, warn
+from .outputs import write_stdout
 from .progress import ProgressLine
 
 # Python keyword arguments by flag; the same mapping missionplan-cli uses
@@ -98,9 +98,5 @@ def run(args: argparse.Namespace) -> int:
         display.clear()
     if result.interrupted:
         warn("interrupted: this is the best plan found so far")
-    if args.json:
-        sys.stdout.write(result.to_json() + "\n")
-    else:
-        sys.stdout.write(result.summary() + "\n")
-    sys.stdout.flush()
+    write_stdout((result.to_json() if args.json else result.summary()) + "\n")
     return EXIT_OK

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 
 from ..errors import InputError
 from ..verify import verify
 from .common import EXIT_OK, load_problem
+from .outputs import write_stdout
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -45,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
             "completion": list(v.completion),
             "plan": plan,
         }
-        sys.stdout.write(json.dumps(out, indent=2, ensure_ascii=False) + "\n")
+        write_stdout(json.dumps(out, indent=2, ensure_ascii=False) + "\n")
         return EXIT_OK
     lines = []
     if v.valid:
@@ -65,5 +65,5 @@ def run(args: argparse.Namespace) -> int:
         else:
             where = f"done at visit {pos} ({args.sites[(pos - 1) % len(args.sites)]})"
         lines.append(f"  task {task.index + 1} ({task.text}): {where}")
-    sys.stdout.write("\n".join(lines) + "\n")
+    write_stdout("\n".join(lines) + "\n")
     return EXIT_OK
