@@ -13,6 +13,8 @@ namespace missionplan::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternal = 1;  ///< a bug or an unexpected failure
 inline constexpr int kExitBadInput = 2;  ///< any bad flag, file, JSON or field
+/// Stopped by Ctrl-C (after printing the best plan so far, "interrupted": true).
+inline constexpr int kExitInterrupted = 130;
 
 /// Prints `j` on stdout, indented by 2, followed by a newline. Throws
 /// InputError("stdout", ...) when the write fails (exit status 2).

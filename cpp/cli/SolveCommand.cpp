@@ -8,6 +8,7 @@
 #include "cli/Interrupt.h"
 #include "cli/Output.h"
 #include "cli/ProgressDisplay.h"
+#include "common/Error.h"
 #include "common/Limits.h"
 #include "problem/ProblemIO.h"
 
@@ -93,18 +94,37 @@ int SolveCommand::run() {
     Result result;
     try {
         result = solve(problem, options_, [&display](const Progress& p) { return display(p); });
+    } catch (const InputError& e) {
+        display.finish();
+        removeInterruptHandler();
+        // An unsatisfiable task is the file's fault: name it, as for every
+        // other error in the file.
+        if (e.field() == "mission") throw InputError(path_ + ": mission", e.reason());
+        throw;
     } catch (...) {
         display.finish();
         removeInterruptHandler();
         throw;
     }
     display.finish();
-    removeInterruptHandler();
-    // The solvers mark a callback stop themselves; this only makes sure.
-    if (display.stopped()) result.interrupted = true;
-
-    printJson(resultToJson(result, problem));
-    return kExitOk;
+    // The solvers mark a callback stop themselves; this only makes sure, and
+    // says why in the words the Python front end uses.
+    const bool interrupted = display.stopped() || (result.interrupted && interruptRequested());
+    if (interrupted) {
+        result.interrupted = true;
+        result.stopReason = "interrupted (Ctrl-C)";
+    }
+    // The handler stays until the plan is out: a second Ctrl-C right after
+    // the first must not lose it.
+    // After a Ctrl-C it stays to the end: the process exits with 130 either way.
+    try {
+        printJson(resultToJson(result, problem));
+    } catch (...) {
+        if (!interrupted) removeInterruptHandler();
+        throw;
+    }
+    if (!interrupted) removeInterruptHandler();
+    return interrupted ? kExitInterrupted : kExitOk;
 }
 
 }  // namespace missionplan::cli

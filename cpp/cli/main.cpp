@@ -4,7 +4,8 @@
 // Exit status: 0 success (also when no valid plan was found: the JSON says
 // "valid": false), 2 any bad input (flags, file, JSON, fields, an
 // unsatisfiable task) or output that could not be written (a full disk),
-// 1 an internal error, 130 a second Ctrl-C.
+// 1 an internal error, 130 stopped by Ctrl-C (the best plan so far is
+// printed first, marked "interrupted": true; the same as `missionplan`).
 
 #include <exception>
 #include <iostream>

@@ -157,7 +157,18 @@ def test_ctrl_c_prints_best_plan_so_far(write_json):
         "sys.exit(main(sys.argv[1:]))\n"
     )
     proc = subprocess.Popen(
-        [sys.executable, "-c", child, "solve", path, "--json", "--solver", "ga", "--time-limit", "60"],
+        [
+            sys.executable,
+            "-c",
+            child,
+            "solve",
+            path,
+            "--json",
+            "--solver",
+            "ga",
+            "--time-limit",
+            "60",
+        ],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -171,9 +182,10 @@ def test_ctrl_c_prints_best_plan_so_far(write_json):
         assert time.monotonic() - start < 10  # stops promptly, not at the time limit
     finally:
         proc.kill()
-    assert proc.returncode == 0, err
+    assert proc.returncode == 130, err  # interrupted, after printing the best plan
     d = json.loads(out)
     assert d["interrupted"] is True
+    assert d["stop_reason"] == "interrupted (Ctrl-C)"
     assert d["valid"] is True and len(d["plan"]) >= 14
     assert "interrupted" in err and "Traceback" not in err
 

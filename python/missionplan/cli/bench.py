@@ -5,11 +5,12 @@ a summary table (docs/benchmarks.md)."""
 from __future__ import annotations
 
 import argparse
-import sys
+import math
 from pathlib import Path
 
 from ..errors import InputError
 from .common import EXIT_OK
+from .outputs import write_stdout
 
 NAMES = ("convergence", "runtime", "deviation", "exact", "public", "deap")
 
@@ -37,11 +38,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="run the sweep on this Dask scheduler (tcp://host:port)")  # fmt: skip
     p.add_argument("--seeds", type=int, metavar="N", help="seeds per problem (default: the mode's)")
     p.add_argument("--shape", metavar="SHAPE", help="mission shape of the random problems")
-    p.add_argument("--peers", default="", metavar="LIST",
+    p.add_argument("--peers", metavar="LIST",
                    help="public: comma-separated peers (ortools, elkai); missing ones are skipped")  # fmt: skip
-    p.add_argument("--instances", default="", metavar="LIST",
+    p.add_argument("--instances", metavar="LIST",
                    help="public: comma-separated instance names (default: the mode's)")  # fmt: skip
-    p.add_argument("--budgets", default="", metavar="LIST", help="public: time budgets in seconds")
+    p.add_argument("--budgets", metavar="LIST", help="public: time budgets in seconds")
     p.set_defaults(run=run)
 
 
@@ -54,25 +55,90 @@ def run(args: argparse.Namespace) -> int:
     if args.seeds is not None and args.seeds < 1:
         raise InputError.of("--seeds", f"must be >= 1 (got {args.seeds})")
     if args.shape is not None and args.shape not in SHAPES:
-        raise InputError.of("--shape", f"unknown shape {args.shape!r} (expected one of {', '.join(SHAPES)})")
+        raise InputError.of(
+            "--shape", f"unknown shape {args.shape!r} (expected one of {', '.join(SHAPES)})"
+        )
+    peers = _names("--peers", args.peers)
+    if peers:
+        from ..bench.peers import PEERS
+
+        for peer in peers:
+            if peer not in PEERS:
+                raise InputError.of(
+                    "--peers", f"unknown peer {peer!r} (expected one of {', '.join(PEERS)})"
+                )
+    if args.dask_scheduler is not None:
+        import importlib.util
+
+        if not args.dask_scheduler.strip():
+            raise InputError.of("--dask-scheduler", "the address is empty (tcp://host:port)")
+        if importlib.util.find_spec("distributed") is None:
+            raise InputError.of(
+                "--dask-scheduler", "needs dask.distributed: pip install 'missionplan[bench]'"
+            )
     opts = Options(
         quick=args.quick, out=args.out, img_dir=args.img_dir, workers=args.workers,
         dask_scheduler=args.dask_scheduler, seeds=args.seeds, shape=args.shape,
-        peers=tuple(p for p in args.peers.split(",") if p),
+        peers=peers,
     )  # fmt: skip
     if args.name in ("public", "deap"):
         from ..bench import public
 
-        try:
-            budgets = tuple(float(b) for b in args.budgets.split(",") if b)
-        except ValueError:
-            raise InputError.of("--budgets", f"expected numbers, got {args.budgets!r}") from None
-        instances = tuple(i for i in args.instances.split(",") if i)
+        budgets = tuple(_budget(b) for b in _names("--budgets", args.budgets))
+        instances = _names("--instances", args.instances)
+        if instances and args.name == "public":
+            _check_instances(instances)
         fn = public.public if args.name == "public" else public.deap_speed
         text = public.run(args.name, fn, opts, instances=instances, budgets=budgets)
     else:
         from ..bench.experiments import run as run_experiment
 
         text = run_experiment(args.name, opts)
-    sys.stdout.write(text)
+    write_stdout(text)
     return EXIT_OK
+
+
+def _names(flag: str, value: str | None) -> tuple[str, ...]:
+    """A comma-separated list flag: () when not given; given, it must name
+    something (``--instances ""`` is an error, not the defaults)."""
+    if value is None:
+        return ()
+    items = tuple(v.strip() for v in value.split(","))
+    if not any(items):
+        raise InputError.of(
+            flag, f"the list is empty (got {value!r}); leave the flag out for the defaults"
+        )
+    if not all(items):
+        raise InputError.of(flag, f"an empty item in {value!r}")
+    return items
+
+
+def _budget(text: str) -> float:
+    try:
+        b = float(text)
+    except ValueError:
+        raise InputError.of("--budgets", f"expected a number of seconds, got {text!r}") from None
+    if not (b > 0 and math.isfinite(b)):
+        raise InputError.of(
+            "--budgets", f"each budget must be a positive, finite number of seconds (got {text})"
+        )
+    return b
+
+
+def _check_instances(names: tuple[str, ...]) -> None:
+    from ..bench import tsplib
+
+    root = tsplib.benchmarks_dir()
+    if root is None:
+        raise InputError.of(
+            "--instances",
+            "the shared benchmarks (optima.csv) were not found; set MISSIONPLAN_BENCHMARKS",
+        )
+    known = tsplib.known_optima(root)
+    for name in names:
+        if name not in known:
+            hint = ", ".join(sorted(known)[:8])
+            raise InputError.of(
+                "--instances",
+                f"unknown instance {name!r} (known: {hint}, ...; see {root / 'optima.csv'})",
+            )

@@ -24,7 +24,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--sites", type=int, required=True, metavar="N", help="number of sites")
     p.add_argument("--seed", type=int, default=1, help="random seed (default: 1)")
-    p.add_argument("--shape", choices=SHAPES, default="errand", help="mission shape (default: errand)")
+    p.add_argument(
+        "--shape", choices=SHAPES, default="errand", help="mission shape (default: errand)"
+    )
     p.add_argument(
         "--side", type=float, default=100.0, metavar="L",
         help="sites lie on an L x L square (default: 100)",
@@ -79,9 +81,13 @@ def _scenario(args: argparse.Namespace) -> int:
         raise InputError.of("--robot-radius", f"must be > 0 (got {args.robot_radius})")
     ref = args.map
     if args.output:  # the scenario names its map relative to itself
-        ref = os.path.relpath(os.path.abspath(args.map), os.path.dirname(os.path.abspath(args.output)))
+        ref = os.path.relpath(
+            os.path.abspath(args.map), os.path.dirname(os.path.abspath(args.output))
+        )
     try:
-        text = scenario_text(args.map, args.sites, args.seed, args.shape, args.robot_radius, map_ref=ref)
+        text = scenario_text(
+            args.map, args.sites, args.seed, args.shape, args.robot_radius, map_ref=ref
+        )
     except ValueError as e:
         raise _as_flag_error(e) from None
     if args.output:

@@ -1,10 +1,12 @@
 """``missionplan``: the command line's entry point.
 
-Exit status: 0 success (also when no valid plan was found, or the run was
-interrupted by Ctrl-C: the output says so), 2 any bad input (flags, a missing
-or malformed file, a bad field, an unknown site, an unsatisfiable task), 1 an
-internal error, 130 Ctrl-C outside a solve. Bad input never prints a
-traceback: one line ``missionplan: error: <where>: <reason>`` on stderr.
+Exit status: 0 success (also when no valid plan was found: the output says
+so), 2 any bad input (flags, a missing or malformed file, a bad field, an
+unknown site, an unsatisfiable task) or output that could not be written, 1
+an internal error, 130 stopped by Ctrl-C: ``solve`` and ``plan`` first print
+the best plan so far (``"interrupted": true``), as ``missionplan-cli`` does
+(cli/interrupt.py). Bad input never prints a traceback: one line
+``missionplan: error: <where>: <reason>`` on stderr.
 """
 
 from __future__ import annotations

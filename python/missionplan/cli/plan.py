@@ -13,7 +13,8 @@ from typing import TextIO
 from ..errors import InputError
 from ..planning import RoadmapCache, ScenarioPlanner
 from ..scenario import load_scenario
-from .common import EXIT_OK, warn
+from .common import EXIT_INTERRUPTED, EXIT_OK, warn
+from .interrupt import InterruptGuard
 from .outputs import PLOT_EXTENSIONS, Output, check_outputs, replace_atomically, write_stdout
 from .progress import ProgressLine
 from .solve import _ARG_TO_FLAG  # the solve command's flag names, shared
@@ -30,13 +31,17 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("scenario", metavar="SCENARIO", help="scenario file (see docs/scenarios.md)")
     add_roadmap_flags(p)
     p.add_argument(
-        "--solver", choices=["auto", "ga", "exact", "ucs"], default="auto",
-        help="solver (default: auto: exact when it fits the time, else the GA)"
+        "--solver",
+        choices=["auto", "ga", "exact", "ucs"],
+        default="auto",
+        help="solver (default: auto: exact when it fits the time, else the GA)",
     )
     p.add_argument("--seed", type=int, default=1, help="the solver's random seed (default: 1)")
     p.add_argument("--time-limit", type=float, metavar="S", help="solver time limit in seconds")
     p.add_argument("--generations", type=int, metavar="N", help="generations (ga)")
-    p.add_argument("--population", type=int, metavar="N", help="population size (ga; 1 = local search alone)")
+    p.add_argument(
+        "--population", type=int, metavar="N", help="population size (ga; 1 = local search alone)"
+    )
     p.add_argument("--preset", choices=["default", "paper"], default="default", help="GA preset")
     p.add_argument("--no-improvement", type=int, metavar="N",
                    help="stop after N generations without improvement (ga)")  # fmt: skip
@@ -104,7 +109,16 @@ def run(args: argparse.Namespace) -> int:
             raise InputError.of("--plot", str(e)) from None
     outputs = [Output("--plot", args.plot, PLOT_EXTENSIONS)]
     check_outputs(outputs, [args.scenario])  # before the scenario is read, too
-    planner = make_planner(args, outputs)
+    with InterruptGuard() as guard:
+        try:
+            planner = make_planner(args, outputs)
+        except KeyboardInterrupt:
+            warn("interrupted while building the roadmap and costs: nothing planned yet")
+            return EXIT_INTERRUPTED
+        return _plan(args, planner, guard)
+
+
+def _plan(args: argparse.Namespace, planner: ScenarioPlanner, guard: InterruptGuard) -> int:
     display = ProgressLine(args.solver)
     try:
         planned = planner.plan(
@@ -137,7 +151,7 @@ def run(args: argparse.Namespace) -> int:
         if args.plot:
             text += f"Picture: {args.plot}\n"
         write_stdout(text)
-    return EXIT_OK
+    return EXIT_INTERRUPTED if planned.result.interrupted and guard.fired else EXIT_OK
 
 
 class Stage:

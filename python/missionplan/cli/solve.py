@@ -7,7 +7,8 @@ import argparse
 
 from ..errors import InputError
 from ..solve import solve
-from .common import EXIT_OK, load_problem, warn
+from .common import EXIT_INTERRUPTED, EXIT_OK, load_problem, warn
+from .interrupt import InterruptGuard
 from .outputs import write_stdout
 from .progress import ProgressLine
 
@@ -47,7 +48,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--time-limit", type=float, metavar="S", help="time limit in seconds (default: none)"
     )
-    p.add_argument("--generations", type=int, metavar="N", help="generations (ga; default: the preset's)")
+    p.add_argument(
+        "--generations", type=int, metavar="N", help="generations (ga; default: the preset's)"
+    )
     p.add_argument(
         "--population", type=int, metavar="N",
         help="population size (ga; default: the preset's; 1 = local search alone)",
@@ -65,7 +68,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--max-states", type=int, metavar="N", help="give up after storing N states (exact, ucs)"
     )
     p.add_argument(
-        "--threads", type=int, metavar="N",
+        "--threads",
+        type=int,
+        metavar="N",
         help="parallel islands of the default GA (same seed and thread count: same plan)",
     )
     p.add_argument("--json", action="store_true", help="print the result JSON alone on stdout")
@@ -73,6 +78,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    with InterruptGuard() as guard:
+        return _run(args, guard)
+
+
+def _run(args: argparse.Namespace, guard: InterruptGuard) -> int:
     problem = load_problem(args.problem)
     display = ProgressLine(args.solver)
     try:
@@ -93,10 +103,12 @@ def run(args: argparse.Namespace) -> int:
     except InputError as e:
         if e.field in _ARG_TO_FLAG:
             raise e.with_field(_ARG_TO_FLAG[e.field]) from None
+        if e.field == "mission" and not e.path:  # an unsatisfiable task: the file's fault
+            raise e.with_path(args.problem) from None
         raise
     finally:
         display.clear()
     if result.interrupted:
         warn("interrupted: this is the best plan found so far")
     write_stdout((result.to_json() if args.json else result.summary()) + "\n")
-    return EXIT_OK
+    return EXIT_INTERRUPTED if result.interrupted and guard.fired else EXIT_OK
