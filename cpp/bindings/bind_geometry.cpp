@@ -13,6 +13,7 @@
 #include "common/Error.h"
 #include "geometry/CostMatrixBuilder.h"
 #include "geometry/RoadmapBuilder.h"
+#include "geometry/GridReach.h"
 #include "geometry/RoadmapCheck.h"
 
 namespace py = pybind11;
@@ -335,6 +336,30 @@ void bindGeometry(py::module_& m) {
         "The PRM roadmap; required_points[0] is the start, the rest the sites (names for error messages). "
         "Same seed, same roadmap. Raises InputError for a point off the map or in an obstacle; required "
         "points left unconnected are listed in roadmap.stats['unconnected'].");
+
+    m.def(
+        "connect_by_grid",
+        [](const Roadmap& roadmap, const Workspace& ws, const py::handle& requiredPoints, const py::handle& names,
+           double cell, std::size_t maxNodes) {
+            const std::vector<Point2> pts = toPoints(requiredPoints, "required_points");
+            const auto n = names.cast<std::vector<std::string>>();
+            if (n.size() != pts.size()) throw InputError("names", "expected one name per required point");
+            std::vector<NamedPoint> req;
+            for (std::size_t i = 0; i < pts.size(); ++i) req.push_back({n[i], pts[i]});
+            std::vector<std::string> reasons;
+            Roadmap out;
+            {
+                py::gil_scoped_release release;
+                out = connectByGrid(roadmap, ws, req, cell, maxNodes, reasons);
+            }
+            return py::make_tuple(std::move(out), reasons);
+        },
+        py::arg("roadmap"), py::arg("workspace"), py::arg("required_points"), py::arg("names"), py::arg("cell"),
+        py::arg("max_nodes") = 4000000,
+        "(roadmap, reasons): each required point (after the start) left unconnected is searched for on a grid "
+        "of `cell` metres (A*, the robot's disc); where a way exists the roadmap is connected along it, else "
+        "reasons (one per name still in stats['unconnected']) says the whole free space was searched ('' when "
+        "the search gave up at max_nodes).");
 
     m.def(
         "check_roadmap",

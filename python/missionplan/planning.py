@@ -203,6 +203,14 @@ def roadmap_key(scenario: Scenario, params: _core.RoadmapParams) -> str:
     return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()[:32]
 
 
+def grid_cell(scenario: Scenario) -> float:
+    """The grid of the exact reachability search: the map's own resolution,
+    or a quarter of the robot's radius without a map."""
+    if scenario.map is not None:
+        return float(scenario.map.resolution)
+    return float(scenario.robot_radius) / 4.0
+
+
 def _required_points(scenario: Scenario) -> list[tuple[float, float]]:
     return [tuple(scenario.start)] + [s.point for s in scenario.sites]
 
@@ -315,6 +323,7 @@ class ScenarioPlanner:
         self._problem = None
         self.roadmap_from_cache = False
         self.timings: dict[str, float] = {}
+        self._unreachable: dict[str, str] = {}
 
     # -- stages -----------------------------------------------------------------
 
@@ -339,9 +348,17 @@ class ScenarioPlanner:
 
             def build():
                 try:
-                    return _core.build_roadmap(ws, params, _required_points(sc), names)
+                    rm = _core.build_roadmap(ws, params, _required_points(sc), names)
                 except InputError as e:
                     raise _relocate(sc, e, ["start"] + sc.site_names) from None
+                if rm.stats.get("unconnected"):
+                    # A sampled roadmap can miss a narrow way: search the grid
+                    # before calling a site unreachable (issue 15).
+                    rm, reasons = _core.connect_by_grid(
+                        rm, ws, _required_points(sc), names, grid_cell(sc)
+                    )
+                    self._unreachable = dict(zip(rm.stats["unconnected"], reasons, strict=True))
+                return rm
 
             def check(roadmap: _core.Roadmap) -> str:
                 return _core.check_roadmap(
@@ -355,6 +372,23 @@ class ScenarioPlanner:
             self.timings["roadmap"] = time.perf_counter() - t0
         return self._roadmap
 
+    def _why_unreachable(self, name: str) -> str:
+        sc = self.scenario
+        if name not in self._unreachable:  # a roadmap from the cache: search again for the reason
+            _, reasons = _core.connect_by_grid(
+                self.roadmap, self.workspace, _required_points(sc), ["start"] + sc.site_names,
+                grid_cell(sc),
+            )  # fmt: skip
+            self._unreachable = dict(zip(self.roadmap.stats["unconnected"], reasons, strict=True))
+        proof = self._unreachable.get(name, "")
+        if proof:
+            return f"{proof} (is it closed in, or is the way narrower than the robot's {2 * sc.robot_radius:g} m?)"
+        return (
+            f"not connected after {sc.planner.expansion} expansion milestones, and the grid search "
+            f"gave up (is it closed in, or is the way narrower than the robot's "
+            f"{2 * sc.robot_radius:g} m?)"
+        )
+
     @property
     def costs(self) -> _core.CostMatrixResult:
         """The core's CostMatrixResult: start_costs, costs, start_paths, paths."""
@@ -366,9 +400,7 @@ class ScenarioPlanner:
                 if s.name in unconnected and s.name not in sc.avoid:
                     raise ScenarioError.at(
                         s.location,
-                        f"{s.name} is unreachable from the start: not connected after "
-                        f"{sc.planner.expansion} expansion milestones (is it closed in, or is "
-                        f"the way narrower than the robot's {2 * sc.robot_radius:g} m?)",
+                        f"{s.name} is unreachable from the start: {self._why_unreachable(s.name)}",
                         f"site {s.name}",
                     )
             t0 = time.perf_counter()
