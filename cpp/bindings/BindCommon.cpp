@@ -47,6 +47,7 @@ void bindCommon(py::module_& m) {
     lim["k_neighbors"] = limits::kMaxNeighbors;
     lim["map_pixels"] = limits::kMaxMapPixels;
     lim["json_depth"] = limits::kMaxJsonDepth;
+    lim["history"] = limits::kMaxHistory;
     lim["seed"] = limits::kMaxSeed;
     m.attr("limits") = py::module_::import("types").attr("MappingProxyType")(lim);
 

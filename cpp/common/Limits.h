@@ -39,6 +39,9 @@ inline constexpr int kMaxNeighbors = 1000;
 inline constexpr std::int64_t kMaxMapPixels = 64'000'000;
 /// Nesting of arrays and objects in a JSON file (a problem needs 3).
 inline constexpr int kMaxJsonDepth = 64;
+/// Entries of a GA result's convergence history: one per generation up to
+/// this, then every 2nd, 4th, ... generation and every improvement.
+inline constexpr std::size_t kMaxHistory = 10000;
 /// Random seeds are integers 0 .. 2^64 - 1.
 inline constexpr std::uint64_t kMaxSeed = UINT64_MAX;
 

@@ -286,6 +286,26 @@ std::string stopDescription(const StoppingCriterion& stop, const SearchStatus& s
 
 namespace {
 
+bool improves(const Progress& a, const Progress& before) {
+    return a.bestCost < before.bestCost || a.bestTasksCompleted > before.bestTasksCompleted;
+}
+
+// Halves a full history: keeps the generations that are multiples of
+// `stride` and every improvement; if improvements alone fill it, every
+// other entry.
+void thinHistory(std::vector<Progress>& h, int stride) {
+    std::vector<Progress> kept;
+    kept.reserve(h.size() / 2 + 1);
+    for (std::size_t i = 0; i < h.size(); ++i)
+        if (i == 0 || h[i].generation % stride == 0 || improves(h[i], h[i - 1])) kept.push_back(h[i]);
+    if (kept.size() > h.size() / 2 + 1) {
+        std::vector<Progress> half;
+        for (std::size_t i = 0; i < kept.size(); i += 2) half.push_back(kept[i]);
+        kept.swap(half);
+    }
+    h.swap(kept);
+}
+
 /// The generation loop shared by both searches: stopping criteria, history
 /// and the progress callback. `Engine` has generation(), validCount(),
 /// evaluations() and bestProgress(double& cost, int& tasks).
@@ -294,6 +314,12 @@ void generationLoop(Engine& engine, const StoppingCriterion& stop, const Progres
                     const Clock& elapsed) {
     SearchStatus status;
     int withoutImprovement = 0;
+    // The history has one entry per generation up to limits::kMaxHistory;
+    // beyond, every stride-th generation and every improvement (a
+    // time-limited run of a tiny population makes millions of generations).
+    int stride = 1;
+    Progress last;
+    bool lastRecorded = true;
     for (int gen = 0;;) {
         status.generation = gen;
         status.evaluations = engine.evaluations();
@@ -313,13 +339,23 @@ void generationLoop(Engine& engine, const StoppingCriterion& stop, const Progres
         p.validCount = engine.validCount();
         p.elapsed = elapsed();
         p.evaluations = engine.evaluations();
-        result.history.push_back(p);
+        const bool improved = result.history.empty() || improves(p, result.history.back());
+        lastRecorded = improved || gen % stride == 0;
+        if (lastRecorded) {
+            if (result.history.size() >= limits::kMaxHistory) {
+                stride *= 2;
+                thinHistory(result.history, stride);
+            }
+            result.history.push_back(p);
+        }
+        last = p;
         if (progress && !progress(p)) {
             result.interrupted = true;
             result.stopReason = "interrupted";
             break;
         }
     }
+    if (!lastRecorded) result.history.push_back(last);  // the history ends at the last generation
 }
 
 /// GaRun as a loop engine.

@@ -34,7 +34,9 @@ struct Result {
     bool interrupted = false;     ///< stopped by the user (Ctrl-C or the callback)
     std::string stopReason;       ///< why the search stopped, in words
     std::string selectedBy;       ///< "auto" when solver="auto" chose `solver`, else empty
-    std::vector<Progress> history;  ///< per generation (GA)
+    /// Per generation (GA), at most limits::kMaxHistory entries: a longer run
+    /// keeps every 2nd, 4th, ... generation, every improvement and the last.
+    std::vector<Progress> history;
 };
 
 }  // namespace missionplan

@@ -331,6 +331,12 @@ def _fields(path: str, data: dict, marks: dict[str, tuple[int, int]]) -> dict[st
     image = data["image"]
     if not isinstance(image, str) or not image.strip():
         raise fail("image", "expected the image file name")
+    try:
+        image.encode("utf-8")
+    except UnicodeEncodeError:
+        raise fail("image", f"not a usable file name: {image!r}") from None
+    if "\0" in image:
+        raise fail("image", f"not a usable file name (a NUL character): {image!r}")
 
     def number(key: str, default: float | None = None) -> float:
         value = data.get(key, default)

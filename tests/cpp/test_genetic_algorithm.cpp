@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "common/Error.h"
+#include "common/Limits.h"
 #include "mission/Verifier.h"
 #include "problem/Problem.h"
 #include "solve/GaOperators.h"
@@ -640,4 +641,28 @@ TEST(GeneticAlgorithm, MissionWithNothingToVisit) {
     EXPECT_TRUE(r.valid);
     EXPECT_EQ(r.cost, 0.0);
     EXPECT_TRUE(r.plan.empty());
+}
+
+// Issue 15: a long run of a tiny population used to keep one history entry
+// per generation (2 million in a second, 3 GB through Python).
+TEST(GeneticAlgorithm, HistoryIsBounded) {
+    const Problem p = handProblem();
+    GaParams paper = GaParams::paper();
+    paper.populationSize = 1;
+    const int generations = 3 * static_cast<int>(limits::kMaxHistory) + 7;
+    const Result r = runGa(p, paper, MaxGenerations(generations), 3);
+    EXPECT_EQ(r.generations, generations);
+    EXPECT_LE(r.history.size(), limits::kMaxHistory + 1);
+    EXPECT_GE(r.history.size(), limits::kMaxHistory / 4);
+    EXPECT_EQ(r.history.front().generation, 1);
+    EXPECT_EQ(r.history.back().generation, generations);  // ends at the last generation
+    for (std::size_t g = 1; g < r.history.size(); ++g) {
+        EXPECT_LT(r.history[g - 1].generation, r.history[g].generation);
+        EXPECT_LE(r.history[g].bestCost, r.history[g - 1].bestCost);
+    }
+    // Every improvement is kept: the best cost of the run is in the history
+    // at the generation it was first reached.
+    EXPECT_EQ(r.history.back().bestCost, r.cost);
+    const Result shorter = runGa(p, paper, MaxGenerations(100), 3);
+    EXPECT_EQ(shorter.history.size(), 100u);  // short runs: one entry per generation, as before
 }

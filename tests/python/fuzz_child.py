@@ -1,0 +1,319 @@
+"""Property tests of every input surface, run by test_fuzz.py in a child
+process under an address-space limit (so a case that would allocate without
+bound fails as MemoryError here instead of taking the machine).
+
+    python fuzz_child.py SURFACE [EXAMPLES]
+
+Each case must either work or be refused cleanly: exit status 0 or 2 (or,
+in-process, an InputError), never 1, never a traceback. Prints one line per
+surface and exits 1 at the first failure, with the case that failed.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+os.environ.setdefault("SKBUILD_EDITABLE_VERBOSE", "0")
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+import missionplan as mp  # noqa: E402
+from missionplan import InputError  # noqa: E402
+from missionplan.cli.main import main  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+TMP = Path(tempfile.mkdtemp(prefix="mp-fuzz-"))
+CLI = os.environ.get("MISSIONPLAN_CLI") or str(Path(sys.executable).parent / "missionplan-cli")
+
+SPEC = {
+    "schema": "missionplan.problem/1",
+    "sites": ["A1", "A2", "R1"],
+    "start_costs": [4.0, 2.5, 7.0],
+    "costs": [[0, 1.5, 3], [1.5, 0, 2], [3, 2, 0]],
+    "mission": "(<>A1 | <>A2) ; <>R1",
+    "avoid": [],
+}
+
+# Values a hostile user would try: wrong types, huge and tiny numbers, long
+# and odd strings, deep structures.
+scalars = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(min_value=-(2**70), max_value=2**70),
+    st.sampled_from([0, 1, -1, 2**31, 2**63, 2**64, 10**9, 10**15, 1e300, -1e300, 1e-300, 0.5]),
+    st.floats(allow_nan=False, allow_infinity=False),
+    st.text(max_size=20),
+    st.sampled_from(["A1", "A2", "R1", "ZZ", "", "A1 | A2", "A1 & !A1", "(((", "1e3", "inf"]),
+)
+json_values = st.recursive(
+    scalars,
+    lambda c: st.lists(c, max_size=4) | st.dictionaries(st.text(max_size=5), c, max_size=3),
+    max_leaves=12,
+)
+flag_values = st.one_of(
+    st.sampled_from(
+        [
+            "0",
+            "1",
+            "-1",
+            "2",
+            "150",
+            "100000",
+            "100001",
+            "1000000000",
+            "2147483648",
+            "18446744073709551615",
+            "18446744073709551616",
+            "36893488147419103232",
+            "1e3",
+            "0.5",
+            "inf",
+            "-inf",
+            "nan",
+            "",
+            "abc",
+            " 3",
+            "0x10",
+        ]
+    ),  # fmt: skip
+    st.integers(min_value=-(2**66), max_value=2**66).map(str),
+)
+SOLVE_FLAGS = ["--seed", "--population", "--genome-length", "--generations", "--no-improvement",
+               "--max-states", "--threads", "--time-limit", "--solver", "--preset"]  # fmt: skip
+
+
+class Failure(Exception):
+    pass
+
+
+def run_main(*args: str) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            status = main([str(a) for a in args])
+        except SystemExit as e:  # argparse
+            status = e.code if isinstance(e.code, int) else 1
+    return status, out.getvalue(), err.getvalue()
+
+
+def expect_clean(what: str, status: int, err: str) -> None:
+    if status not in (0, 2) or "Traceback" in err or "internal error" in err:
+        raise Failure(f"{what}: exit status {status}\n{err[-2000:]}")
+
+
+def run_cpp(*args: str) -> tuple[int, str]:
+    r = subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, timeout=60)
+    return r.returncode, r.stderr
+
+
+def both_clis(path: Path, *flags: str) -> None:
+    status, _, err = run_main("solve", path, *flags)
+    expect_clean(f"missionplan solve {path.name} {' '.join(flags)}", status, err)
+    status, err = run_cpp("solve", path, *flags)
+    expect_clean(f"missionplan-cli solve {path.name} {' '.join(flags)}", status, err)
+
+
+# -- surfaces ---------------------------------------------------------------------
+
+
+def problem_json(n: int) -> None:
+    fields = sorted(SPEC) + ["start", "coordinates", "name", "x-extra", "nosuch"]
+
+    @settings(
+        max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+    )
+    @given(st.dictionaries(st.sampled_from(fields), json_values, max_size=3), st.booleans())
+    def case(changes: dict, drop: bool) -> None:
+        doc = dict(SPEC)
+        for k, v in changes.items():
+            if drop and k in doc:
+                del doc[k]
+            else:
+                doc[k] = v
+        path = TMP / "p.json"
+        path.write_text(json.dumps(doc))
+        both_clis(path, "--time-limit", "1")
+
+    case()
+
+
+def solve_flags(n: int) -> None:
+    path = TMP / "spec.json"
+    path.write_text(json.dumps(SPEC))
+
+    @settings(
+        max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+    )
+    @given(st.dictionaries(st.sampled_from(SOLVE_FLAGS), flag_values, max_size=3))
+    def case(flags: dict) -> None:
+        argv = [x for k, v in flags.items() for x in (k, v)]
+        if "--time-limit" not in flags:
+            argv += ["--time-limit", "1"]
+        both_clis(path, *argv)
+
+    case()
+
+
+def api_kwargs(n: int) -> None:
+    problem = mp.Problem.from_dict(SPEC)
+    names = ["solver", "seed", "time_limit", "generations", "population", "preset",
+             "genome_length", "no_improvement", "max_states", "threads"]  # fmt: skip
+
+    @settings(
+        max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+    )
+    @given(st.dictionaries(st.sampled_from(names), scalars, max_size=3))
+    def case(kwargs: dict) -> None:
+        kwargs.setdefault("time_limit", 1.0)
+        try:
+            mp.solve(problem, **kwargs)
+        except InputError:
+            pass
+
+    case()
+
+
+def map_yaml(n: int) -> None:
+    from missionplan.maps import load_map
+
+    image = ROOT / "examples" / "maps" / "office.pgm"
+    keys = [
+        "image",
+        "resolution",
+        "origin",
+        "negate",
+        "occupied_thresh",
+        "free_thresh",
+        "mode",
+        "extra",
+    ]
+    yaml_scalars = st.one_of(
+        st.sampled_from(
+            [
+                "0.05",
+                "5e-2",
+                "1E3",
+                ".5",
+                "-1",
+                "0",
+                "1e400",
+                "nan",
+                ".inf",
+                "yes",
+                "[0, 0, 0]",
+                "[0, 0]",
+                "[1, 2, 3, 4]",
+                "[a, b]",
+                "{}",
+                "''",
+                "trinary",
+                "raw",
+                "scale",
+                "x",
+                str(image),
+                "office.pgm",
+                "/dev/null",
+                "'[', ']'",
+                "!!binary AAAA",
+                "&a [*a]",
+            ]
+        ),  # fmt: skip
+        st.text(alphabet=st.characters(blacklist_categories=("Cs",)), max_size=12).map(json.dumps),
+    )
+
+    @settings(
+        max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+    )
+    @given(st.dictionaries(st.sampled_from(keys), yaml_scalars, max_size=4))
+    def case(changes: dict) -> None:
+        doc = {"image": str(image), "resolution": "0.05", "origin": "[0, 0, 0]"}
+        doc.update(changes)
+        path = TMP / "m.yaml"
+        path.write_text("".join(f"{k}: {v}\n" for k, v in doc.items()))
+        try:
+            load_map(path)
+        except InputError:
+            pass
+
+    case()
+
+
+def scenario_text(n: int) -> None:
+    from missionplan.scenario import load_scenario
+
+    base = (ROOT / "tests" / "python" / "test_planning.py").read_text()
+    two_rooms = base.split('TWO_ROOMS = """\\\n', 1)[1].split('"""', 1)[0]
+    lines = two_rooms.splitlines()
+    junk = st.sampled_from([
+        "milestones: 100000000", "milestones: 1e3", "neighbors: 0", "seed: -1", "seed: 99999999999",
+        "robot radius: 0", "robot radius: 1e300", "start: 1e300 1", "site Z: 1 1", "site A: 3 6",
+        "bounds: 0 0 0 0", "bounds: 0 0 1e9 1e9", "box: 1 1 1 1", "mission: Z", "mission:", "avoid: A",
+        "keepout radius: -1", "map: nosuch.yaml", "[planner]", "shortcut: maybe", "sampler: bridge 1",
+        "expansion: 300000", "attach: 5000", "\t", "\ufeff", "site é: 1 1", "mission: A | (B",
+    ])  # fmt: skip
+
+    @settings(
+        max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+    )
+    @given(st.lists(st.tuples(st.integers(0, len(lines)), junk), max_size=3))
+    def case(edits: list) -> None:
+        text = list(lines)
+        for at, line in edits:
+            text.insert(min(at, len(text)), line)
+        path = TMP / "s.mission"
+        path.write_text("\n".join(text) + "\n")
+        try:
+            load_scenario(path)
+        except InputError:
+            pass
+
+    case()
+
+
+def json_text(n: int) -> None:
+    """Raw text near a problem file: both readers refuse the same inputs."""
+    good = json.dumps(SPEC)
+    edits = st.sampled_from(['{"a": 1, "a": 2}', "[" * 70 + "]" * 70, "\x00", "\ufeff", '"\\ud800"', "1e999",
+                             "NaN", ",", "}", "{", '"mission": 1', "\xff"])  # fmt: skip
+
+    @settings(
+        max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+    )
+    @given(st.integers(0, len(good)), edits)
+    def case(at: int, edit: str) -> None:
+        path = TMP / "t.json"
+        path.write_text(good[:at] + edit + good[at:], encoding="utf-8", errors="surrogatepass")
+        s1, _, e1 = run_main("solve", path, "--time-limit", "1")
+        s2, e2 = run_cpp("solve", path, "--time-limit", "1")
+        expect_clean("missionplan", s1, e1)
+        expect_clean("missionplan-cli", s2, e2)
+        if s1 != s2:
+            raise Failure(
+                f"the readers disagree on {path.read_bytes()[:200]!r}: {s1} vs {s2}\n{e1}\n{e2}"
+            )
+
+    case()
+
+
+SURFACES = {
+    f.__name__: f
+    for f in (problem_json, solve_flags, api_kwargs, map_yaml, scenario_text, json_text)
+}
+
+if __name__ == "__main__":
+    name = sys.argv[1]
+    examples = int(sys.argv[2]) if len(sys.argv) > 2 else 40
+    try:
+        SURFACES[name](examples)
+    except Failure as e:
+        print(f"FAILED {name}: {e}", flush=True)
+        sys.exit(1)
+    print(f"ok {name}: {examples} cases", flush=True)
