@@ -2,7 +2,9 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <regex>
 #include <string>
 
 #include "cli/Interrupt.h"
@@ -16,17 +18,32 @@ namespace missionplan::cli {
 
 namespace {
 
+// The spellings both command lines accept (cli/common.py has the same):
+// decimal integers, and decimal numbers with an optional exponent; no hex,
+// no digit separators, no spaces, no inf or nan.
+bool decimalInteger(const std::string& t) { return std::regex_match(t, std::regex("-?[0-9]+")); }
+bool decimalNumber(const std::string& t) {
+    return std::regex_match(t, std::regex("[-+]?([0-9]+(\\.[0-9]*)?|\\.[0-9]+)([eE][-+]?[0-9]+)?"));
+}
+
 // A check on a numeric flag with a plain message ("--seed: must be an integer
 // >= 0 (got -1)") instead of CLI11's range dump. CLI11 still does the
-// conversion (and rejects "abc" or an out-of-range integer).
+// conversion (and rejects an integer out of the option's range); 64-bit
+// options are checked here, as CLI11 saturates them.
 CLI::Validator numberAtLeast(double lo, bool strict, bool integer, const std::string& desc) {
     const std::string requirement =
         std::string(integer ? "an integer " : "a finite number ") + (strict ? "> " : ">= ") + CLI::detail::to_string(lo);
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             double v = 0;
-            if (!CLI::detail::lexical_cast(text, v) || !(strict ? v > lo : v >= lo) || !std::isfinite(v))
-                return "must be " + requirement + " (got " + text + ")";
+            const std::string why = "must be " + requirement + " (got " + text + ")";
+            if (!(integer ? decimalInteger(text) : decimalNumber(text))) return why;
+            if (!CLI::detail::lexical_cast(text, v) || !(strict ? v > lo : v >= lo) || !std::isfinite(v)) return why;
+            if (integer && text[0] != '-') {
+                errno = 0;
+                (void)std::strtoull(text.c_str(), nullptr, 10);
+                if (errno == ERANGE) return why + "; the largest is " + std::to_string(UINT64_MAX);
+            }
             return {};
         },
         desc);

@@ -14,6 +14,7 @@ from __future__ import annotations
 import contextlib
 import io
 import json
+import math
 import os
 import subprocess
 import sys
@@ -115,10 +116,15 @@ def run_cpp(*args: str) -> tuple[int, str]:
 
 
 def both_clis(path: Path, *flags: str) -> None:
-    status, _, err = run_main("solve", path, *flags)
-    expect_clean(f"missionplan solve {path.name} {' '.join(flags)}", status, err)
-    status, err = run_cpp("solve", path, *flags)
-    expect_clean(f"missionplan-cli solve {path.name} {' '.join(flags)}", status, err)
+    """Both command lines end cleanly, and both accept or both refuse."""
+    what = f"solve {path.name} {' '.join(flags)}"
+    s1, _, e1 = run_main("solve", path, *flags)
+    expect_clean(f"missionplan {what}", s1, e1)
+    s2, e2 = run_cpp("solve", path, *flags)
+    expect_clean(f"missionplan-cli {what}", s2, e2)
+    if s1 != s2:
+        text = path.read_text(errors="replace")[:300]
+        raise Failure(f"the command lines disagree on {what} ({text}): {s1} vs {s2}\n{e1}\n{e2}")
 
 
 # -- surfaces ---------------------------------------------------------------------
@@ -154,6 +160,10 @@ def solve_flags(n: int) -> None:
     )
     @given(st.dictionaries(st.sampled_from(SOLVE_FLAGS), flag_values, max_size=3))
     def case(flags: dict) -> None:
+        # A long time limit is legal and would only make the case long.
+        with contextlib.suppress(ValueError):
+            if 1 < float(flags.get("--time-limit", "x")) < math.inf:
+                flags["--time-limit"] = "1"
         argv = [x for k, v in flags.items() for x in (k, v)]
         if "--time-limit" not in flags:
             argv += ["--time-limit", "1"]
@@ -173,6 +183,9 @@ def api_kwargs(n: int) -> None:
     @given(st.dictionaries(st.sampled_from(names), scalars, max_size=3))
     def case(kwargs: dict) -> None:
         kwargs.setdefault("time_limit", 1.0)
+        t = kwargs["time_limit"]
+        if isinstance(t, int | float) and not isinstance(t, bool) and 1 < t < math.inf:
+            kwargs["time_limit"] = 1.0  # legal, and only long
         try:
             mp.solve(problem, **kwargs)
         except InputError:

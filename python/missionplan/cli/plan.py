@@ -13,7 +13,7 @@ from typing import TextIO
 from ..errors import InputError
 from ..planning import RoadmapCache, ScenarioPlanner
 from ..scenario import load_scenario
-from .common import EXIT_INTERRUPTED, EXIT_OK, warn
+from .common import EXIT_INTERRUPTED, EXIT_OK, integer, number, warn
 from .interrupt import InterruptGuard
 from .outputs import PLOT_EXTENSIONS, Output, check_outputs, replace_atomically, write_stdout
 from .progress import ProgressLine
@@ -36,17 +36,17 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         default="auto",
         help="solver (default: auto: exact when it fits the time, else the GA)",
     )
-    p.add_argument("--seed", type=int, default=1, help="the solver's random seed (default: 1)")
-    p.add_argument("--time-limit", type=float, metavar="S", help="solver time limit in seconds")
-    p.add_argument("--generations", type=int, metavar="N", help="generations (ga)")
+    p.add_argument("--seed", type=integer, default=1, help="the solver's random seed (default: 1)")
+    p.add_argument("--time-limit", type=number, metavar="S", help="solver time limit in seconds")
+    p.add_argument("--generations", type=integer, metavar="N", help="generations (ga)")
     p.add_argument(
-        "--population", type=int, metavar="N", help="population size (ga; 1 = local search alone)"
+        "--population", type=integer, metavar="N", help="population size (ga; 1 = local search alone)"
     )
     p.add_argument("--preset", choices=["default", "paper"], default="default", help="GA preset")
-    p.add_argument("--no-improvement", type=int, metavar="N",
+    p.add_argument("--no-improvement", type=integer, metavar="N",
                    help="stop after N generations without improvement (ga)")  # fmt: skip
     p.add_argument(
-        "--max-states", type=int, metavar="N", help="give up after N states (exact, ucs)"
+        "--max-states", type=integer, metavar="N", help="give up after N states (exact, ucs)"
     )
     p.add_argument("--plot", metavar="FILE", help="draw the plan into FILE (.png, .svg, .pdf)")
     p.add_argument("--json", action="store_true", help="print the result JSON alone on stdout")
@@ -54,7 +54,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def add_roadmap_flags(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--roadmap-seed", type=int, metavar="N",
+    p.add_argument("--roadmap-seed", type=integer, metavar="N",
                    help="the roadmap's seed (default: the scenario's [planner] seed, else 1)")  # fmt: skip
     p.add_argument("--cache-dir", metavar="DIR",
                    help="roadmap cache (default: $MISSIONPLAN_CACHE_DIR, $XDG_CACHE_HOME/missionplan "

@@ -7,7 +7,7 @@ import argparse
 
 from ..errors import InputError
 from ..solve import solve
-from .common import EXIT_INTERRUPTED, EXIT_OK, load_problem, warn
+from .common import EXIT_INTERRUPTED, EXIT_OK, integer, load_problem, number, warn
 from .interrupt import InterruptGuard
 from .outputs import write_stdout
 from .progress import ProgressLine
@@ -44,32 +44,32 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="solver (default: auto, the exact solver when its state space fits the time limit "
         "or a default budget, else ga)",
     )
-    p.add_argument("--seed", type=int, default=1, help="random seed, an integer >= 0 (default: 1)")
+    p.add_argument("--seed", type=integer, default=1, help="random seed, an integer >= 0 (default: 1)")
     p.add_argument(
-        "--time-limit", type=float, metavar="S", help="time limit in seconds (default: none)"
+        "--time-limit", type=number, metavar="S", help="time limit in seconds (default: none)"
     )
     p.add_argument(
-        "--generations", type=int, metavar="N", help="generations (ga; default: the preset's)"
+        "--generations", type=integer, metavar="N", help="generations (ga; default: the preset's)"
     )
     p.add_argument(
-        "--population", type=int, metavar="N",
+        "--population", type=integer, metavar="N",
         help="population size (ga; default: the preset's; 1 = local search alone)",
     )  # fmt: skip
     p.add_argument("--preset", choices=["default", "paper"], default="default", help="GA preset")
     p.add_argument(
-        "--genome-length", type=int, metavar="N",
+        "--genome-length", type=integer, metavar="N",
         help="genome length (ga; 0 or default: the number of distinct sites the mission names)",
     )  # fmt: skip
     p.add_argument(
-        "--no-improvement", type=int, metavar="N",
+        "--no-improvement", type=integer, metavar="N",
         help="stop after N generations without improvement (ga)",
     )  # fmt: skip
     p.add_argument(
-        "--max-states", type=int, metavar="N", help="give up after storing N states (exact, ucs)"
+        "--max-states", type=integer, metavar="N", help="give up after storing N states (exact, ucs)"
     )
     p.add_argument(
         "--threads",
-        type=int,
+        type=integer,
         metavar="N",
         help="parallel islands of the default GA (same seed and thread count: same plan)",
     )
