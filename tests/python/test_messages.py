@@ -35,6 +35,8 @@ def test_unsatisfiable_tasks_name_the_file(tmp_path, change, task):
         (["--budgets", "1,,2"], "--budgets: an empty item"),
         (["--budgets", "-1"], "--budgets: each budget must be a positive"),
         (["--peers", "nosuch"], "--peers: unknown peer 'nosuch'"),
+        (["--seeds", "1000000000"], "--seeds: must be between 1 and 1000"),
+        (["--workers", "1000000"], "--workers: must be between 1 and 1024"),
     ],
 )
 def test_bench_list_flags_are_checked_before_the_run(cli, tmp_path, flags, message):

@@ -50,10 +50,11 @@ def run(args: argparse.Namespace) -> int:
     from ..bench.common import Options
     from ..bench.generator import SHAPES
 
-    if args.workers < 1:
-        raise InputError.of("--workers", f"must be >= 1 (got {args.workers})")
-    if args.seeds is not None and args.seeds < 1:
-        raise InputError.of("--seeds", f"must be >= 1 (got {args.seeds})")
+    # The sweeps build their job lists up front: keep them bounded.
+    if not 1 <= args.workers <= 1024:
+        raise InputError.of("--workers", f"must be between 1 and 1024 (got {args.workers})")
+    if args.seeds is not None and not 1 <= args.seeds <= 1000:
+        raise InputError.of("--seeds", f"must be between 1 and 1000 (got {args.seeds})")
     if args.shape is not None and args.shape not in SHAPES:
         raise InputError.of(
             "--shape", f"unknown shape {args.shape!r} (expected one of {', '.join(SHAPES)})"
