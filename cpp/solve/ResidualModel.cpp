@@ -55,14 +55,29 @@ ResidualModel::ResidualModel(const Mission& mission) : mission_(&mission) {
             int inputs = 0, trueInputs = 0, falseInputs = 0;
             std::vector<double> dp(static_cast<std::size_t>(std::max(th, 1)), 0.0);  // dp[j]: j inputs true
             dp[0] = 1.0;
+            // The update is O(threshold) per input, so a gate of n inputs
+            // would cost O(n^2): skip the inputs that leave dp as it is (a
+            // never-true input with one state), shift once for the always-true
+            // ones, and stop counting when the bound is infinite anyway.
+            int alwaysTrue = 0;
+            bool saturated = false;
             // One input: `a` states that are not true; `t`: whether it can be true.
             auto input = [&](double a, bool t, bool f) {
                 ++inputs;
                 trueInputs += t;
                 falseInputs += f;
-                for (std::size_t j = dp.size() - 1; j >= 1; --j)
+                if (a == 0.0 && t) {
+                    ++alwaysTrue;
+                    return;
+                }
+                if (saturated || (a == 1.0 && !t)) return;
+                double total = 0.0;
+                for (std::size_t j = dp.size() - 1; j >= 1; --j) {
                     dp[j] = std::min(1e300, dp[j] * a + (t ? dp[j - 1] : 0.0));
+                    total += dp[j];
+                }
                 dp[0] = std::min(1e300, dp[0] * a);
+                saturated = total + dp[0] >= 1e300;
             };
             for (int a : atomsOf[g]) {
                 const bool forced = tm.forced[static_cast<std::size_t>(a)] != 0;
@@ -72,8 +87,16 @@ ResidualModel::ResidualModel(const Mission& mission) : mission_(&mission) {
                 const auto ci = static_cast<std::size_t>(c);
                 input(undecided[ci] + (canFalse[ci] ? 1.0 : 0.0), canTrue[ci] != 0, canFalse[ci] != 0);
             }
-            if (th > 0)
-                for (double v : dp) undecided[g] = std::min(1e300, undecided[g] + v);
+            if (alwaysTrue > 0) {
+                const auto k = static_cast<std::size_t>(alwaysTrue);
+                for (std::size_t j = dp.size(); j-- > 0;) dp[j] = j >= k ? dp[j - k] : 0.0;
+            }
+            if (th > 0) {
+                if (saturated && alwaysTrue < th)
+                    undecided[g] = 1e300;
+                else
+                    for (double v : dp) undecided[g] = std::min(1e300, undecided[g] + v);
+            }
             const bool t = trueInputs >= th, f = th > 0 && falseInputs >= inputs - th + 1;
             canTrue[g] = gate.negate ? f : t;
             canFalse[g] = gate.negate ? t : f;
