@@ -46,6 +46,7 @@ void bindCommon(py::module_& m) {
     lim["milestones"] = limits::kMaxMilestones;
     lim["k_neighbors"] = limits::kMaxNeighbors;
     lim["map_pixels"] = limits::kMaxMapPixels;
+    lim["obstacle_blocks"] = limits::kMaxObstacleShapes;
     lim["json_depth"] = limits::kMaxJsonDepth;
     lim["history"] = limits::kMaxHistory;
     lim["seed"] = limits::kMaxSeed;

@@ -37,6 +37,9 @@ inline constexpr int kMaxMilestones = 200000;
 inline constexpr int kMaxNeighbors = 1000;
 /// Pixels of a map image (width x height), checked from the header before decoding.
 inline constexpr std::int64_t kMaxMapPixels = 64'000'000;
+/// Obstacle blocks of a map after merging its occupied cells into
+/// rectangles (about 700 bytes each in FCL; an office map has a few hundred).
+inline constexpr std::size_t kMaxObstacleShapes = 1'000'000;
 /// Nesting of arrays and objects in a JSON file (a problem needs 3).
 inline constexpr int kMaxJsonDepth = 64;
 /// Entries of a GA result's convergence history: one per generation up to

@@ -14,6 +14,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "common/Error.h"
+#include "common/Limits.h"
 #include "geometry/ConvexDecomposition.h"
 
 namespace missionplan::geometry {
@@ -104,6 +105,13 @@ std::size_t Workspace::numObstacleShapes() const noexcept { return fcl_->objects
 
 std::size_t Workspace::addOccupancyGrid(const OccupancyGrid& grid) {
     const std::vector<CellBlock> blocks = grid.mergeIntoBlocks();
+    // Each shape costs about 700 bytes in FCL: a fragmented map (noise, a
+    // checkerboard) within the pixel limit could otherwise need gigabytes.
+    if (boxes_.size() + blocks.size() > limits::kMaxObstacleShapes)
+        throw InputError("map", "the map's occupied cells make " + std::to_string(blocks.size()) +
+                                    " separate obstacle blocks (a very fragmented map); the limit is " +
+                                    std::to_string(limits::kMaxObstacleShapes) +
+                                    " (docs/limits.md): clean the map or lower its resolution");
     std::vector<std::unique_ptr<Object>> fresh;
     fresh.reserve(blocks.size());
     for (const CellBlock& b : blocks) {

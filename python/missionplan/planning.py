@@ -528,7 +528,10 @@ def build_workspace(scenario: Scenario) -> _core.Workspace:
         raise ScenarioError.at(loc or sc.path, e.reason, e.field) from None
     if sc.map is not None:
         m = sc.map
-        ws.add_occupancy_grid(m.blocked, m.resolution, m.origin)
+        try:
+            ws.add_occupancy_grid(m.blocked, m.resolution, m.origin)
+        except InputError as e:
+            raise ScenarioError.at(sc.locations.get("map") or sc.path, e.reason, "map") from None
     for b in sc.boxes:
         try:
             ws.add_box(b.xmin, b.ymin, b.xmax, b.ymax)

@@ -260,3 +260,25 @@ def test_docs_table_lists_every_limit_with_its_value():
         shown = rows[key].replace(",", "").strip()
         expected = "2^64 - 1" if key == "seed" else str(value)
         assert shown == expected, (key, rows[key], value)
+
+
+def test_a_fragmented_map_is_refused_before_its_obstacles_are_built(tmp_path):
+    # A checkerboard within the pixel limit: one obstacle block per occupied
+    # pixel (about 700 bytes each in FCL); 1.1 million of them used to be built.
+    import numpy as np
+    from PIL import Image
+
+    side = 2100
+    a = np.full((side, side), 254, np.uint8)
+    a[::2, ::2] = 0
+    Image.fromarray(a).save(tmp_path / "ck.png")
+    (tmp_path / "ck.yaml").write_text("image: ck.png\nresolution: 0.05\norigin: [0, 0, 0]\n")
+    scenario = tmp_path / "ck.mission"
+    scenario.write_text(
+        "map: ck.yaml\nrobot radius: 0.01\nstart: 0.075 0.075\nsite A: 0.175 0.175\nmission: A\n"
+    )
+    r = run_capped("missionplan", "plan", scenario, "--no-cache", memory_mb=1024)
+    assert r.returncode == 2, r.stderr
+    assert "ck.mission:1:1:" in r.stderr
+    assert "1102500 separate obstacle blocks" in r.stderr
+    assert f"the limit is {LIMITS['obstacle_blocks']}" in r.stderr
