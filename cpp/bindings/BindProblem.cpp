@@ -9,6 +9,7 @@
 
 #include "bindings/Bind.h"
 #include "bindings/Convert.h"
+#include "common/Error.h"
 #include "problem/Problem.h"
 
 namespace py = pybind11;
@@ -22,6 +23,23 @@ void bindProblem(py::module_& m) {
              py::arg("sites"), py::arg("start_costs"), py::arg("costs"), py::arg("mission"),
              py::arg("avoid") = std::vector<std::string>{},
              "Validates everything and compiles the mission; raises InputError naming the field.")
+        .def_static(
+            "from_matrix",
+            [](std::vector<std::string> sites,
+               const py::array_t<double, py::array::c_style | py::array::forcecast>& startCosts,
+               const py::array_t<double, py::array::c_style | py::array::forcecast>& costs, std::string mission,
+               std::vector<std::string> avoid) {
+                // A 5,000-site matrix from numpy without 25 million Python floats.
+                if (startCosts.ndim() != 1) throw InputError("start_costs", "expected a 1-D array");
+                if (costs.ndim() != 2) throw InputError("costs", "expected an n x n array");
+                std::vector<double> sc(startCosts.data(), startCosts.data() + startCosts.size());
+                const auto rows = static_cast<std::size_t>(costs.shape(0)), cols = static_cast<std::size_t>(costs.shape(1));
+                std::vector<std::vector<double>> c(rows);
+                for (std::size_t i = 0; i < rows; ++i) c[i].assign(costs.data() + i * cols, costs.data() + (i + 1) * cols);
+                return Problem(std::move(sites), std::move(sc), std::move(c), std::move(mission), std::move(avoid));
+            },
+            py::arg("sites"), py::arg("start_costs"), py::arg("costs"), py::arg("mission"),
+            py::arg("avoid") = std::vector<std::string>{}, "As the constructor, from numpy arrays.")
         .def_static("from_coordinates", &Problem::fromCoordinates, py::arg("sites"), py::arg("start"),
                     py::arg("coordinates"), py::arg("mission"), py::arg("avoid") = std::vector<std::string>{},
                     "Euclidean costs from the start point and the sites' coordinates.")

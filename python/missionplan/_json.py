@@ -41,15 +41,19 @@ MAX_DEPTH = _core.limits["json_depth"]
 _STRING_RE = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
 
 
+_BRACKET = np.zeros(256, dtype=np.int8)
+_BRACKET[[ord("["), ord("{")]] = 1
+_BRACKET[[ord("]"), ord("}")]] = -1
+
+
 def _depth(text: str) -> int:
     """The deepest nesting of arrays and objects, counted outside strings."""
     if "[" not in text and "{" not in text:
         return 0
-    code = np.frombuffer(_STRING_RE.sub("", text).encode("utf-8", "replace"), dtype=np.uint8)
-    opens = (code == ord("[")) | (code == ord("{"))
-    closes = (code == ord("]")) | (code == ord("}"))
-    level = np.cumsum(opens.astype(np.int64) - closes.astype(np.int64))
-    return int(level.max()) if level.size else 0
+    outside = _STRING_RE.sub("", text) if '"' in text else text
+    code = _BRACKET[np.frombuffer(outside.encode("utf-8", "replace"), dtype=np.uint8)]
+    steps = code[np.flatnonzero(code)]  # the brackets alone: few, even in a large matrix
+    return int(np.cumsum(steps, dtype=np.int32).max()) if steps.size else 0
 
 
 def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
@@ -101,11 +105,23 @@ def _locate(text: str, token: str) -> tuple[int, int]:
     return line, len(text) - line_start + 1
 
 
+# Only a literal with a 3-digit exponent or 309 digits can overflow a double:
+# without one, the number hooks (a Python call per number, most of the time
+# of a large cost matrix) are not needed. Two searches: one alternation is
+# three times slower.
+_LONG_EXPONENT = re.compile(r"[eE][-+]?[0-9]{3}")
+_LONG_DIGITS = re.compile(r"[0-9]{309}")
+
+
 def loads(text: str, path: str) -> Any:
     """Parses ``text`` (read from ``path``); raises InputError on bad JSON."""
     try:
         if _depth(text) > MAX_DEPTH:
             raise _Structural(f"JSON nested deeper than {MAX_DEPTH} levels")
+        if _LONG_EXPONENT.search(text) is None and _LONG_DIGITS.search(text) is None:
+            return json.loads(
+                text, parse_constant=_reject_constant, object_pairs_hook=_no_duplicates
+            )
         return json.loads(
             text,
             parse_constant=_reject_constant,

@@ -183,7 +183,7 @@ class Problem:
 
     @property
     def metadata(self) -> dict[str, Any]:
-        """"name", "description", "comment" and "x-..." keys from the file."""
+        """ "name", "description", "comment" and "x-..." keys from the file."""
         return dict(self._metadata)
 
     @property
@@ -286,7 +286,8 @@ def _text(s: str, field: str) -> str:
         s.encode("utf-8")
     except UnicodeEncodeError as e:
         raise InputError.of(
-            field, f"invalid text: a lone surrogate \\u{ord(s[e.start]):04x} at character {e.start + 1}"
+            field,
+            f"invalid text: a lone surrogate \\u{ord(s[e.start]):04x} at character {e.start + 1}",
         ) from None
     return s
 
@@ -304,9 +305,7 @@ def _point(v: Any, field: str) -> tuple[float, float]:
     if not isinstance(v, (list, tuple)):
         raise _wrong_type(field, "a point [x, y]", v)
     if len(v) != 2:
-        raise InputError.of(
-            field, f"expected a point [x, y] (2 numbers), got {len(v)} entries"
-        )
+        raise InputError.of(field, f"expected a point [x, y] (2 numbers), got {len(v)} entries")
     return (
         _number(v[0], f"{field}[0]", "coordinate"),
         _number(v[1], f"{field}[1]", "coordinate"),
@@ -344,6 +343,8 @@ def _build(d: Mapping[str, Any]) -> _core.Problem:
         raise InputError.of("sites", "missing (an array of site names)")
     sites = _names(d["sites"], "sites")
     n = len(sites)
+    if n > _core.limits["sites"]:  # before any n x n work (the core checks it too)
+        raise InputError.of("sites", f"too many sites ({n}; the limit is {_core.limits['sites']})")
     matrix = "start_costs" in d or "costs" in d
     coords = "start" in d or "coordinates" in d
     either = 'give either "start_costs" and "costs", or "start" and "coordinates"'
@@ -385,18 +386,34 @@ def _build(d: Mapping[str, Any]) -> _core.Problem:
         raise InputError.of("costs", 'missing ("start_costs" needs "costs", an n x n matrix)')
     sc = _array(d["start_costs"], "start_costs", "an array of numbers (one per site)")
     if len(sc) != n:
-        raise InputError.of(
-            "start_costs", f"expected {n} entries (one per site), got {len(sc)}"
-        )
+        raise InputError.of("start_costs", f"expected {n} entries (one per site), got {len(sc)}")
     start_costs = [_cost(v, f"start_costs[{i}]") for i, v in enumerate(sc)]
     rows = _array(d["costs"], "costs", "an array of rows (an n x n matrix)")
     if len(rows) != n:
         raise InputError.of("costs", f"expected {n} rows (one per site), got {len(rows)}")
-    costs = []
+    costs = np.empty((n, n), dtype=np.float64)
     for i, row in enumerate(rows):
         r = _array(row, f"costs[{i}]", f"a row of {n} numbers")
         if len(r) != n:
             raise InputError.of(f"costs[{i}]", f"expected {n} entries, got {len(r)}")
-        costs.append([_cost(v, f"costs[{i}][{j}]") for j, v in enumerate(r)])
-    return _core.Problem(sites, start_costs, costs, mission(), avoid)
+        costs[i] = _cost_row(r, i)
+    return _core.Problem.from_matrix(
+        sites, np.asarray(start_costs, dtype=np.float64), costs, mission(), avoid
+    )
 
+
+_PLAIN_NUMBERS = {int, float}
+
+
+def _cost_row(r: list[Any], i: int) -> np.ndarray | list[float]:
+    """Row i of the cost matrix as floats. The common case (plain finite
+    numbers >= 0) is checked a row at a time (a 5,000-site matrix has 25
+    million entries); anything else goes entry by entry for the message."""
+    if set(map(type, r)) <= _PLAIN_NUMBERS:
+        try:
+            a = np.asarray(r, dtype=np.float64)
+        except OverflowError:
+            a = None
+        if a is not None and np.isfinite(a).all() and (a >= 0).all():
+            return a
+    return [_cost(v, f"costs[{i}][{j}]") for j, v in enumerate(r)]
