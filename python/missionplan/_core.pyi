@@ -71,6 +71,14 @@ class Problem:
         avoid: Sequence[str] = ...,
     ) -> None: ...
     @staticmethod
+    def from_matrix(
+        sites: Sequence[str],
+        start_costs: npt.ArrayLike,
+        costs: npt.ArrayLike,
+        mission: str,
+        avoid: Sequence[str] = ...,
+    ) -> Problem: ...
+    @staticmethod
     def from_coordinates(
         sites: Sequence[str],
         start: tuple[float, float] | Sequence[float],
