@@ -184,6 +184,35 @@ void bindGeometry(py::module_& m) {
                                    const Rect& b = ws.bounds();
                                    return py::make_tuple(b.xmin, b.ymin, b.xmax, b.ymax);
                                })
+        .def_property_readonly("keepout_rects",
+                               [](const Workspace& ws) {
+                                   const auto& rects = ws.keepout().rects();
+                                   py::array_t<double> a({static_cast<py::ssize_t>(rects.size()), static_cast<py::ssize_t>(4)});
+                                   auto r = a.mutable_unchecked<2>();
+                                   for (std::size_t i = 0; i < rects.size(); ++i) {
+                                       const auto k = static_cast<py::ssize_t>(i);
+                                       r(k, 0) = rects[i].xmin;
+                                       r(k, 1) = rects[i].ymin;
+                                       r(k, 2) = rects[i].xmax;
+                                       r(k, 3) = rects[i].ymax;
+                                   }
+                                   return a;
+                               },
+                               "The keep-out regions' rectangles (K, 4: xmin, ymin, xmax, ymax), the mask's cells merged.")
+        .def_property_readonly("keepout_discs",
+                               [](const Workspace& ws) {
+                                   const auto& discs = ws.keepout().discs();
+                                   py::array_t<double> a({static_cast<py::ssize_t>(discs.size()), static_cast<py::ssize_t>(3)});
+                                   auto r = a.mutable_unchecked<2>();
+                                   for (std::size_t i = 0; i < discs.size(); ++i) {
+                                       const auto k = static_cast<py::ssize_t>(i);
+                                       r(k, 0) = discs[i].center.x;
+                                       r(k, 1) = discs[i].center.y;
+                                       r(k, 2) = discs[i].radius;
+                                   }
+                                   return a;
+                               },
+                               "The keep-out discs added with add_keepout_disc (K, 3: x, y, radius).")
         .def_property_readonly("robot_radius", &Workspace::robotRadius)
         .def_property_readonly("num_obstacle_shapes", &Workspace::numObstacleShapes)
         .def_property_readonly("obstacle_boxes", [](const Workspace& ws) {
@@ -375,7 +404,7 @@ void bindGeometry(py::module_& m) {
         "compute_costs",
         [](const Workspace& ws, const Roadmap& roadmap, const py::handle& start, const py::handle& sites,
            int kAttach, bool shortcut, bool tighten, const std::vector<std::string>& avoid, double avoidRadius,
-           int threads) {
+           const py::handle& keepoutDiscs, int threads) {
             const Point2 s = toPoint(start, "start");
             const std::vector<NamedPoint> named = toSites(sites);
             CostOptions options;
@@ -384,6 +413,15 @@ void bindGeometry(py::module_& m) {
             options.tighten = tighten;
             options.avoid = avoid;
             options.avoidRadius = avoidRadius;
+            for (const py::handle& d : keepoutDiscs) {
+                std::vector<double> v;
+                try {
+                    v = d.cast<std::vector<double>>();
+                } catch (const py::cast_error&) {
+                }
+                if (v.size() != 3) throw InputError("keepout_discs", "expected (x, y, radius) triples");
+                options.keepoutDiscs.push_back({{v[0], v[1]}, v[2]});
+            }
             options.threads = threads;
             CostMatrixBuilder builder(ws, roadmap, options);
             py::gil_scoped_release release;
@@ -391,11 +429,13 @@ void bindGeometry(py::module_& m) {
         },
         py::arg("workspace"), py::arg("roadmap"), py::arg("start"), py::arg("sites"), py::kw_only(),
         py::arg("k_attach") = 10, py::arg("shortcut") = true, py::arg("tighten") = true,
-        py::arg("avoid") = std::vector<std::string>{}, py::arg("avoid_radius") = 0.0, py::arg("threads") = 0,
+        py::arg("avoid") = std::vector<std::string>{}, py::arg("avoid_radius") = 0.0,
+        py::arg("keepout_discs") = py::list(), py::arg("threads") = 0,
         "Costs over the roadmap: sites as {name: (x, y)} or [(name, (x, y)), ...]. One Dijkstra per source; "
         "each leg's path shortened against the collision checker, its length the cost. Avoided sites get a "
         "keep-out disc of avoid_radius that other legs' paths stay out of; their own entries are computed "
-        "with their disc lifted and are inf where still unreachable (see reachable). Raises InputError naming "
+        "with their disc lifted and are inf where still unreachable (see reachable). keepout_discs: further "
+        "(x, y, radius) discs every path stays out of (never lifted). Raises InputError naming "
         "the site: off the map, in an obstacle or keep-out region, or 'R2 is unreachable from the start'. "
         "threads=0 uses one per hardware thread (at most 8); the result does not depend on it.");
 }

@@ -167,6 +167,9 @@ CostMatrixBuilder::CostMatrixBuilder(const Workspace& workspace, const Roadmap& 
     if (options_.kAttach < 1) throw InputError("k_attach", "must be at least 1");
     if (!(options_.avoidRadius >= 0.0) || !std::isfinite(options_.avoidRadius))
         throw InputError("avoid_radius", "must be finite and >= 0");
+    for (const Disc& d : options_.keepoutDiscs)
+        if (!std::isfinite(d.center.x) || !std::isfinite(d.center.y) || !(d.radius >= 0.0) || !std::isfinite(d.radius))
+            throw InputError("keepout_discs", "expected finite (x, y, radius) with radius >= 0");
     if (options_.threads < 0) throw InputError("threads", "must be >= 0");
     if (options_.threads == 0)
         options_.threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
@@ -206,6 +209,7 @@ CostMatrixResult CostMatrixBuilder::compute(Point2 start, const std::vector<Name
             own[static_cast<std::size_t>(i) + 1] = static_cast<int>(discs.size());
             discs.push_back({pts[static_cast<std::size_t>(i) + 1], options_.avoidRadius});
         }
+    discs.insert(discs.end(), options_.keepoutDiscs.begin(), options_.keepoutDiscs.end());
     for (std::size_t t = 0; t <= un; ++t) {
         if (t > 0 && res.avoided[t - 1]) continue;
         const std::string what = t == 0 ? "the start" : "site " + sites[t - 1].name;

@@ -10,7 +10,8 @@
 //
 // Keep-out: the search skips roadmap and attachment edges that enter a
 // keep-out region of the workspace or the keep-out disc (options.avoidRadius)
-// of an avoided site, and shortening never cuts into them either.
+// of an avoided site (and options.keepoutDiscs), and shortening never cuts
+// into them either.
 //
 // Avoided sites are never visited by a valid plan, so their own entries are
 // informative only: a leg to or from an avoided site A is searched with A's
@@ -41,6 +42,9 @@ struct CostOptions {
     /// around each of them, metres.
     std::vector<std::string> avoid;
     double avoidRadius = 0.0;
+    /// Further keep-out discs that are not sites (for example a passage the
+    /// simulated robot found blocked and routes around). They are never lifted.
+    std::vector<Disc> keepoutDiscs;
     /// Threads for the searches and legs (0: one per hardware thread, at most
     /// 8). The result does not depend on it.
     int threads = 0;

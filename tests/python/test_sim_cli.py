@@ -93,3 +93,53 @@ def test_scenario_robot_wider_than_every_door(cli, tmp_path):
     p.write_text(TWO_ROOMS.replace("robot radius: 0.3", "robot radius: 0.7"))
     status, _, err = cli("simulate", str(p))
     assert status == 2 and "unreachable" in err and "narrower than the robot" in err
+
+
+def test_failed_run_exits_1_and_says_why(cli, scenario_file):
+    """A run that does not carry the mission out (here: the time limit)
+    exits 1, with the verdict in the text and in --json."""
+    import json
+
+    status, out, _ = cli("simulate", scenario_file, "--max-time", "3")
+    assert status == 1 and "Result: FAILED (time limit 3 s reached on the way to" in out
+    status, out, _ = cli("simulate", scenario_file, "--max-time", "3", "--json")
+    d = json.loads(out)
+    assert status == 1 and d["success"] is False and d["stop_reason"].startswith("time limit")
+    status, out, _ = cli("simulate", scenario_file, "--people", "2", "--json")
+    d = json.loads(out)
+    assert status == 0 and d["success"] is True
+    for key in ("collisions_robot_at_fault", "collisions_other_at_fault", "time_ratio",
+                "time_empty", "intrusions", "intrusion_time", "stalls", "recoveries",
+                "keepout_entries", "distance_ratio", "min_clearance_agents"):  # fmt: skip
+        assert key in d, key
+    assert d["time_empty"] > 0 and d["time_ratio"] >= 0.99
+
+
+@pytest.mark.parametrize(
+    ("toml", "message"),
+    [
+        ('replan = "no"', "replan: expected true or false (got 'no')"),
+        ("num_rays = 100000000", "num_rays: must be <= 3600"),
+        ('people_model = "zombies"', "people_model: expected one of social-force, walkers"),
+        ('recoveries = ["wait", "dance"]', "recoveries: unknown recovery 'dance'"),
+        ("inattentive = 1.5", "inattentive: must be <= 1"),
+        ('routes = "x"', "routes: expected a list of routes"),
+        ("max_time = 1e6\ndt = 0.001", "steps (at most 2,000,000)"),
+        ("[simulation.unavailable]\nZZ = 0", "unavailable[ZZ]: unknown site 'ZZ'"),
+    ],
+)
+def test_config_file_values_are_type_checked_and_bounded(cli, scenario_file, tmp_path, toml,
+                                                         message):  # fmt: skip
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[simulation]\n" + toml + "\n")
+    status, out, err = cli("simulate", scenario_file, "--config", bad)
+    assert status == 2 and out == "", err
+    assert message in err and "Traceback" not in err
+    assert "bad.toml" in err
+
+
+def test_config_file_that_is_not_text_exits_2(cli, scenario_file, tmp_path):
+    bad = tmp_path / "bin.toml"
+    bad.write_bytes(b"\xff\xfe\x00binary")
+    status, _, err = cli("simulate", scenario_file, "--config", bad)
+    assert status == 2 and "bin.toml" in err and "not UTF-8" in err

@@ -36,8 +36,9 @@ def test_static_map_sites_in_order_no_collision_close_to_plan():
 
 def test_person_crossing_the_path_no_collision_and_the_robot_resumes():
     # The robot reaches x = 5 at about 5 s; the person crosses y = 3 there then.
+    # A walker ignores the robot: the robot must see them and give way.
     person = Route([(5.0, 0.5), (5.0, 5.5)], start_time=3.0, speed=1.0)
-    res = run(door_world(), straight_legs(), routes=[person])
+    res = run(door_world(), straight_legs(), routes=[person], people_model="walkers")
     m = res.metrics
     assert m.success and m.collisions == []
     assert m.min_clearance_agents > 0
@@ -105,3 +106,73 @@ def test_route_through_a_wall_is_rejected():
     with pytest.raises(InputError) as e:
         run(door_world(), straight_legs(), routes=[Route([(8.0, 1.0), (12.0, 1.0)])])
     assert e.value.field == "routes[0]" and "wall" in str(e.value)
+
+
+def test_head_on_with_a_person_in_a_hall_no_contact():
+    """A person walks straight at the robot along its line: under the
+    default model both give way and pass; nobody touches."""
+    world = door_world()
+    person = Route([(9.0, 3.0), (1.0, 3.0)], speed=1.0)
+    legs = [Leg("A", np.array([(1.0, 3.0), (8.5, 3.0)]))]
+    res = run(world, legs, routes=[person])
+    m = res.metrics
+    assert m.success and m.collisions == [], m.summary()
+    assert m.min_clearance_agents > 0.05
+
+
+def test_person_standing_on_the_path_for_20_s_then_the_robot_carries_on():
+    """Someone stands in the middle of the 1.6 m corridor for 20 s (too
+    narrow to pass): the robot stalls, tries its recoveries, and carries
+    on once the person has walked away, without touching them."""
+    person = Route([(10.0, 3.0), (17.5, 3.0), (17.5, 0.8)], waits=[20.0, 0.0, 0.0], speed=1.0)
+    legs = [Leg("B", np.array([(1.0, 3.0), (19.0, 3.0)]))]
+    res = run(corridor_world(), legs, routes=[person], people_model="walkers")
+    m = res.metrics
+    assert m.success, m.summary()
+    assert m.collisions_by_robot == []
+    assert m.stalls >= 1 and m.recoveries and m.recoveries[0]["behaviour"] == "wait"
+    assert m.time > 20.0
+
+
+def test_keepout_disc_the_guide_would_clip_is_respected():
+    """The guide cuts across a keep-out disc (an avoided site's): the
+    reactive layer steers round it and the run records no entry; given no
+    way round, driving in would fail the run and the report says where."""
+    from missionplan.sim import StaticMap
+
+    world = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
+    # The guide (as the roadmap gives it) goes round the disc; the straight
+    # line to the site, in sight past the walls, would cut 0.4 m into it.
+    legs = [Leg("A", np.array([(1.0, 3.0), (8.5, 2.4), (11.5, 2.4), (19.0, 3.0)]))]
+    sim = Simulation(world, legs, SimConfig(), start=(1.0, 3.0, 0.0), robot_radius=0.3,
+                     avoid_discs={"X": (10.0, 3.6, 1.0)})  # fmt: skip
+    res = sim.run()
+    m = res.metrics
+    assert m.success and m.keepout_entries == [], m.summary()
+    d = np.hypot(res.trajectory[:, 1] - 10.0, res.trajectory[:, 2] - 3.6)
+    assert d.min() >= 1.0
+    # Without the reactive layer's keep-out (the navigator told nothing of
+    # the disc) the robot cuts the corner through it: the run fails and
+    # says where and how deep.
+    sim = Simulation(world, legs, SimConfig(), start=(1.0, 3.0, 0.0), robot_radius=0.3,
+                     avoid_discs={"X": (10.0, 3.6, 1.0)})  # fmt: skip
+    sim.navigator.keepout_discs = np.zeros((0, 3))
+    m = sim.run().metrics
+    assert not m.success and m.keepout_entries
+    e = m.keepout_entries[0]
+    assert "avoided site X" in e.region and e.depth > 0.2
+    assert m.stop_reason.startswith("keep-out entered")
+
+
+def test_backs_up_when_boxed_in_front():
+    """Driving into a dead end whose mouth a walker then closes, the robot
+    backs up (reversing slowly) as one of its recoveries."""
+    person = Route([(9.0, 3.0), (12.0, 3.0)], start_time=0.0, waits=[0.0, 60.0], speed=0.6)
+    legs = [Leg("B", np.array([(1.0, 3.0), (19.0, 3.0)]))]
+    res = run(corridor_world(), legs, routes=[person], people_model="walkers", max_time=60.0)
+    m = res.metrics
+    used = [r["behaviour"] for r in m.recoveries]
+    assert "backup" in used, m.summary()
+    assert (res.trajectory[:, 4] < -0.05).any()  # it did reverse
+    assert res.trajectory[:, 4].min() >= -0.15 - 1e-9  # slowly
+    assert m.collisions_by_robot == []

@@ -1,6 +1,10 @@
 """``missionplan simulate SCENARIO [options]``: plan the scenario, then
 simulate the robot carrying the plan out among walking people and other
-robots, and print what happened (see docs/simulation.md)."""
+robots, and print what happened (see docs/simulation.md).
+
+Exit status: 0 when the mission was carried out, 1 when it was not (time
+limit, stuck, a keep-out entered, replanning impossible, interrupted), 2 on
+bad input."""
 
 from __future__ import annotations
 
@@ -10,6 +14,8 @@ import sys
 from ..errors import InputError
 from ..planning import RoadmapCache
 from .common import EXIT_OK, warn
+
+EXIT_FAILED = 1  # the run did not carry the mission out
 from .plan import add_roadmap_flags
 
 # SimConfig fields set by flags, to name the flag in an error.
@@ -23,6 +29,8 @@ _FLAGS = {
     "max_speed": "--max-speed",
     "robot_radius": "--robot-radius",
     "people_react": "--react",
+    "people_model": "--people-model",
+    "inattentive": "--inattentive",
 }
 
 
@@ -32,7 +40,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="simulate the robot driving its plan among moving people and robots",
         description="Plan a scenario, then simulate the robot carrying the plan out with the "
         "hybrid deliberative and reactive navigator among walking people and other robots; "
-        "print the metrics (success, collisions, clearance, time, distance, replans).",
+        "print the metrics (success, collisions, clearance, time, distance, personal-space "
+        "intrusions, stalls and recoveries, keep-out entries, replans).",
+        epilog="Exit status: 0 when the mission was carried out; 1 when it was not (time limit, "
+        "stuck, a keep-out entered, replanning impossible, interrupted); 2 on bad input. "
+        "The same verdict is in --json as success and stop_reason.",
     )
     p.add_argument("scenario", metavar="SCENARIO", help="scenario file (see docs/scenarios.md)")
     p.add_argument("--people", type=int, metavar="N", help="random walking people (default 0)")
@@ -47,7 +59,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--max-speed", type=float, metavar="V", help="robot top speed (default 0.8)")
     p.add_argument("--robot-radius", type=float, metavar="R",
                    help="robot radius in metres (default: the scenario's)")  # fmt: skip
-    p.add_argument("--react", action="store_true", help="people stop for the robot")
+    p.add_argument("--people-model", choices=["social-force", "walkers"],
+                   help="how people walk: the social force model, avoiding walls, each other "
+                   "and the robot (default), or walkers who ignore everyone")  # fmt: skip
+    p.add_argument("--inattentive", type=float, metavar="SHARE",
+                   help="share of people (0-1) who do not see the robot (default 0)")  # fmt: skip
+    p.add_argument("--react", action="store_true",
+                   help="walkers stop for the robot (with --people-model walkers)")  # fmt: skip
     p.add_argument("--unavailable", action="append", default=[], metavar="SITE@T",
                    help="mark SITE unavailable from time T (s); repeatable")  # fmt: skip
     p.add_argument("--no-replan", action="store_true", help="stop when a site stays blocked")
@@ -70,6 +88,7 @@ def _config(args: argparse.Namespace):
         "people": args.people, "robots": args.robots, "seed": args.seed, "dt": args.dt,
         "max_time": args.max_time, "dwell_time": args.dwell, "max_speed": args.max_speed,
         "robot_radius": args.robot_radius, "people_react": True if args.react else None,
+        "people_model": args.people_model, "inattentive": args.inattentive,
     }  # fmt: skip
     values = {k: v for k, v in values.items() if v is not None}
     if args.no_replan:
@@ -103,9 +122,14 @@ def run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     for w in scenario.warnings:
         warn(w)
-    for site in config.unavailable:
+    for item in args.unavailable:
+        site = item.partition("@")[0]
         if site not in scenario.site_names:
             raise InputError.of("--unavailable", f"unknown site {site!r}")
+    try:
+        config.check_sites(scenario.site_names)
+    except InputError as e:
+        raise (e.with_path(args.config) if args.config else e) from None
     if args.plan_seed < 0:
         raise InputError.of("--plan-seed", f"must be >= 0 (got {args.plan_seed})")
     cache = RoadmapCache(args.cache_dir, enabled=not args.no_cache)
@@ -130,4 +154,4 @@ def run(args: argparse.Namespace) -> int:
                 out.append(f"{flag}: {path}")
         sys.stdout.write("\n".join(out) + "\n")
     sys.stdout.flush()
-    return EXIT_OK
+    return EXIT_OK if m.success else EXIT_FAILED

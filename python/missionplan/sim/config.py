@@ -16,9 +16,25 @@ import tomllib
 from dataclasses import dataclass, field, fields
 from typing import Any
 
+import numpy as np
+
 from ..errors import InputError
 
-__all__ = ["Route", "SimConfig"]
+__all__ = ["LIMITS", "PEOPLE_MODELS", "RECOVERIES", "Route", "SimConfig"]
+
+PEOPLE_MODELS = ("social-force", "walkers")
+RECOVERIES = ("wait", "backup", "spin", "reroute")
+# Bounds on sizes, checked before a run starts (a run's memory grows with
+# steps x (people + rays)).
+LIMITS = {
+    "steps": 2_000_000,  # max_time / dt
+    "num_rays": 3600,
+    "people": 500,
+    "robots": 100,
+    "routes": 500,
+    "max_time": 1e6,  # seconds
+    "dwell_time": 1e5,
+}
 
 
 @dataclass
@@ -115,6 +131,34 @@ class SimConfig:
       walks (:class:`Route`), in addition to the random walkers;
       ``min_start_distance`` 2 m (random walkers start this far from the
       robot).
+    People model (see :mod:`missionplan.sim.people`):
+      ``people_model`` "social-force" (Helbing and Molnár 1995 with the
+      interaction of Moussaïd et al. 2009: people avoid walls, each other and
+      the robot) or "walkers" (they walk their route ignoring everyone, but
+      cannot walk through walls or the robot); ``inattentive`` 0 (the share of
+      people, drawn per person, who do not see the robot); ``sf_tau`` 0.5 s
+      (relaxation time); ``sf_strength`` 4.5 m/s^2 (A, between people);
+      ``sf_robot_strength`` 10 m/s^2 (A for the robot: people give a machine a
+      little more room); ``sf_lambda`` 2.0; ``sf_gamma`` 0.35; ``sf_n`` 2.0;
+      ``sf_n_prime`` 3.0; ``sf_wall_strength`` 10 m/s^2; ``sf_wall_range``
+      0.2 m; ``sf_max_speed`` 1.3 (the speed cap as a multiple of the
+      preferred speed).
+    Recovery (see :mod:`missionplan.sim.recovery`):
+      ``stall_time`` 8 s without ``stall_progress`` 0.3 m of progress along
+      the guide is a stall; ``recoveries`` ("wait", "backup", "spin",
+      "reroute") are then tried in turn: wait ``recovery_wait`` 3 s; back up
+      ``backup_distance`` 0.4 m at ``backup_speed`` 0.15 m/s when the space
+      behind is clear; turn to the most open direction and drive up to 0.5 m
+      there; take another roadmap route with the blockage
+      (``reroute_radius`` 1 m around the point ahead) kept out; when all
+      fail, blocked-site replanning takes over.
+    Social behaviour and keep-outs:
+      ``personal_space`` 0.5 m (a person closer than this to the robot's edge
+      is an intrusion, counted in the metrics); ``social_distance`` 1.0 m and
+      ``social_speed`` 0.5 m/s (the robot drives at most this fast while a
+      person is within that distance); ``keepout_margin`` 0.05 m (the robot's
+      centre keeps this much farther out than the keep-out regions and the
+      discs of avoided sites).
     Run:
       ``seed`` 1 (people, robots, the solver when replanning);
       ``max_time`` None = 3 x the plan's cost / max_speed + 120 s;
@@ -156,6 +200,29 @@ class SimConfig:
     robots_react: bool = True
     routes: list[Route] = field(default_factory=list)
     min_start_distance: float = 2.0
+    people_model: str = "social-force"
+    inattentive: float = 0.0
+    sf_tau: float = 0.5
+    sf_strength: float = 4.5
+    sf_robot_strength: float = 10.0
+    sf_lambda: float = 2.0
+    sf_gamma: float = 0.35
+    sf_n: float = 2.0
+    sf_n_prime: float = 3.0
+    sf_wall_strength: float = 10.0
+    sf_wall_range: float = 0.2
+    sf_max_speed: float = 1.3
+    stall_time: float = 8.0
+    stall_progress: float = 0.3
+    recoveries: tuple[str, ...] = RECOVERIES
+    recovery_wait: float = 3.0
+    backup_distance: float = 0.4
+    backup_speed: float = 0.15
+    reroute_radius: float = 1.0
+    personal_space: float = 0.5
+    social_distance: float = 1.0
+    social_speed: float = 0.5
+    keepout_margin: float = 0.05
     seed: int = 1
     max_time: float | None = None
     record_every: int = 1
@@ -175,6 +242,38 @@ class SimConfig:
             _check(name, getattr(self, name), minimum=0.0)
         _check("dt", self.dt, maximum=1.0)
         _check("cone_angle", self.cone_angle, positive=True, maximum=2 * math.pi)
+        for name in ("replan", "people_react", "robots_react"):
+            v = getattr(self, name)
+            if not isinstance(v, bool | np.bool_):
+                raise InputError.of(name, f"expected true or false (got {v!r})")
+            setattr(self, name, bool(v))
+        for name in (
+            "sf_tau", "sf_lambda", "sf_gamma", "sf_n", "sf_n_prime", "sf_wall_range",
+            "stall_time", "recovery_wait", "backup_speed", "reroute_radius", "social_distance",
+            "social_speed",
+        ):  # fmt: skip
+            _check(name, getattr(self, name), positive=True)
+        for name in ("sf_strength", "sf_robot_strength", "sf_wall_strength", "stall_progress",
+                     "backup_distance", "personal_space", "keepout_margin"):  # fmt: skip
+            _check(name, getattr(self, name), minimum=0.0)
+        _check("sf_max_speed", self.sf_max_speed, minimum=1.0, maximum=10.0)
+        _check("inattentive", self.inattentive, minimum=0.0, maximum=1.0)
+        if self.people_model not in PEOPLE_MODELS:
+            raise InputError.of(
+                "people_model",
+                f"expected one of {', '.join(PEOPLE_MODELS)} (got {self.people_model!r})",
+            )
+        if isinstance(self.recoveries, str) or not all(
+            isinstance(r, str) for r in self.recoveries
+        ):
+            raise InputError.of("recoveries", f"expected a list of {', '.join(RECOVERIES)}")
+        self.recoveries = tuple(self.recoveries)
+        for r in self.recoveries:
+            if r not in RECOVERIES:
+                raise InputError.of(
+                    "recoveries", f"unknown recovery {r!r} (known: {', '.join(RECOVERIES)})"
+                )
+        _check("dwell_time", self.dwell_time, maximum=LIMITS["dwell_time"])
         for name in ("num_rays", "people", "robots", "record_every", "seed"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int):
@@ -184,6 +283,13 @@ class SimConfig:
         for name in ("people", "robots", "seed"):
             if getattr(self, name) < 0:
                 raise InputError.of(name, f"must be >= 0 (got {getattr(self, name)})")
+        for name in ("num_rays", "people", "robots"):
+            if getattr(self, name) > LIMITS[name]:
+                raise InputError.of(
+                    name, f"must be <= {LIMITS[name]} (got {getattr(self, name)})"
+                )
+        if self.seed >= 2**64:
+            raise InputError.of("seed", f"must be < 2^64 (got {self.seed})")
         if self.record_every < 1:
             raise InputError.of("record_every", f"must be >= 1 (got {self.record_every})")
         if self.stop_distance >= self.slow_distance:
@@ -202,12 +308,45 @@ class SimConfig:
             raise InputError.of("person_speed", f"min {lo:g} > max {hi:g}")
         self.person_speed = (lo, hi)
         if self.max_time is not None:
-            _check("max_time", self.max_time, positive=True)
+            _check("max_time", self.max_time, positive=True, maximum=LIMITS["max_time"])
+            if self.max_time / self.dt > LIMITS["steps"]:
+                raise InputError.of(
+                    "max_time",
+                    f"{self.max_time:g} s at a time step of {self.dt:g} s is "
+                    f"{self.max_time / self.dt:.3g} steps (at most {LIMITS['steps']:,})",
+                )
         if not isinstance(self.unavailable, dict):
             raise InputError.of("unavailable", "expected {site: time}")
         for site, t in self.unavailable.items():
+            if not isinstance(site, str):
+                raise InputError.of("unavailable", f"expected site names (got {site!r})")
             _check(f"unavailable[{site}]", t, minimum=0.0)
-        self.routes = [r if isinstance(r, Route) else Route(**r) for r in self.routes]
+        if not isinstance(self.routes, list | tuple):
+            raise InputError.of("routes", f"expected a list of routes (got {self.routes!r})")
+        if len(self.routes) > LIMITS["routes"]:
+            raise InputError.of("routes", f"at most {LIMITS['routes']} routes (got {len(self.routes)})")
+        routes = []
+        for k, r in enumerate(self.routes):
+            if isinstance(r, Route):
+                routes.append(r)
+            elif isinstance(r, dict):
+                try:
+                    routes.append(Route(**r))
+                except TypeError as e:
+                    raise InputError.of(f"routes[{k}]", str(e)) from None
+            else:
+                raise InputError.of(f"routes[{k}]", f"expected a table of route settings (got {r!r})")
+        self.routes = routes
+
+    def check_sites(self, names: Any) -> None:
+        """Every site named in the settings (``unavailable``) exists."""
+        known = set(names)
+        for site in self.unavailable:
+            if site not in known:
+                raise InputError.of(
+                    f"unavailable[{site}]",
+                    f"unknown site {site!r} (the scenario's sites: {', '.join(sorted(known))})",
+                )
 
     @classmethod
     def from_toml(cls, path: str | os.PathLike[str], **overrides: Any) -> SimConfig:
@@ -219,7 +358,13 @@ class SimConfig:
                 data = tomllib.load(f)
         except tomllib.TOMLDecodeError as e:
             raise InputError.of("config", str(e), os.fspath(path)) from None
+        except UnicodeDecodeError:
+            raise InputError.of("config", "not a TOML file (not UTF-8 text)", os.fspath(path)) from None
+        except OSError as e:
+            raise InputError.of("config", f"cannot read it: {e.strerror}", os.fspath(path)) from None
         data = data.get("simulation", data)
+        if not isinstance(data, dict):
+            raise InputError.of("simulation", "expected a table of settings", os.fspath(path))
         known = {f.name for f in fields(cls)}
         unknown = sorted(set(data) - known)
         if unknown:
@@ -228,9 +373,14 @@ class SimConfig:
                 os.fspath(path),
             )  # fmt: skip
         if "cone_angle" in data:
-            data["cone_angle"] = math.radians(data["cone_angle"])
-        if "person_speed" in data:
+            v = data["cone_angle"]
+            if isinstance(v, bool) or not isinstance(v, int | float):
+                raise InputError.of("cone_angle", f"expected degrees (got {v!r})", os.fspath(path))
+            data["cone_angle"] = math.radians(v)
+        if "person_speed" in data and isinstance(data["person_speed"], list):
             data["person_speed"] = tuple(data["person_speed"])
+        if "recoveries" in data and isinstance(data["recoveries"], list):
+            data["recoveries"] = tuple(data["recoveries"])
         data.update(overrides)
         try:
             return cls(**data)

@@ -8,7 +8,7 @@ import math
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
-__all__ = ["Collision", "Metrics"]
+__all__ = ["Collision", "KeepoutEntry", "Metrics"]
 
 
 @dataclass
@@ -30,7 +30,22 @@ class Collision:
 
     @property
     def robot_at_fault(self) -> bool:
-        return self.robot_speed > 0.02 and self.robot_closing >= self.other_closing
+        return (abs(self.robot_speed) > 0.02 and self.robot_closing > 0.0
+                and self.robot_closing >= self.other_closing)
+
+
+@dataclass
+class KeepoutEntry:
+    """The robot's centre inside a keep-out (``region``: which) from
+    ``time`` for ``duration`` seconds, first at (x, y); ``depth`` the
+    deepest it went (metres inside the edge)."""
+
+    time: float
+    region: str
+    x: float
+    y: float
+    depth: float = 0.0
+    duration: float = 0.0
 
 
 @dataclass
@@ -62,6 +77,28 @@ class Metrics:
     people: int = 0
     robots: int = 0
     seed: int = 1
+    people_model: str = "social-force"
+    time_empty: float | None = None
+    intrusions: int = 0
+    intrusion_time: float = 0.0
+    personal_space: float = 0.5
+    stalls: int = 0
+    recoveries: list[dict[str, Any]] = field(default_factory=list)
+    keepout_entries: list[KeepoutEntry] = field(default_factory=list)
+
+    @property
+    def time_ratio(self) -> float:
+        """Time to complete over the same run's time with nobody about
+        (NaN when that was not measured or either run failed)."""
+        if not self.success or not self.time_empty:
+            return math.nan
+        return self.time / self.time_empty
+
+    @property
+    def collisions_robot_moving_towards(self) -> list[Collision]:
+        """Collisions while the robot drove towards the other (> 0.05 m/s),
+        whoever was faster."""
+        return [c for c in self.collisions if c.other != "wall" and c.robot_closing > 0.05]
 
     @property
     def min_clearance(self) -> float:
@@ -125,9 +162,39 @@ class Metrics:
                 lines.append(f"  ... {len(self.collisions) - 10} more")
         else:
             lines.append("Collisions: none")
+        lines.append(
+            f"Personal space ({self.personal_space:g} m): {self.intrusions} intrusions, "
+            f"{self.intrusion_time:.1f} s in all"
+        )
+        if self.time_empty:
+            ratio = self.time_ratio
+            lines.append(
+                f"Time with nobody about: {self.time_empty:.1f} s"
+                + (f" (ratio {ratio:.2f})" if math.isfinite(ratio) else "")
+            )
+        used = ", ".join(
+            f"{r['behaviour']} at t={r['time']:.1f} s" + ("" if r["succeeded"] else " (no progress)")
+            for r in self.recoveries[:8]
+        )
+        lines.append(
+            f"Stalls: {self.stalls}; recoveries: {len(self.recoveries)}"
+            + (f" ({used}{', ...' if len(self.recoveries) > 8 else ''})" if used else "")
+        )
+        if self.keepout_entries:
+            lines.append(f"Keep-out entries: {len(self.keepout_entries)}")
+            for e in self.keepout_entries[:10]:
+                lines.append(
+                    f"  t={e.time:.1f} s into {e.region} at ({e.x:.2f}, {e.y:.2f}): "
+                    f"{e.depth:.3f} m deep, for {e.duration:.1f} s"
+                )
+        else:
+            lines.append("Keep-out entries: none")
         lines.append(f"Replans: {len(self.replans)}")
         lines += [f"  {r}" for r in self.replans]
-        lines.append(f"World: {self.people} people, {self.robots} other robots, seed {self.seed}")
+        lines.append(
+            f"World: {self.people} people ({self.people_model}), {self.robots} other robots, "
+            f"seed {self.seed}"
+        )
         return "\n".join(lines)
 
     def to_dict(self) -> dict[str, Any]:
@@ -137,6 +204,9 @@ class Metrics:
         d["min_clearance"] = self.min_clearance
         d["speedup"] = self.speedup
         d["distance_ratio"] = self.distance_ratio
+        d["time_ratio"] = self.time_ratio
+        d["collisions_robot_at_fault"] = len(self.collisions_by_robot)
+        d["collisions_other_at_fault"] = len(self.collisions) - len(self.collisions_by_robot)
         for k, v in list(d.items()):
             if isinstance(v, float) and not math.isfinite(v):
                 d[k] = None

@@ -41,8 +41,9 @@ from itertools import pairwise
 import numpy as np
 
 from .config import SimConfig
+from .recovery import Recovery, StallDetector
 from .robot import Robot, wrap_angle
-from .sensor import RangeSensor, Scan
+from .sensor import RangeSensor, Scan, cast_boxes, cast_discs
 from .world import StaticMap
 
 __all__ = ["Command", "Leg", "Navigator", "resample"]
@@ -110,24 +111,105 @@ def direction_clearance(
     return np.clip(c, 0.0, max_range)
 
 
+def _inside(x: float, y: float, discs: np.ndarray, rects: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Which keep-out discs (K, 3) and rectangles (K, 4) contain (x, y)."""
+    in_d = np.hypot(discs[:, 0] - x, discs[:, 1] - y) < discs[:, 2] if len(discs) else np.zeros(0, bool)
+    in_r = (
+        (rects[:, 0] < x) & (x < rects[:, 2]) & (rects[:, 1] < y) & (y < rects[:, 3])
+        if len(rects)
+        else np.zeros(0, bool)
+    )
+    return in_d, in_r
+
+
+def keepout_clearance(
+    x: float, y: float, angles: np.ndarray, discs: np.ndarray, rects: np.ndarray,
+    max_range: float,
+) -> np.ndarray:  # fmt: skip
+    """How far the robot's centre can go along each direction before it
+    enters a keep-out disc or rectangle (already inflated by the margin).
+    Shapes that contain the centre are left out, so that it can leave them."""
+    out = np.full(angles.shape, max_range)
+    in_d, in_r = _inside(x, y, discs, rects)
+    if len(discs) and (~in_d).any():
+        d = discs[~in_d]
+        out = np.minimum(out, cast_discs(x, y, angles, d[:, :2], d[:, 2], max_range)[0])
+    if len(rects) and (~in_r).any():
+        out = np.minimum(out, cast_boxes(x, y, angles, rects[~in_r], max_range))
+    return out
+
+
+def segments_enter_keepouts(
+    a: np.ndarray, b: np.ndarray, discs: np.ndarray, rects: np.ndarray
+) -> np.ndarray:
+    """For segments from the point ``a`` to each of ``b`` (P, 2): whether
+    the segment enters a keep-out disc or rectangle (one that does not
+    already contain ``a``)."""
+    b = np.asarray(b, dtype=float).reshape(-1, 2)
+    hit = np.zeros(len(b), dtype=bool)
+    in_d, in_r = _inside(float(a[0]), float(a[1]), discs, rects)
+    e = b - a  # (P, 2)
+    ee = np.maximum((e * e).sum(-1), 1e-18)
+    if len(discs) and (~in_d).any():
+        d = discs[~in_d]
+        ac = d[None, :, :2] - a  # (1, K, 2)
+        u = np.clip((ac * e[:, None, :]).sum(-1) / ee[:, None], 0.0, 1.0)
+        near = a + u[..., None] * e[:, None, :]
+        dist = np.hypot(*(near - d[None, :, :2]).transpose(2, 0, 1))
+        hit |= (dist < d[None, :, 2]).any(axis=1)
+    if len(rects) and (~in_r).any():
+        r = rects[~in_r]
+        # Liang-Barsky clipping of each segment against each rectangle.
+        t0 = np.zeros((len(b), len(r)))
+        t1 = np.ones((len(b), len(r)))
+        ok = np.ones((len(b), len(r)), dtype=bool)
+        for p_, q_ in (
+            (-e[:, 0:1], a[0] - r[None, :, 0]), (e[:, 0:1], r[None, :, 2] - a[0]),
+            (-e[:, 1:2], a[1] - r[None, :, 1]), (e[:, 1:2], r[None, :, 3] - a[1]),
+        ):  # fmt: skip
+            p_ = np.broadcast_to(p_, t0.shape)
+            q_ = np.broadcast_to(q_, t0.shape)
+            par = np.abs(p_) < 1e-12
+            ok &= ~(par & (q_ < 0))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                tt = np.where(par, 0.0, q_ / np.where(par, 1.0, p_))
+            t0 = np.where(~par & (p_ < 0), np.maximum(t0, tt), t0)
+            t1 = np.where(~par & (p_ > 0), np.minimum(t1, tt), t1)
+        hit |= (ok & (t0 < t1 - 1e-9)).any(axis=1)
+    return hit
+
+
 class Navigator:
     """Follows a guide of :class:`Leg` objects; :meth:`command` gives the
     (v, w) command for one step and records visits."""
 
     def __init__(
         self, static: StaticMap, config: SimConfig, robot: Robot, legs: list[Leg],
-        reguide: Callable[[tuple[float, float], str], np.ndarray | None] | None = None,
+        reguide: Callable[..., np.ndarray | None] | None = None,
+        keepout_discs: np.ndarray | None = None, keepout_rects: np.ndarray | None = None,
     ) -> None:  # fmt: skip
         self.static = static
         self.config = config
         self.robot = robot
         self.sensor = RangeSensor(static, config.num_rays, config.cone_angle, config.sensor_range)
+        # A full circle, for the spin recovery and the check behind the robot.
+        self.around = RangeSensor(static, 72, 2 * math.pi * (1 - 1 / 72), config.sensor_range)
         self.reguide = reguide
+        m = config.keepout_margin
+        kd = np.asarray(keepout_discs if keepout_discs is not None else [], dtype=float)
+        kr = np.asarray(keepout_rects if keepout_rects is not None else [], dtype=float)
+        self.keepout_discs = kd.reshape(-1, 3) + np.array([0.0, 0.0, m])
+        self.keepout_rects = kr.reshape(-1, 4) + np.array([-m, -m, m, m])
         self.visits: list[tuple[str, float]] = []
         self.blocked_for = 0.0
         self.blocked_site: str | None = None  # set when the timeout passes
         self.dwell_until: float | None = None
         self.reguides = 0
+        self.last_reguide = -math.inf
+        self.recovery = Recovery(tuple(config.recoveries))
+        self.stall = StallDetector(config.stall_time, config.stall_progress)
+        self.stall_exhausted = False  # set when every recovery was tried
+        self.t = 0.0
         self.set_legs(legs)
 
     # -- the guide ----------------------------------------------------------------
@@ -138,7 +220,9 @@ class Navigator:
         self.blocked_for = 0.0
         self.blocked_since: float | None = None
         self.blocked_site = None
+        self.stall_exhausted = False
         self._load_leg()
+        self.stall.reset(self.t, math.inf)
 
     def _load_leg(self) -> None:
         if self.leg < len(self.legs):
@@ -159,6 +243,15 @@ class Navigator:
     def target(self) -> Leg | None:
         return None if self.done else self.legs[self.leg]
 
+    def remaining(self) -> float:
+        """The length of the current leg still to drive, from the robot's
+        nearest guide point (what the stall detector watches)."""
+        if self.done:
+            return 0.0
+        r = self.robot
+        p = self.points[self.progress]
+        return float(self.arc[-1] - self.arc[self.progress] + math.hypot(p[0] - r.x, p[1] - r.y))
+
     def remaining_guide(self) -> list[np.ndarray]:
         """The rest of the current leg, then the later legs."""
         if self.done:
@@ -178,24 +271,50 @@ class Navigator:
             np.searchsorted(self.arc, self.arc[self.progress] + self.config.lookahead, "right")
         )
         here_t = (r.x, r.y)
-        for j in range(far - 1, self.progress - 1, -1):
+        cand = np.arange(far - 1, self.progress - 1, -1)
+        if len(self.keepout_discs) or len(self.keepout_rects):
+            # The straight line must not cut through a keep-out either.
+            bad = segments_enter_keepouts(here, pts[cand], self.keepout_discs, self.keepout_rects)
+            cand = cand[~bad]
+        last = len(pts) - 1
+        for j in cand:
             if self.static.visible(here_t, (pts[j, 0], pts[j, 1])):
-                return pts[j]
-        # Nothing ahead is in sight (the robot was pushed off the guide):
-        # ask for a new path to the site, else head for the next guide point.
-        if self.reguide is not None and self.target is not None:
-            new = self.reguide(here_t, self.target.name)
-            if new is not None and len(new) >= 2:
-                self.reguides += 1
-                self._set_path(new)
+                # Only a point beside the robot is in sight (pushed off the
+                # guide behind a corner or a door jamb): a new path to the
+                # site, at most every 2 s, unless the site itself is there.
+                if (j == last or math.hypot(pts[j, 0] - r.x, pts[j, 1] - r.y) > 0.5
+                        or not self._reguide(here_t)):  # fmt: skip
+                    return pts[j]
                 return self.points[min(1, len(self.points) - 1)]
+        # Nothing ahead is in sight: a new path to the site, else head for
+        # the next guide point.
+        if self._reguide(here_t):
+            return self.points[min(1, len(self.points) - 1)]
         return pts[min(self.progress + 1, len(pts) - 1)]
+
+    def _reguide(self, here: tuple[float, float], extra: list | None = None,
+                 force: bool = False) -> bool:  # fmt: skip
+        """Asks for a new roadmap path from here to the current site (with
+        the keep-outs, and ``extra`` discs kept out); True when one was set."""
+        if self.reguide is None or self.target is None:
+            return False
+        if not force and self.t - self.last_reguide < 2.0:
+            return False
+        self.last_reguide = self.t
+        new = self.reguide(here, self.target.name, extra or [])
+        if new is None or len(new) < 2:
+            return False
+        self.reguides += 1
+        self._set_path(new)
+        self.stall.rebase(self.remaining())
+        return True
 
     def command(
         self, t: float, centers: np.ndarray, radii: np.ndarray, velocities: np.ndarray | None = None
     ) -> Command:
         cfg = self.config
         r = self.robot
+        self.t = t
         here = np.array([r.x, r.y])
         if self.done:
             return Command(0.0, 0.0, r.theta, (r.x, r.y), math.inf, state="done")
@@ -224,26 +343,87 @@ class Navigator:
         self._update_blocked(t, leg, centers, radii)
 
         goal = self.local_goal()
-        to_goal = goal - here
-        goal_dist = float(np.hypot(*to_goal))
-        goal_dir = math.atan2(to_goal[1], to_goal[0]) if goal_dist > 1e-9 else r.theta
-        seen_c, seen_r = centers, radii
-        if velocities is not None and len(centers) and cfg.predict_time > 0:
-            # Tracked people and robots: also where they will be shortly.
-            moving = np.hypot(velocities[:, 0], velocities[:, 1]) > 0.05
-            if moving.any():
-                steps = [cfg.predict_time / 2, cfg.predict_time]
-                seen_c = np.vstack([centers] + [centers[moving] + velocities[moving] * s
-                                                for s in steps])  # fmt: skip
-                seen_r = np.concatenate([radii] + [radii[moving]] * len(steps))
-        scan = self.sensor.scan(r.x, r.y, goal_dir, seen_c, seen_r)
+        # The stall detector and the recovery behaviours.
+        progressed, stalled = self.stall.update(t, self.remaining())
+        if progressed:
+            self.recovery.progressed()
+        elif stalled and self.recovery.active is None:
+            name = self.recovery.start(t, r.x, r.y)
+            self.stall.reset(t, self.remaining())
+            if name is None:
+                self.stall_exhausted = True
+                events.append("stalled: every recovery tried")
+            else:
+                events.append(f"stalled: recovery {name}")
+        if self.recovery.active is not None:
+            cmd = self._recover(t, here, goal, centers, radii)
+            if cmd is not None:
+                cmd.events = events + cmd.events
+                return cmd
+            self.stall.reset(t, self.remaining())
+
+        cmd = self._drive(here, goal, leg, centers, radii, velocities)
+        cmd.events = events + cmd.events
+        return cmd
+
+    def _sensed(self, centers: np.ndarray, radii: np.ndarray,
+                velocities: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+        """People and robots as the navigator sees them: where they are and,
+        when tracked and moving, where they will be shortly."""
+        cfg = self.config
+        if velocities is None or not len(centers) or cfg.predict_time <= 0:
+            return centers, radii
+        moving = np.hypot(velocities[:, 0], velocities[:, 1]) > 0.05
+        if not moving.any():
+            return centers, radii
+        steps = [cfg.predict_time / 2, cfg.predict_time]
+        seen_c = np.vstack([centers] + [centers[moving] + velocities[moving] * s for s in steps])
+        seen_r = np.concatenate([radii] + [radii[moving]] * len(steps))
+        return seen_c, seen_r
+
+    def _clearances(self, scan: Scan, dirs: np.ndarray) -> np.ndarray:
+        """How far the robot can drive along each direction: its disc against
+        what the scan sees, its centre against the keep-outs."""
+        cfg = self.config
+        r = self.robot
         rho = r.radius + cfg.safety_margin
-        dirs = np.append(scan.angles, r.theta)
         clear = direction_clearance(scan, dirs, rho, cfg.sensor_range)
         if clear[:-1].max() <= cfg.stop_distance and cfg.safety_margin > 0:
             # No way out with the margin (a gap barely wider than the robot,
             # which the roadmap says it fits through): drop the margin.
             clear = direction_clearance(scan, dirs, r.radius + 0.005, cfg.sensor_range)
+        if len(self.keepout_discs) or len(self.keepout_rects):
+            clear = np.minimum(clear, keepout_clearance(
+                r.x, r.y, dirs, self.keepout_discs, self.keepout_rects, cfg.sensor_range))  # fmt: skip
+        return clear
+
+    def _speed(self, c_drive: float, err: float, centers: np.ndarray, radii: np.ndarray) -> float:
+        """The paper's speed law: from 0 at stop_distance to max_speed at
+        slow_distance, what the robot can stop within, falling with the
+        heading error; at most social_speed near people."""
+        cfg = self.config
+        r = self.robot
+        span = cfg.slow_distance - cfg.stop_distance
+        v = cfg.max_speed * min(max((c_drive - cfg.stop_distance) / span, 0.0), 1.0)
+        v = min(v, math.sqrt(2 * r.max_accel * max(c_drive - cfg.stop_distance, 0.0)))
+        v *= max(0.0, math.cos(err)) ** 2 if abs(err) < math.pi / 2 else 0.0
+        if len(centers):
+            gaps = np.hypot(centers[:, 0] - r.x, centers[:, 1] - r.y) - radii - r.radius
+            if (gaps < cfg.social_distance).any():
+                v = min(v, cfg.social_speed)
+        return v
+
+    def _drive(self, here: np.ndarray, goal: np.ndarray, leg: Leg, centers: np.ndarray,
+               radii: np.ndarray, velocities: np.ndarray | None) -> Command:  # fmt: skip
+        cfg = self.config
+        r = self.robot
+        to_goal = goal - here
+        goal_dist = float(np.hypot(*to_goal))
+        goal_dir = math.atan2(to_goal[1], to_goal[0]) if goal_dist > 1e-9 else r.theta
+        seen_c, seen_r = self._sensed(centers, radii, velocities)
+        scan = self.sensor.scan(r.x, r.y, goal_dir, seen_c, seen_r)
+        dirs = np.append(scan.angles, r.theta)
+        clear = self._clearances(scan, dirs)
         c_dirs, c_now = clear[:-1], float(clear[-1])
         cap = min(cfg.clearance_threshold, max(goal_dist, 1e-3))
         capped = np.minimum(c_dirs, cap)
@@ -254,16 +434,100 @@ class Navigator:
 
         err = wrap_angle(heading - r.theta)
         w = cfg.heading_gain * err
-        span = cfg.slow_distance - cfg.stop_distance
         c_drive = min(c_heading, c_now) if abs(err) < math.pi / 2 else c_heading
-        v = cfg.max_speed * min(max((c_drive - cfg.stop_distance) / span, 0.0), 1.0)
-        v = min(v, math.sqrt(2 * r.max_accel * max(c_drive - cfg.stop_distance, 0.0)))
-        v *= max(0.0, math.cos(err)) ** 2 if abs(err) < math.pi / 2 else 0.0
+        v = self._speed(c_drive, err, centers, radii)
         site_dist = float(np.hypot(*(leg.point - here)))
         v = min(v, math.sqrt(2 * r.max_accel * site_dist) + 0.05)
         state = "driving" if v > 1e-3 or abs(err) > 0.05 else "waiting"
-        return Command(v, w, heading, (float(goal[0]), float(goal[1])), c_heading, scan,
-                       state, events)  # fmt: skip
+        return Command(v, w, heading, (float(goal[0]), float(goal[1])), c_heading, scan, state)
+
+    # -- recovery behaviours -----------------------------------------------------------
+
+    def _recover(self, t: float, here: np.ndarray, goal: np.ndarray, centers: np.ndarray,
+                 radii: np.ndarray) -> Command | None:  # fmt: skip
+        """One step of the running recovery behaviour, or None when it is
+        over (the navigator then drives normally again)."""
+        cfg = self.config
+        r = self.robot
+        rec = self.recovery
+        name = rec.active
+        elapsed = t - rec.started
+        goal_t = (float(goal[0]), float(goal[1]))
+        state = f"recovery: {name}"
+        if name == "wait":
+            if elapsed < cfg.recovery_wait:
+                return Command(0.0, 0.0, r.theta, goal_t, 0.0, state=state)
+        elif name == "backup":
+            moved = math.hypot(r.x - rec.origin[0], r.y - rec.origin[1])
+            limit = cfg.backup_distance / cfg.backup_speed + 2.0
+            if moved < cfg.backup_distance and elapsed < limit and self._rear_clear(centers, radii):
+                return Command(-cfg.backup_speed, 0.0, r.theta, goal_t, 0.0, state=state)
+        elif name == "spin":
+            if rec.heading is None:
+                scan = self.around.scan(r.x, r.y, r.theta, *self._sensed(centers, radii, None))
+                clear = self._clearances(scan, np.append(scan.angles, r.theta))[:-1]
+                goal_dir = math.atan2(goal[1] - r.y, goal[0] - r.x)
+                # The most open direction; among those, the one nearest the goal's.
+                open_ = np.minimum(clear, cfg.clearance_threshold)
+                near = open_ >= open_.max() - 1e-9
+                off = np.abs(np.vectorize(wrap_angle)(scan.angles - goal_dir))
+                rec.heading = float(scan.angles[np.flatnonzero(near)[off[near].argmin()]])
+            err = wrap_angle(rec.heading - r.theta)
+            moved = math.hypot(r.x - rec.origin[0], r.y - rec.origin[1])
+            if elapsed < 8.0 and moved < 0.5:
+                if abs(err) > 0.1:
+                    return Command(0.0, cfg.heading_gain * err, rec.heading, goal_t, 0.0, state=state)
+                scan = self.sensor.scan(r.x, r.y, rec.heading, *self._sensed(centers, radii, None))
+                c = float(self._clearances(scan, np.array([rec.heading, r.theta]))[0])
+                v = self._speed(c, err, centers, radii)
+                if v > 1e-3:
+                    return Command(v, cfg.heading_gain * err, rec.heading, goal_t, c, scan, state)
+        elif name == "reroute":
+            self._reroute(here)
+        rec.finish()
+        return None
+
+    def _rear_clear(self, centers: np.ndarray, radii: np.ndarray) -> bool:
+        """The robot can back up one more step: the disc swept a step and a
+        margin behind it stays clear of walls, keep-outs and people."""
+        cfg = self.config
+        r = self.robot
+        step = cfg.backup_speed * cfg.dt + cfg.safety_margin + 0.05
+        back = (r.x - step * math.cos(r.theta), r.y - step * math.sin(r.theta))
+        if not self.static.visible((r.x, r.y), back):
+            return False
+        if len(self.keepout_discs) or len(self.keepout_rects):
+            if segments_enter_keepouts(np.array([r.x, r.y]), np.array([back]),
+                                       self.keepout_discs, self.keepout_rects)[0]:  # fmt: skip
+                return False
+        if len(centers):
+            a = np.array([r.x, r.y])
+            e = np.array(back) - a
+            u = np.clip(((centers - a) @ e) / max(float(e @ e), 1e-12), 0.0, 1.0)
+            near = a + u[:, None] * e
+            d = np.hypot(*(centers - near).T)
+            # Only people behind (those in front are what the robot backs away from).
+            behind = ((centers - a) @ e) > 0
+            if ((d < radii + r.radius + cfg.safety_margin) & behind).any():
+                return False
+        return True
+
+    def _reroute(self, here: np.ndarray) -> bool:
+        """Another roadmap path with a disc around the blocked point ahead
+        kept out."""
+        cfg = self.config
+        r = self.robot
+        pts = self.points
+        d = np.hypot(*(pts[self.progress :] - here).T)
+        ahead = np.flatnonzero(d >= cfg.reroute_radius + r.radius + 0.1)
+        if not len(ahead):
+            return False
+        p = pts[self.progress + int(ahead[0])]
+        # Not the site itself: that is the blocked-site replanning's job.
+        if math.hypot(*(p - self.legs[self.leg].point)) < cfg.reroute_radius + r.radius:
+            return False
+        return self._reguide((r.x, r.y), [(float(p[0]), float(p[1]), cfg.reroute_radius)],
+                             force=True)  # fmt: skip
 
     def _choose(self, best: np.ndarray) -> int:
         """The maximal direction closest to the goal direction (the cone's
@@ -286,6 +550,9 @@ class Navigator:
         self.blocked_for = 0.0
         self.blocked_since = None
         self._load_leg()
+        self.stall.reset(self.t, math.inf)
+        self.recovery.progressed()
+        self.stall_exhausted = False
 
     def _update_blocked(self, t: float, leg: Leg, centers: np.ndarray, radii: np.ndarray) -> None:
         cfg = self.config

@@ -180,19 +180,28 @@ class Replanner:
                 last = e
         raise last or InputError.of("position", "no position to plan from")
 
-    def path_to(self, position: tuple[float, float], site: str) -> np.ndarray | None:
-        """A roadmap path from ``position`` to ``site`` (None if none)."""
+    def path_to(self, position: tuple[float, float], site: str,
+                keepout: list[tuple[float, float, float]] = ()) -> np.ndarray | None:  # fmt: skip
+        """A roadmap path from ``position`` to ``site`` (None if none) that
+        keeps out of the avoided sites' discs and the ``keepout`` discs
+        (x, y, radius)."""
         sc = self.planner.scenario
+        avoid = [a for a in sc.avoid if a != site]
         try:
             c = _core.compute_costs(
                 self.planner.workspace, self.planner.roadmap, position,
-                [(site, sc.site(site).point)], k_attach=sc.planner.attach, threads=1,
+                [(s.name, s.point) for s in sc.sites if s.name == site or s.name in avoid],
+                k_attach=sc.planner.attach, avoid=avoid,
+                avoid_radius=sc.keepout_radius if avoid else 0.0,
+                keepout_discs=[tuple(d) for d in keepout], threads=1,
             )  # fmt: skip
         except InputError:
             return None
-        if not np.isfinite(c.start_costs[0]):
+        names = [s.name for s in sc.sites if s.name == site or s.name in avoid]
+        i = names.index(site)
+        if not np.isfinite(c.start_costs[i]):
             return None
-        return np.asarray(c.start_paths[0], dtype=float)
+        return np.asarray(c.start_paths[i], dtype=float)
 
     def replan(
         self, t: float, positions: list[tuple[float, float]], visits: list[str],

@@ -31,10 +31,11 @@ class Robot:
     max_angular_accel: float
     v: float = 0.0
     w: float = 0.0
+    max_reverse: float = 0.0  # the fastest it may back up (m/s, >= 0)
 
     def step(self, v_cmd: float, w_cmd: float, dt: float) -> float:
         """Advances by ``dt`` and returns the distance driven."""
-        v_cmd = min(max(v_cmd, 0.0), self.max_speed)
+        v_cmd = min(max(v_cmd, -self.max_reverse), self.max_speed)
         w_cmd = min(max(w_cmd, -self.max_angular_speed), self.max_angular_speed)
         dv = self.max_accel * dt
         dw = self.max_angular_accel * dt
@@ -52,7 +53,7 @@ class Robot:
             self.x += self.v * dt * math.cos(th)
             self.y += self.v * dt * math.sin(th)
         self.theta = wrap_angle(th1)
-        return self.v * dt
+        return abs(self.v) * dt
 
     def stopping_distance(self) -> float:
         return self.v * self.v / (2 * self.max_accel)

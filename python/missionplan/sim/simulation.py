@@ -15,8 +15,8 @@ import numpy as np
 
 from ..errors import InputError
 from ..verify import verify
-from .config import SimConfig
-from .metrics import Collision, Metrics
+from .config import LIMITS, SimConfig
+from .metrics import Collision, KeepoutEntry, Metrics
 from .navigator import Leg, Navigator
 from .robot import Robot
 from .world import Agents, StaticMap
@@ -56,6 +56,11 @@ class SimResult:
     goals: np.ndarray | None = field(default=None, repr=False)
     robot_radius: float = 0.3
     scans: np.ndarray | None = field(default=None, repr=False)
+    states: list[str] | None = field(default=None, repr=False)
+    done_counts: np.ndarray | None = field(default=None, repr=False)
+    keepout_discs: np.ndarray | None = field(default=None, repr=False)
+    keepout_rects: np.ndarray | None = field(default=None, repr=False)
+    agent_kinds: list[str] | None = field(default=None, repr=False)
 
     def write_log(self, path: str | os.PathLike[str]) -> None:
         with open(path, "w", newline="") as f:
@@ -86,6 +91,7 @@ class Simulation:
         self, static: StaticMap, legs: list[Leg], config: SimConfig | None = None, *,
         start: tuple[float, float, float], robot_radius: float, problem: Any = None,
         replanner: Any = None, roadmap: Any = None, scenario: Any = None,
+        avoid_discs: dict[str, tuple[float, float, float]] | None = None,
     ) -> None:  # fmt: skip
         self.config = config = config or SimConfig()
         self.static = static
@@ -114,10 +120,24 @@ class Simulation:
         self.legs = list(legs)
         self.rng = np.random.default_rng(config.seed)
         self.robot = Robot(x, y, th, self.radius, config.max_speed, config.max_angular_speed,
-                           config.max_accel, config.max_angular_accel)  # fmt: skip
+                           config.max_accel, config.max_angular_accel,
+                           max_reverse=config.backup_speed)  # fmt: skip
         self.agents = Agents(static, config, self.rng, roadmap, (x, y))
         reguide = replanner.path_to if replanner is not None else None
-        self.navigator = Navigator(static, config, self.robot, self.legs, reguide)
+        # The keep-outs bind the robot's centre: the workspace's regions and
+        # the discs of avoided sites.
+        ws = static.workspace
+        self.keepout_rects = np.asarray(getattr(ws, "keepout_rects", np.zeros((0, 4))),
+                                        dtype=float).reshape(-1, 4)  # fmt: skip
+        own = np.asarray(getattr(ws, "keepout_discs", np.zeros((0, 3))), dtype=float).reshape(-1, 3)
+        avoid_discs = avoid_discs or {}
+        self.keepout_discs = np.vstack([own, np.asarray(list(avoid_discs.values()),
+                                                        dtype=float).reshape(-1, 3)])  # fmt: skip
+        self.keepout_names = [f"keep-out disc at ({d[0]:.2f}, {d[1]:.2f})" for d in own] + [
+            f"the keep-out disc of avoided site {name}" for name in avoid_discs
+        ]
+        self.navigator = Navigator(static, config, self.robot, self.legs, reguide,
+                                   self.keepout_discs, self.keepout_rects)  # fmt: skip
         self.start = (x, y)
 
     def run(self, max_time: float | None = None) -> SimResult:
@@ -131,11 +151,18 @@ class Simulation:
             max_time = 3 * plan_cost / cfg.max_speed + 120 + cfg.dwell_time * len(self.legs)
         dt = cfg.dt
         n_steps = math.ceil(max_time / dt - 1e-9)
+        if n_steps > LIMITS["steps"]:
+            raise InputError.of(
+                "max_time", f"{max_time:g} s at a time step of {dt:g} s is {n_steps:,} steps "
+                f"(at most {LIMITS['steps']:,})",
+            )  # fmt: skip
         traj = np.zeros((n_steps + 1, 6))
         headings = np.zeros(n_steps + 1)
         goals = np.zeros((n_steps + 1, 2))
         scans = np.full((n_steps + 1, cfg.num_rays, 2), np.nan)  # angle, range
         agent_pos = np.zeros((n_steps + 1, len(agents), 2))
+        states: list[str] = ["driving"] * (n_steps + 1)
+        done_counts = np.zeros(n_steps + 1, dtype=int)
         log: list[dict[str, Any]] = []
         guides: list[tuple[float, list[Leg]]] = [(0.0, list(self.legs))]
         collisions: list[Collision] = []
@@ -143,6 +170,11 @@ class Simulation:
         excluded: list[str] = []
         replans: list[str] = []
         recent: list[tuple[float, float]] = []
+        entries: list[KeepoutEntry] = []
+        inside_now: dict[int, KeepoutEntry] = {}
+        intruding: set[int] = set()
+        intrusions = 0
+        intrusion_time = 0.0
         min_walls = math.inf
         min_agents = math.inf
         distance = 0.0
@@ -155,74 +187,103 @@ class Simulation:
         goals[0] = self.start
         headings[0] = robot.theta
         success = False
-        while True:
-            cmd = nav.command(t, agents.pos, agents.radius, agents.vel)
-            event = "; ".join(cmd.events)
-            if cmd.state == "done":
-                stop_reason = "every site reached"
-                success = True
-                self._log_row(log, t, cmd, event, math.nan, math.nan, k)
-                break
-            if nav.blocked_site is not None:
+        interrupted = False
+        try:
+            while True:
+                cmd = nav.command(t, agents.pos, agents.radius, agents.vel)
+                event = "; ".join(cmd.events)
+                if cmd.state == "done":
+                    stop_reason = "every site reached"
+                    success = True
+                    self._log_row(log, t, cmd, event, math.nan, math.nan, k)
+                    break
                 site = nav.blocked_site
-                if self.replanner is None or not cfg.replan:
-                    stop_reason = (
-                        f"{site} stayed blocked for {cfg.block_timeout:g} s and replanning is off"
-                    )
+                stall = site is None and nav.stall_exhausted
+                if stall:
+                    site = nav.target.name if nav.target is not None else None
+                if site is not None:
+                    nav.stall_exhausted = False
+                    if self.replanner is None or not cfg.replan:
+                        if stall:
+                            nav.recovery.restart()
+                        else:
+                            stop_reason = (f"{site} stayed blocked for {cfg.block_timeout:g} s "
+                                           "and replanning is off")  # fmt: skip
+                            break
+                    else:
+                        positions = [(robot.x, robot.y)] + recent[::-1]
+                        visits = [n for n, _ in nav.visits]
+                        outcome = self.replanner.replan(t, positions, visits, excluded + [site], site)
+                        why = "stuck on the way" if stall else "blocked"
+                        replans.append(outcome.describe().replace(" blocked;", f" {why};", 1))
+                        event = (event + "; " if event else "") + f"replan ({site} {why})"
+                        if outcome.legs is None:
+                            if not stall:
+                                stop_reason = f"replanning impossible: {outcome.reason}"
+                                break
+                            # Stuck, and the site cannot be given up: keep
+                            # trying the recoveries (the time limit decides).
+                            nav.recovery.restart()
+                        else:
+                            excluded.append(site)
+                            guide_done += sum(_length(leg.path) for leg in nav.legs[: nav.leg])
+                            nav.set_legs(outcome.legs)
+                            guides.append((t, list(outcome.legs)))
+                            continue
+                if k >= n_steps:
                     break
-                excluded.append(site)
-                positions = [(robot.x, robot.y)] + recent[::-1]
-                visits = [n for n, _ in nav.visits]
-                outcome = self.replanner.replan(t, positions, visits, excluded, site)
-                replans.append(outcome.describe())
-                event = (event + "; " if event else "") + f"replan ({site} blocked)"
-                if outcome.legs is None:
-                    stop_reason = f"stopped: {outcome.reason}"
-                    break
-                guide_done += sum(_length(leg.path) for leg in nav.legs[: nav.leg])
-                nav.set_legs(outcome.legs)
-                guides.append((t, list(outcome.legs)))
-                continue
-            if k >= n_steps:
-                break
-            distance += robot.step(cmd.v, cmd.w, dt)
-            agents.step(t, dt, (robot.x, robot.y), robot.radius)
-            t = (k + 1) * dt
-            k += 1
-            # Contacts and clearances after the move.
-            cw = static.clearance(robot.x, robot.y) - robot.radius
-            min_walls = min(min_walls, cw)
-            touching: dict[str, tuple[float, float]] = {}
-            rv = np.array([robot.v * math.cos(robot.theta), robot.v * math.sin(robot.theta)])
-            if cw < -1e-6:
-                touching["wall"] = (robot.v, 0.0)
-            ca = math.inf
-            if len(agents):
-                rel = agents.pos - (robot.x, robot.y)
-                dist = np.hypot(rel[:, 0], rel[:, 1])
-                gaps = dist - agents.radius - robot.radius
-                ca = float(gaps.min())
-                for i in np.flatnonzero(gaps < -1e-6):
-                    u = rel[i] / max(dist[i], 1e-9)  # robot -> agent
-                    closing = (float(rv @ u), float(-(agents.vel[i] @ u)))
-                    touching[agents.label[int(i)]] = closing
-            min_agents = min(min_agents, ca)
-            for other in sorted(set(touching) - in_contact):
-                collisions.append(Collision(t, other, robot.x, robot.y, robot.v, *touching[other]))
-                event = (event + "; " if event else "") + f"collision with {other}"
-            in_contact = set(touching)
-            traj[k] = (t, robot.x, robot.y, robot.theta, robot.v, robot.w)
-            headings[k] = cmd.heading
-            goals[k] = cmd.goal
-            if cmd.scan is not None:
-                scans[k, :, 0] = cmd.scan.angles
-                scans[k, :, 1] = cmd.scan.ranges
-            agent_pos[k] = agents.pos
-            if k % 10 == 0 and static.workspace.is_valid(robot.x, robot.y):
-                recent.append((robot.x, robot.y))
-                del recent[:-20]
-            if k % cfg.record_every == 0 or event:
-                self._log_row(log, t, cmd, event, cw, ca, k)
+                distance += robot.step(cmd.v, cmd.w, dt)
+                rv = np.array([robot.v * math.cos(robot.theta), robot.v * math.sin(robot.theta)])
+                agents.step(t, dt, (robot.x, robot.y), robot.radius, tuple(rv))
+                t = (k + 1) * dt
+                k += 1
+                # Contacts and clearances after the move.
+                cw = static.clearance(robot.x, robot.y) - robot.radius
+                min_walls = min(min_walls, cw)
+                touching: dict[str, tuple[float, float]] = {}
+                if cw < -1e-6:
+                    touching["wall"] = (abs(robot.v), 0.0)
+                ca = math.inf
+                if len(agents):
+                    rel = agents.pos - (robot.x, robot.y)
+                    dist = np.hypot(rel[:, 0], rel[:, 1])
+                    gaps = dist - agents.radius - robot.radius
+                    ca = float(gaps.min())
+                    # Bodies are solid: touching (within 1 mm) is a contact.
+                    for i in np.flatnonzero(gaps < 1e-3):
+                        u = rel[i] / max(dist[i], 1e-9)  # robot -> agent
+                        closing = (float(rv @ u), float(-(agents.intent_vel[i] @ u)))
+                        touching[agents.label[int(i)]] = closing
+                    close = set(np.flatnonzero((gaps < cfg.personal_space)
+                                               & (agents.kind == "person")).tolist())  # fmt: skip
+                    intrusions += len(close - intruding)
+                    if close:
+                        intrusion_time += dt
+                    intruding = close
+                min_agents = min(min_agents, ca)
+                for other in sorted(set(touching) - in_contact):
+                    collisions.append(Collision(t, other, robot.x, robot.y, robot.v,
+                                                *touching[other]))  # fmt: skip
+                    event = (event + "; " if event else "") + f"collision with {other}"
+                in_contact = set(touching)
+                event = self._keepouts(t, dt, entries, inside_now, event)
+                traj[k] = (t, robot.x, robot.y, robot.theta, robot.v, robot.w)
+                headings[k] = cmd.heading
+                goals[k] = cmd.goal
+                states[k] = cmd.state
+                done_counts[k] = len(nav.visits)
+                if cmd.scan is not None and len(cmd.scan.angles) == cfg.num_rays:
+                    scans[k, :, 0] = cmd.scan.angles
+                    scans[k, :, 1] = cmd.scan.ranges
+                agent_pos[k] = agents.pos
+                if k % 10 == 0 and static.workspace.is_valid(robot.x, robot.y):
+                    recent.append((robot.x, robot.y))
+                    del recent[:-20]
+                if k % cfg.record_every == 0 or event:
+                    self._log_row(log, t, cmd, event, cw, ca, k)
+        except KeyboardInterrupt:
+            interrupted = True
+            stop_reason = "interrupted (Ctrl-C)"
         wall = time.perf_counter() - wall0
         guide_length = guide_done + sum(_length(leg.path) for leg in nav.legs)
         visits = list(nav.visits)
@@ -232,21 +293,70 @@ class Simulation:
             if success and not verified:
                 stop_reason = "every site reached, but the visits do not satisfy the mission"
             success = success and verified
-        if not success and stop_reason == "time limit reached":
+        if not success and not interrupted and stop_reason == "time limit reached":
             target = nav.target.name if nav.target is not None else "-"
-            stop_reason = f"time limit {max_time:.0f} s reached on the way to {target}"
+            stuck = nav.recovery.events and not nav.recovery.events[-1].succeeded
+            stop_reason = (
+                f"time limit {max_time:.0f} s reached on the way to {target}"
+                + (" (stuck: the recoveries did not get the robot going)" if stuck else "")
+            )
+        if entries:
+            e = max(entries, key=lambda e: e.depth)
+            if success:
+                stop_reason = (
+                    f"keep-out entered: {e.region} at t={e.time:.1f} s, ({e.x:.2f}, {e.y:.2f}), "
+                    f"{e.depth:.3f} m deep"
+                )
+            success = False
         metrics = Metrics(
             success=success, stop_reason=stop_reason, time=t, wall_time=wall, steps=k,
             distance=distance, plan=[leg.name for leg in self.legs], plan_cost=plan_cost,
             guide_length=guide_length, visits=visits, verified=verified, collisions=collisions,
             min_clearance_walls=min_walls, min_clearance_agents=min_agents, replans=replans,
-            people=cfg.people, robots=cfg.robots, seed=cfg.seed,
+            people=cfg.people, robots=cfg.robots, seed=cfg.seed, people_model=cfg.people_model,
+            intrusions=intrusions, intrusion_time=intrusion_time,
+            personal_space=cfg.personal_space, stalls=nav.recovery.stalls,
+            recoveries=[dataclasses.asdict(e) for e in nav.recovery.events],
+            keepout_entries=entries,
         )  # fmt: skip
-        return SimResult(
+        result = SimResult(
             metrics, traj[: k + 1], agent_pos[: k + 1], list(agents.label), agents.radius.copy(),
             log, guides, static, cfg, self.start, self.scenario, headings[: k + 1],
-            goals[: k + 1], self.radius, scans[: k + 1],
+            goals[: k + 1], self.radius, scans[: k + 1], states[: k + 1], done_counts[: k + 1],
+            self.keepout_discs, self.keepout_rects, list(agents.kind),
         )  # fmt: skip
+        return result
+
+    def _keepouts(self, t: float, dt: float, entries: list[KeepoutEntry],
+                  inside_now: dict[int, KeepoutEntry], event: str) -> str:  # fmt: skip
+        """Records the robot's centre inside a keep-out (disc k, or rect
+        len(discs) + k): one entry per episode with its depth."""
+        r = self.robot
+        discs, rects = self.keepout_discs, self.keepout_rects
+        now: dict[int, float] = {}
+        if len(discs):
+            depth = discs[:, 2] - np.hypot(discs[:, 0] - r.x, discs[:, 1] - r.y)
+            for i in np.flatnonzero(depth > 1e-6):
+                now[int(i)] = float(depth[i])
+        if len(rects):
+            depth = np.minimum.reduce([r.x - rects[:, 0], rects[:, 2] - r.x,
+                                       r.y - rects[:, 1], rects[:, 3] - r.y])  # fmt: skip
+            for i in np.flatnonzero(depth > 1e-6):
+                now[len(discs) + int(i)] = float(depth[i])
+        for key, depth in now.items():
+            entry = inside_now.get(key)
+            if entry is None:
+                name = (self.keepout_names[key] if key < len(discs)
+                        else "a keep-out region")  # fmt: skip
+                entry = KeepoutEntry(t, name, r.x, r.y, depth, 0.0)
+                inside_now[key] = entry
+                entries.append(entry)
+                event = (event + "; " if event else "") + f"entered {name}"
+            entry.depth = max(entry.depth, depth)
+            entry.duration += dt
+        for key in set(inside_now) - set(now):
+            del inside_now[key]
+        return event
 
     def _log_row(self, log: list, t: float, cmd: Any, event: str, cw: float, ca: float,
                  k: int) -> None:  # fmt: skip
@@ -274,7 +384,7 @@ def simulate(
     robots: int | None = None, seed: int | None = None, solver: str = "auto", plan_seed: int = 1,
     cache: Any = None, roadmap_seed: int | None = None, animate: str | os.PathLike[str] | None = None,
     plot: str | os.PathLike[str] | None = None, log: str | os.PathLike[str] | None = None,
-    planned: Any = None, **solve_kwargs: Any,
+    planned: Any = None, baseline: bool = True, **solve_kwargs: Any,
 ) -> SimResult:  # fmt: skip
     """Plans a scenario (a file name or a :class:`~missionplan.scenario.Scenario`)
     and simulates the robot carrying the plan out.
@@ -285,6 +395,8 @@ def simulate(
     ``roadmap_seed`` as for :class:`~missionplan.planning.ScenarioPlanner`;
     ``animate`` (.gif), ``plot`` (.png) and ``log`` (.csv) are written when
     given. ``planned`` reuses a :class:`~missionplan.planning.PlannedMission`.
+    ``baseline``: with people or robots about, also run the same plan with
+    nobody about, for ``metrics.time_ratio``.
     """
     from ..planning import ScenarioPlanner
     from ..scenario import Scenario, load_scenario
@@ -331,14 +443,25 @@ def simulate(
     if heading is None:
         first = next((leg.path for leg in legs if len(leg.path) > 1), None)
         heading = 0.0 if first is None else math.atan2(*(first[1] - first[0])[::-1])
-    replanner = Replanner(planner, planned.problem, solver=solver, seed=config.seed,
-                          **solve_kwargs)  # fmt: skip
-    sim = Simulation(
-        static, legs, config, start=(sc.start[0], sc.start[1], heading),
-        robot_radius=sc.robot_radius, problem=planned.problem, replanner=replanner,
-        roadmap=planner.roadmap, scenario=sc,
-    )  # fmt: skip
-    result = sim.run()
+    config.check_sites(sc.site_names)
+    avoid_discs = {name: (*sc.site(name).point, sc.keepout_radius) for name in sc.avoid}
+
+    def run(cfg: SimConfig) -> SimResult:
+        replanner = Replanner(planner, planned.problem, solver=solver, seed=cfg.seed,
+                              **solve_kwargs)  # fmt: skip
+        sim = Simulation(
+            static, legs, cfg, start=(sc.start[0], sc.start[1], heading),
+            robot_radius=sc.robot_radius, problem=planned.problem, replanner=replanner,
+            roadmap=planner.roadmap, scenario=sc, avoid_discs=avoid_discs,
+        )  # fmt: skip
+        return sim.run()
+
+    result = run(config)
+    if baseline and (config.people or config.robots or config.routes):
+        # The same run with nobody about, for the time ratio.
+        empty = run(dataclasses.replace(config, people=0, robots=0, routes=[]))
+        if empty.metrics.success:
+            result.metrics.time_empty = empty.metrics.time
     if log:
         result.write_log(log)
     if plot:

@@ -20,6 +20,7 @@ import numpy as np
 from .. import _core
 from ..errors import InputError
 from .config import Route, SimConfig
+from .people import WallIndex, social_forces
 
 __all__ = ["Agents", "StaticMap"]
 
@@ -206,6 +207,14 @@ class Agents:
         self.wait_until = np.zeros(n)
         self.stopped = np.zeros(n, dtype=bool)  # finished a route with loop "none"
         self.path_requests = 0
+        # Who sees the robot (a separate stream, so that the walks of a seed
+        # do not depend on the share).
+        att_rng = np.random.default_rng((cfg.seed, 0x5F))
+        self.attentive = ~((att_rng.random(n) < cfg.inattentive) & (self.kind == "person"))
+        self.intent_vel = np.zeros((n, 2))  # before the bodies were made solid
+        self.best_dist = np.full(n, np.inf)  # to the current waypoint
+        self.progress_t = np.zeros(n)
+        self.walls = WallIndex(static) if n else None
         for i, r in enumerate(routes):
             if r is not None:
                 self.wait_until[i] = r.start_time + r.waits[0]
@@ -253,6 +262,22 @@ class Agents:
                     k_attach=4, threads=1,
                 )  # fmt: skip
             except InputError:
+                # Standing where the robot's disc would not fit (a person is
+                # smaller): walk from the nearest roadmap vertex instead.
+                near = v[np.hypot(*(v - self.pos[i]).T).argmin()]
+                try:
+                    c = _core.compute_costs(
+                        self.static.workspace, self.roadmap, tuple(near), [("goal", tuple(goal))],
+                        k_attach=4, threads=1,
+                    )  # fmt: skip
+                except InputError:
+                    continue
+                if np.isfinite(c.start_costs[0]):
+                    path = np.vstack([self.pos[i], np.asarray(c.start_paths[0], dtype=float)])
+                    self.paths[i] = path
+                    self.index[i] = 1
+                    self.target[i] = path[1]
+                    return
                 continue
             if not np.isfinite(c.start_costs[0]):
                 continue
@@ -266,14 +291,31 @@ class Agents:
         self.index[i] = 0
         self.target[i] = self.pos[i]
 
-    def step(self, t: float, dt: float, robot_xy: tuple[float, float], robot_radius: float) -> None:
-        """Moves everyone by one time step (vectorised); only those who
-        reach a waypoint are handled one by one."""
+    def step(
+        self, t: float, dt: float, robot_xy: tuple[float, float], robot_radius: float,
+        robot_vel: tuple[float, float] = (0.0, 0.0),
+    ) -> None:  # fmt: skip
+        """Moves everyone by one time step (vectorised; only those who reach
+        a waypoint are handled one by one), then makes the bodies solid."""
         n = len(self.pos)
         if n == 0:
             return
+        cfg = self.config
         before = self.pos.copy()
         moving = (t >= self.wait_until) & ~self.stopped
+        if cfg.people_model == "walkers":
+            self._walk(t, dt, moving, robot_xy, robot_radius)
+        else:
+            self._social_force(t, dt, moving, np.asarray(robot_xy, dtype=float), robot_radius,
+                               np.asarray(robot_vel, dtype=float))  # fmt: skip
+        self.intent_vel = (self.pos - before) / dt
+        self._solid(np.asarray(robot_xy, dtype=float), robot_radius)
+        self.vel = (self.pos - before) / dt
+        self._unstick(t, moving)
+
+    def _walk(self, t: float, dt: float, moving: np.ndarray, robot_xy: Any,
+              robot_radius: float) -> None:  # fmt: skip
+        """The walkers model: straight to the waypoint at the person's speed."""
         if self.react.any():
             d = np.asarray(robot_xy) - self.pos
             dist = np.hypot(d[:, 0], d[:, 1])
@@ -285,7 +327,7 @@ class Agents:
             self.held_since[~held] = np.nan
             start = held & np.isnan(self.held_since)
             self.held_since[start] = t
-            moving &= ~(held & (t - self.held_since < self.config.react_wait))
+            moving = moving & ~(held & (t - self.held_since < self.config.react_wait))
         delta = self.target - self.pos
         dist = np.hypot(delta[:, 0], delta[:, 1])
         stride = self.speed * dt
@@ -297,7 +339,90 @@ class Agents:
         for i in np.flatnonzero(arrive):
             self.pos[i] = self.target[i]
             self._arrived(int(i), t)
-        self.vel = (self.pos - before) / dt
+
+    def _social_force(self, t: float, dt: float, moving: np.ndarray, robot_xy: np.ndarray,
+                      robot_radius: float, robot_vel: np.ndarray) -> None:  # fmt: skip
+        """One step of the social force model (see :mod:`missionplan.sim.people`)."""
+        cfg = self.config
+        # Waypoints reached: within a stride of a route's point or a walk's
+        # end, within 0.5 m of a point on the way.
+        delta = self.target - self.pos
+        dist = np.hypot(delta[:, 0], delta[:, 1])
+        last = np.array([
+            self.routes[i] is not None or int(self.index[i]) + 1 >= len(self.paths[i])
+            for i in range(len(self.pos))
+        ])  # fmt: skip
+        reach = np.where(last, np.maximum(self.speed * dt, 0.15), 0.5)
+        for i in np.flatnonzero(moving & (dist <= reach)):
+            self._arrived(int(i), t)
+        moving = moving & (t >= self.wait_until) & ~self.stopped
+        delta = self.target - self.pos
+        dist = np.hypot(delta[:, 0], delta[:, 1])
+        e = delta / np.maximum(dist, 1e-9)[:, None]
+        # Slow down into a final point rather than overshoot it.
+        v0 = np.where(moving, np.minimum(self.speed, np.where(last, dist / cfg.sf_tau, np.inf)), 0.0)
+        force = (v0[:, None] * e - self.vel) / cfg.sf_tau
+        kw = dict(lam=cfg.sf_lambda, gamma=cfg.sf_gamma, n=cfg.sf_n, n_prime=cfg.sf_n_prime)
+        force += social_forces(self.pos, self.vel, self.radius, self.pos, self.vel, self.radius,
+                               cfg.sf_strength, same=True, **kw)  # fmt: skip
+        if self.attentive.any() and cfg.sf_robot_strength > 0:
+            a = np.where(self.attentive, cfg.sf_robot_strength, 0.0)[:, None]
+            force += social_forces(self.pos, self.vel, self.radius, robot_xy[None, :],
+                                   robot_vel[None, :], np.array([robot_radius]), a, **kw)  # fmt: skip
+        d_w, n_w = self.walls.nearest(self.pos)
+        gap = d_w - self.radius
+        force += (cfg.sf_wall_strength * np.exp(-np.maximum(gap, 0.0) / cfg.sf_wall_range))[:, None] * n_w
+        vel = self.vel + force * dt
+        speed = np.hypot(vel[:, 0], vel[:, 1])
+        cap = cfg.sf_max_speed * self.speed
+        vel *= np.minimum(1.0, cap / np.maximum(speed, 1e-9))[:, None]
+        # Someone standing (waiting at a point of their walk, or at its end)
+        # stays put: a person asked to stand on a site or in a corridor does
+        # so; only bodies push them (see _solid).
+        vel[~moving] = 0.0
+        self.pos += vel * dt
+        self.vel = vel
+        going = np.hypot(vel[:, 0], vel[:, 1]) > 0.05
+        self.heading[going] = np.arctan2(vel[going, 1], vel[going, 0])
+
+    def _solid(self, robot_xy: np.ndarray, robot_radius: float) -> None:
+        """Nobody inside a wall, the robot or another person."""
+        pos, r = self.pos, self.radius
+        n = len(pos)
+        if n > 1:
+            diff = pos[:, None, :] - pos[None, :, :]
+            dist = np.hypot(diff[..., 0], diff[..., 1])
+            overlap = r[:, None] + r[None, :] - dist
+            np.fill_diagonal(overlap, 0.0)
+            if (overlap > 0).any():
+                u = diff / np.maximum(dist, 1e-9)[..., None]
+                push = np.where(overlap > 0, overlap / 2, 0.0)[..., None] * u
+                pos += push.sum(axis=1)
+        d_w, n_w = self.walls.nearest(pos)
+        inside = d_w < r
+        if inside.any():
+            pos[inside] += (r[inside] - d_w[inside])[:, None] * n_w[inside]
+        rel = pos - robot_xy
+        dist = np.hypot(rel[:, 0], rel[:, 1])
+        touch = dist < r + robot_radius
+        if touch.any():
+            u = rel[touch] / np.maximum(dist[touch], 1e-9)[:, None]
+            pos[touch] = robot_xy + u * (r[touch] + robot_radius)[:, None]
+
+    def _unstick(self, t: float, moving: np.ndarray) -> None:
+        """A random walker who has not come 0.3 m nearer its waypoint for
+        8 s (pressed against others in a doorway, or pushed off its way)
+        picks a new goal from where it stands."""
+        dist = np.hypot(*(self.target - self.pos).T)
+        better = dist < self.best_dist - 0.3
+        self.best_dist[better] = dist[better]
+        self.progress_t[better | ~moving] = t
+        self.best_dist[~moving] = dist[~moving]
+        for i in np.flatnonzero(moving & (t - self.progress_t > 8.0)):
+            self.progress_t[i] = t
+            self.best_dist[i] = np.inf
+            if self.routes[i] is None:
+                self._new_goal(int(i))
 
     def _arrived(self, i: int, t: float) -> None:
         r = self.routes[i]

@@ -154,6 +154,30 @@ TEST(CostMatrix, KeepoutDiscForcesALongerPathAroundIt) {
     }
 }
 
+TEST(CostMatrix, PerCallKeepoutDiscsAreNeverLiftedAndAreChecked) {
+    // CostOptions::keepoutDiscs: discs for one computation (the simulator's
+    // reroute around a blocked passage), kept out by every path, the start's
+    // included; unlike an avoided site's disc they belong to no site.
+    Workspace ws({0, 0, 10, 10}, 0.3);
+    const Point2 start{1, 5};
+    const std::vector<NamedPoint> sites{{"A", {9, 5}}};
+    Scene s = build(std::move(ws), start, sites, 500);
+    CostOptions opts;
+    opts.keepoutDiscs = {{{5, 5}, 1.5}};
+    const CostMatrixResult m = CostMatrixBuilder(s.ws, s.roadmap, opts).compute(start, sites);
+    const double around = 2 * std::sqrt(16 - 2.25) + 1.5 * (M_PI - 2 * std::acos(1.5 / 4.0));
+    EXPECT_GE(m.startCosts[0], around - 1e-6);
+    EXPECT_LE(m.startCosts[0], 1.08 * around);
+    const Path& p = m.startPaths[0];
+    for (std::size_t k = 1; k < p.points().size(); ++k)
+        EXPECT_GE(segmentPointDistance(p.points()[k - 1], p.points()[k], {5, 5}), 1.5);
+    CostOptions bad;
+    bad.keepoutDiscs = {{{5, 5}, std::nan("")}};
+    EXPECT_THROW(CostMatrixBuilder(s.ws, s.roadmap, bad), InputError);
+    bad.keepoutDiscs = {{{5, 5}, -1.0}};
+    EXPECT_THROW(CostMatrixBuilder(s.ws, s.roadmap, bad), InputError);
+}
+
 TEST(CostMatrix, KeepoutGridClosingTheOnlyDoor) {
     // Two rooms joined by a 2 m door at y in [4, 6]; a keep-out mask (1 m
     // cells) over the door's cells leaves no way through.

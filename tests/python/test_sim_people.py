@@ -1,0 +1,138 @@
+"""The social force model's known behaviour (Helbing and Molnár 1995;
+Moussaïd et al. 2009): people walking head-on pass without contact, a group
+gets through a door, nobody enters a wall; bodies are solid."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from missionplan.sim import Agents, Route, SimConfig, StaticMap
+from missionplan.sim.people import WallIndex
+from sim_worlds import DOOR_WALL, door_world, two_rooms
+
+FAR = (100.0, 100.0)  # the robot, out of everyone's way
+
+
+def walk(static: StaticMap, cfg: SimConfig, seconds: float, robot=FAR, robot_radius=0.3):
+    agents = Agents(static, cfg, np.random.default_rng(cfg.seed))
+    positions = [agents.pos.copy()]
+    for k in range(round(seconds / cfg.dt)):
+        agents.step(k * cfg.dt, cfg.dt, robot, robot_radius)
+        positions.append(agents.pos.copy())
+    return agents, np.array(positions)
+
+
+def min_pair_gap(positions: np.ndarray, radii: np.ndarray) -> float:
+    diff = positions[:, :, None, :] - positions[:, None, :, :]
+    d = np.hypot(diff[..., 0], diff[..., 1])
+    gap = d - radii[None, :, None] - radii[None, None, :]
+    n = len(radii)
+    gap[:, np.arange(n), np.arange(n)] = np.inf
+    return float(gap.min())
+
+
+def test_wall_index_signed_distance_and_normal():
+    static = door_world()
+    index = WallIndex(static)
+    d, n = index.nearest(np.array([[9.5, 1.0], [10.0, 1.0], [5.0, 0.1], [10.0, 3.0]]))
+    assert d[0] == pytest.approx(0.3)  # left of the wall at x = 9.8
+    assert n[0] == pytest.approx([-1.0, 0.0])
+    assert d[1] == pytest.approx(-0.2)  # inside the wall, 0.2 m from either face
+    assert abs(n[1][0]) == pytest.approx(1.0)
+    assert d[2] == pytest.approx(0.1)  # the bottom edge of the bounds
+    assert n[2] == pytest.approx([0.0, 1.0])
+    assert d[3] == pytest.approx(0.5)  # the middle of the door
+    # The same distance as the exact (slow) one within the index's reach
+    # (where wall forces matter); never less than it beyond.
+    pts = np.random.default_rng(1).uniform((0, 0), (20, 6), (400, 2))
+    exact = static.clearance_many(pts)
+    d, _ = index.nearest(pts)
+    near = exact <= index.reach
+    np.testing.assert_allclose(np.maximum(d, 0.0)[near], exact[near], atol=1e-9)
+    assert (d[~near] >= exact[~near] - 1e-9).all()
+
+
+@pytest.mark.parametrize("offset", [0.0, 0.05])
+def test_head_on_pass_without_contact(offset):
+    """Two people walking at each other along one line step aside and pass."""
+    static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
+    cfg = SimConfig(routes=[
+        Route([(2.0, 3.0), (18.0, 3.0)], speed=1.2),
+        Route([(18.0, 3.0 + offset), (2.0, 3.0 + offset)], speed=1.2),
+    ])  # fmt: skip
+    agents, pos = walk(static, cfg, 25.0)
+    assert min_pair_gap(pos, agents.radius) > 0.05
+    # Both got where they were going, and did not wander far off the line.
+    assert pos[-1, 0] == pytest.approx([18.0, 3.0], abs=0.3)
+    assert pos[-1, 1] == pytest.approx([2.0, 3.0 + offset], abs=0.3)
+    assert np.abs(pos[:, :, 1] - 3.0).max() < 1.5
+
+
+def test_group_through_a_door_and_nobody_enters_a_wall():
+    """Six people in the west room all walk to a point in the east room
+    through the 1 m door; all get there and nobody is ever inside a wall
+    or another person."""
+    static = door_world()
+    starts = [(3.0, 1.5), (3.0, 3.0), (3.0, 4.5), (5.0, 2.2), (5.0, 3.8), (7.0, 3.0)]
+    routes = [Route([s, (10.0, 3.0), (15.0 + (k % 3), 1.8 + k * 0.45)], speed=1.1)
+              for k, s in enumerate(starts)]  # fmt: skip
+    cfg = SimConfig(routes=routes)
+    agents, pos = walk(static, cfg, 40.0)
+    assert (pos[-1, :, 0] > 14.0).all(), pos[-1]
+    clear = static.clearance_many(pos.reshape(-1, 2)).reshape(pos.shape[:2])
+    assert (clear >= agents.radius[None, :] - 1e-6).all()
+    assert min_pair_gap(pos, agents.radius) > -1e-6
+
+
+def test_people_avoid_the_robot_and_never_enter_it():
+    """A person walking straight at a standing robot goes round it, with
+    room to spare; a walker (who ignores the robot) is stopped by its body
+    instead of walking through it."""
+    static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
+    robot = (10.0, 3.0)
+    route = [Route([(2.0, 3.02), (18.0, 3.02)], speed=1.2)]
+    agents, pos = walk(static, SimConfig(routes=route), 20.0, robot=robot)
+    gap = np.hypot(*(pos[:, 0] - robot).T) - 0.25 - 0.3
+    assert gap.min() > 0.25
+    assert pos[-1, 0, 0] == pytest.approx(18.0, abs=0.3)
+    walkers = SimConfig(routes=route, people_model="walkers")
+    agents, pos = walk(static, walkers, 20.0, robot=robot)
+    gap = np.hypot(*(pos[:, 0] - robot).T) - 0.25 - 0.3
+    assert gap.min() > -1e-6
+
+
+def test_inattentive_people_do_not_see_the_robot():
+    static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
+    routes = [Route([(2.0, 3.1), (18.0, 3.1)], speed=1.2)]
+    robot = (10.0, 3.0)
+    _, seen = walk(static, SimConfig(routes=routes), 12.0, robot=robot)
+    _, unseen = walk(static, SimConfig(routes=routes, inattentive=1.0), 12.0, robot=robot)
+    # The attentive one swerves and passes with room; the inattentive one
+    # walks on until the robot's body stops it, and slides round it.
+    assert np.hypot(*(seen[:, 0] - robot).T).min() - 0.55 > 0.25
+    assert np.hypot(*(unseen[:, 0] - robot).T).min() - 0.55 < 0.01
+    before = unseen[:, 0, 0] < 9.0
+    assert np.abs(unseen[before, 0, 1] - 3.1).max() < 0.01
+
+
+def test_random_people_on_a_map_stay_out_of_walls():
+    """Roadmap walkers under the default model in the two-room world:
+    nobody is ever inside a wall, anyone else or the robot, over a minute."""
+    from missionplan.planning import RoadmapCache, ScenarioPlanner
+
+    planner = ScenarioPlanner(two_rooms(), cache=RoadmapCache(enabled=False))
+    static = StaticMap.from_workspace(planner.workspace)
+    cfg = SimConfig(people=10, seed=3)
+    robot = (7.0, 3.6)  # standing in the door
+    agents = Agents(static, cfg, np.random.default_rng(3), planner.roadmap, (1.5, 4.0))
+    for k in range(600):
+        agents.step(k * cfg.dt, cfg.dt, robot, 0.3)
+        clear = static.clearance_many(agents.pos)
+        assert (clear >= agents.radius - 1e-6).all()
+        gap = np.hypot(*(agents.pos - robot).T) - agents.radius - 0.3
+        assert gap.min() > -1e-6
+    assert agents.path_requests > 10  # they did walk about
+
+
+def test_door_wall_constant_matches_the_world():
+    assert door_world().boxes.tolist() == [list(b) for b in DOOR_WALL]
