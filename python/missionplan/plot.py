@@ -1,10 +1,16 @@
 """Pictures of scenarios and plans (matplotlib, drawn off screen with Agg).
 
-:func:`plot_plan` draws the map (free white, obstacles black, unknown grey,
-keepout regions red), the roadmap (faint), the keep-out discs of avoided
-sites, the plan's legs in visiting order (colour from first to last, the
-order numbered at each visit), the sites with their labels (mission sites
-highlighted, avoided ones crossed out in red, others grey) and the start.
+:func:`plot_plan` draws the map cropped to its known area (free white,
+obstacles black, unknown grey), the keep-out regions (red), the roadmap
+(faint), the keep-out discs of avoided sites, the plan's legs in visiting
+order (colour from first to last, the order numbered at each visit), the
+sites (mission sites blue, sites negated in a task orange, avoided ones
+crossed out in red, others grey) and the start, with a legend.
+
+The pieces are shared with :mod:`missionplan.sim.animate`:
+:func:`view_bounds` (the crop), :func:`negated_sites`,
+:func:`place_labels` (labels that overlap neither each other nor the
+markers, inside the axes) and :func:`draw_keepouts`.
 
 matplotlib is an optional dependency (``pip install 'missionplan[plot]'``);
 without it these functions raise :class:`PlotUnavailable`.
@@ -12,15 +18,28 @@ without it these functions raise :class:`PlotUnavailable`.
 
 from __future__ import annotations
 
+import math
 import os
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any
 
 import numpy as np
 
-from .maps import FREE, OCCUPIED
+from .maps import FREE, OCCUPIED, UNKNOWN
 
-__all__ = ["PlotUnavailable", "plot_plan", "plot_scenario", "require_matplotlib"]
+__all__ = [
+    "PlotUnavailable", "draw_keepouts", "known_bounds", "label_extent", "negated_sites",
+    "place_labels", "plot_plan", "plot_scenario", "require_matplotlib", "view_bounds",
+]  # fmt: skip
+
+# Colours shared by the plan plot and the run pictures.
+AVOID = "#d62728"
+NEGATED = "#e65100"
+MISSION = "#1f77b4"
+START = "#2ca02c"
+KEEPOUT_FACE = (0.9, 0.15, 0.15, 0.3)
+DISC_FACE = (0.9, 0.2, 0.2, 0.12)
+DISC_EDGE = (0.8, 0.1, 0.1, 0.85)
 
 
 class PlotUnavailable(ImportError):
@@ -53,6 +72,7 @@ def plot_plan(planned: Any, path: str | os.PathLike[str] | None = None, **kwargs
         legs=planned.legs,
         plan=planned.plan,
         mission_sites=list(planned.problem.mission.named_sites),
+        negated=negated_sites(planned.problem.mission),
         **kwargs,
     )
 
@@ -65,35 +85,40 @@ def plot_scenario(
     legs: Sequence[np.ndarray] = (),
     plan: Sequence[str] = (),
     mission_sites: Sequence[str] | None = None,
+    negated: Iterable[str] | None = None,
     title: str | None = None,
     ax: Any = None,
     dpi: int = 150,
+    margin: float | None = None,
 ):
-    """Draws a scenario, optionally with a roadmap and a plan's legs. With
-    ``ax`` given, draws into it; otherwise makes a Figure (no pyplot, no
-    screen). Returns the Figure."""
+    """Draws a scenario, optionally with a roadmap and a plan's legs, cropped
+    to :func:`view_bounds`. ``negated``: the sites negated in a task (by
+    default read from the scenario's mission). With ``ax`` given, draws into
+    it; otherwise makes a Figure (no pyplot, no screen). Returns the Figure."""
     require_matplotlib()
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
     sc = scenario
-    xmin, ymin, xmax, ymax = sc.bounds
+    xmin, ymin, xmax, ymax = view_bounds(sc, margin)
     if ax is None:
         w, h = xmax - xmin, ymax - ymin
-        scale = 10.0 / max(w, h)
-        fig = Figure(figsize=(max(4.0, w * scale + 1.5), max(3.5, h * scale + 1.0)))
+        scale = 8.0 / max(w, h)
+        fig = Figure(figsize=(max(5.0, w * scale + 1.2), max(4.0, h * scale + 1.6)))
         FigureCanvasAgg(fig)
         ax = fig.add_subplot(1, 1, 1)
     else:
         fig = ax.figure
+    if negated is None:
+        negated = scenario_negated_sites(sc)
+    negated = set(negated) - set(sc.avoid)
 
     _draw_map(ax, sc)
     if roadmap is not None:
         _draw_roadmap(ax, roadmap)
-    _draw_avoid(ax, sc)
+    if sc.keepout_radius > 0 and sc.avoid:
+        draw_keepouts(ax, discs=[(*sc.site(n).point, sc.keepout_radius) for n in sc.avoid])
     _draw_legs(ax, legs)
-    _draw_sites(ax, sc, plan, mission_sites)
-
     ax.set_xlim(xmin, xmax)
     ax.set_ylim(ymin, ymax)
     ax.set_aspect("equal")
@@ -101,13 +126,268 @@ def plot_scenario(
     ax.set_ylabel("y (m)")
     if title:
         ax.set_title(title, fontsize=10)
+    named = set(mission_sites) if mission_sites is not None else set(sc.site_names)
+    kinds = {s.name: site_kind(s.name, sc.avoid, negated, named) for s in sc.sites}
+    legend(ax, sorted(set(kinds.values()), key=list(_KIND_STYLE).index) + ["start"]
+           + (["keep-out region"] if sc.keepout is not None else [])
+           + (["avoided"] if sc.avoid and sc.keepout_radius > 0 else []))  # fmt: skip
     fig.tight_layout()
+    # Labels last: their placement measures the final layout.
+    _draw_sites(ax, sc, plan, kinds)
     if path is not None:
         fig.savefig(os.fspath(path), dpi=dpi)
     return fig
 
 
-def _draw_map(ax: Any, sc: Any) -> None:
+# -- the crop ------------------------------------------------------------------
+
+
+def known_bounds(m: Any) -> tuple[float, float, float, float] | None:
+    """(xmin, ymin, xmax, ymax) of an occupancy map's known cells (free or
+    occupied), or None when every cell is unknown."""
+    known = m.cells != UNKNOWN
+    rows = np.flatnonzero(known.any(axis=1))
+    cols = np.flatnonzero(known.any(axis=0))
+    if not len(rows):
+        return None
+    ox, oy = m.origin
+    r = m.resolution
+    return (ox + cols[0] * r, oy + rows[0] * r, ox + (cols[-1] + 1) * r, oy + (rows[-1] + 1) * r)
+
+
+def view_bounds(sc: Any, margin: float | None = None) -> tuple[float, float, float, float]:
+    """What is worth drawing of a scenario: the box of its map's known cells
+    (all of ``bounds`` without a map), grown to hold the sites, the start and
+    the obstacles, plus ``margin`` metres on each side (default 4 % of the
+    larger side, at least 0.3 m), kept within ``bounds``."""
+    bx0, by0, bx1, by1 = (float(v) for v in sc.bounds)
+    x0, y0, x1, y1 = bx0, by0, bx1, by1
+    if sc.map is not None:
+        known = known_bounds(sc.map)
+        if known is not None:
+            x0, y0, x1, y1 = max(bx0, known[0]), max(by0, known[1]), min(bx1, known[2]), min(
+                by1, known[3]
+            )
+            if x0 >= x1 or y0 >= y1:
+                x0, y0, x1, y1 = bx0, by0, bx1, by1
+    pts = [s.point for s in sc.sites] + [tuple(sc.start)]
+    pts += [(b.xmin, b.ymin) for b in sc.boxes] + [(b.xmax, b.ymax) for b in sc.boxes]
+    pts += [p for poly in sc.polygons for p in poly.points]
+    p = np.asarray(pts, dtype=float).reshape(-1, 2)
+    p = p[(p[:, 0] >= bx0) & (p[:, 0] <= bx1) & (p[:, 1] >= by0) & (p[:, 1] <= by1)]
+    if len(p):
+        x0, y0 = min(x0, p[:, 0].min()), min(y0, p[:, 1].min())
+        x1, y1 = max(x1, p[:, 0].max()), max(y1, p[:, 1].max())
+    if margin is None:
+        margin = max(0.3, 0.04 * max(x1 - x0, y1 - y0))
+    return (max(bx0, x0 - margin), max(by0, y0 - margin), min(bx1, x1 + margin),
+            min(by1, y1 + margin))  # fmt: skip
+
+
+# -- negated sites -------------------------------------------------------------
+
+
+def negated_sites(mission: Any) -> set[str]:
+    """The sites that appear negated (under an odd number of ``!``) in some
+    task of a compiled :class:`~missionplan.Mission`, read from the tasks'
+    postfix programs."""
+    out: set[str] = set()
+    for task in mission.tasks:
+        atoms = set(task.atoms)
+        stack: list[list[tuple[str, bool]]] = []
+        for tok in task.postfix.split():
+            if tok in atoms:
+                stack.append([(tok, False)])
+            elif tok == "!":
+                stack[-1] = [(n, not neg) for n, neg in stack[-1]]
+            elif tok in ("&", "|"):
+                b = stack.pop()
+                stack[-1] = stack[-1] + b
+            elif tok.startswith("atleast("):
+                m = int(tok[tok.index(",") + 1 : -1])
+                group = [x for g in stack[len(stack) - m :] for x in g]
+                del stack[len(stack) - m :]
+                stack.append(group)
+            else:  # true, false
+                stack.append([])
+        out.update(n for g in stack for n, neg in g if neg)
+    return out
+
+
+def scenario_negated_sites(sc: Any) -> set[str]:
+    """:func:`negated_sites` of a scenario's mission (empty if it does not
+    compile)."""
+    from .mission import compile_mission
+
+    try:
+        return negated_sites(compile_mission(sc.mission, sc.site_names, list(sc.avoid)))
+    except ValueError:
+        return set()
+
+
+# -- labels --------------------------------------------------------------------
+
+# Unit directions of the candidate offsets, tried in this order at each
+# distance: right-above, right-below, left-above, left-below, above, below,
+# right, left.
+_DIRECTIONS = ((1, 0.6), (1, -0.6), (-1, 0.6), (-1, -0.6), (0, 1), (0, -1), (1, 0), (-1, 0))
+
+
+def label_extent(text: Any, renderer: Any) -> Any:
+    """The display-space Bbox a text covers, its box (``bbox=``) included."""
+    from matplotlib.transforms import Bbox
+
+    box = text.get_window_extent(renderer)
+    patch = text.get_bbox_patch()
+    if patch is not None:
+        text.update_bbox_position_size(renderer)
+        box = Bbox.union([box, patch.get_window_extent(renderer)])
+    return box
+
+
+def marker_box(ax: Any, x: float, y: float, size: float) -> Any:
+    """The display-space Bbox of a scatter marker of area ``size`` (points^2) at (x, y)."""
+    from matplotlib.transforms import Bbox
+
+    cx, cy = ax.transData.transform((x, y))
+    h = math.sqrt(size) / 2 * ax.figure.dpi / 72
+    return Bbox.from_extents(cx - h, cy - h, cx + h, cy + h)
+
+
+def _overlap(a: Any, b: Any) -> float:
+    w = min(a.x1, b.x1) - max(a.x0, b.x0)
+    h = min(a.y1, b.y1) - max(a.y0, b.y0)
+    return w * h if w > 0 and h > 0 else 0.0
+
+
+def place_labels(ax: Any, labels: Sequence[tuple[str, tuple[float, float], dict]],
+                 obstacles: Sequence[Any] = (), *, distances: Sequence[float] = (4, 8, 13, 20),
+                 pad: float = 1.5) -> list[Any]:  # fmt: skip
+    """Adds each label ``(text, (x, y), text properties)`` next to its point,
+    greedily, in order: the first candidate offset (eight directions at each
+    of ``distances`` points) whose rendered extent, grown by ``pad`` points,
+    meets no label placed before and no ``obstacles`` (display-space Bboxes,
+    such as :func:`marker_box`) and lies inside the axes; when none is clear,
+    the one overlapping least. Measure the final layout: place labels after
+    ``tight_layout`` and the limits. Returns the annotations (gid "label")."""
+    from matplotlib.transforms import Bbox
+
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    ax.apply_aspect()
+    frame = ax.get_window_extent(renderer)
+    taken = list(obstacles)
+    grow = pad * fig.dpi / 72
+    placed = []
+    for text, (x, y), props in labels:
+        ann = ax.annotate(text, (x, y), xytext=(0, 0), textcoords="offset points",
+                          annotation_clip=False, **props)  # fmt: skip
+        ann.set_gid("label")
+        best: tuple[float, tuple[float, float], str, str, Any] | None = None
+        for d in distances:
+            for ux, uy in _DIRECTIONS:
+                ha = "left" if ux > 0 else "right" if ux < 0 else "center"
+                va = "bottom" if uy > 0 else "top" if uy < 0 else "center"
+                ann.xyann = (ux * d, uy * d)
+                ann.set_horizontalalignment(ha)
+                ann.set_verticalalignment(va)
+                b = label_extent(ann, renderer)
+                b = Bbox.from_extents(b.x0 - grow, b.y0 - grow, b.x1 + grow, b.y1 + grow)
+                inside = _overlap(b, frame)
+                cost = 100.0 * (b.width * b.height - inside) + sum(_overlap(b, t) for t in taken)
+                if best is None or cost < best[0]:
+                    best = (cost, (ux * d, uy * d), ha, va, b)
+                if cost == 0:
+                    break
+            if best is not None and best[0] == 0:
+                break
+        assert best is not None
+        _, ann.xyann, ha, va, b = best
+        ann.set_horizontalalignment(ha)
+        ann.set_verticalalignment(va)
+        taken.append(b)
+        placed.append(ann)
+    return placed
+
+
+# -- legend --------------------------------------------------------------------
+
+_KIND_STYLE: dict[str, dict[str, Any]] = {
+    "mission site": {"marker": "o", "s": 42, "color": MISSION, "edgecolors": "white",
+                     "linewidths": 0.8, "zorder": 8},
+    "negated in a task": {"marker": "o", "s": 46, "facecolors": "#ffe0b2",
+                          "edgecolors": NEGATED, "linewidths": 1.6, "zorder": 8},
+    "avoided site": {"marker": "X", "s": 60, "color": AVOID, "edgecolors": "white",
+                     "linewidths": 0.5, "zorder": 8},
+    "other site": {"marker": "o", "s": 22, "facecolors": "white", "edgecolors": "0.45",
+                   "linewidths": 0.8, "zorder": 7},
+}  # fmt: skip
+_KIND_TEXT = {"mission site": ("#0b3c6b", "bold", "normal"),
+              "negated in a task": (NEGATED, "bold", "italic"),
+              "avoided site": (AVOID, "bold", "normal"), "other site": ("0.35", "normal", "normal")}  # fmt: skip
+_START = {"marker": "*", "s": 160, "color": START, "edgecolors": "white", "linewidths": 0.8,
+          "zorder": 9}  # fmt: skip
+
+
+def site_kind(name: str, avoid: Iterable[str], negated: Iterable[str], named: Iterable[str]) -> str:
+    if name in avoid:
+        return "avoided site"
+    if name in negated:
+        return "negated in a task"
+    return "mission site" if name in named else "other site"
+
+
+def draw_site_marker(ax: Any, x: float, y: float, kind: str, **over: Any) -> Any:
+    style = dict(_KIND_STYLE[kind], **over)
+    art = ax.scatter([x], [y], **style)
+    if kind == "negated in a task":  # a bar across: "not"
+        ax.scatter([x], [y], marker="_", s=style["s"] * 0.7, color=NEGATED, linewidths=1.6,
+                   zorder=style["zorder"] + 0.1)  # fmt: skip
+    return art
+
+
+def legend_handle(kind: str) -> Any:
+    """A proxy artist for the legend entry ``kind``."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    if kind in _KIND_STYLE:
+        st = _KIND_STYLE[kind]
+        face = st.get("facecolors", st.get("color"))
+        edge = st.get("edgecolors", "none")
+        if kind == "avoided site":
+            edge = face
+        return Line2D([], [], linestyle="none", marker=st["marker"], markersize=math.sqrt(st["s"]),
+                      markerfacecolor=face, markeredgecolor=edge, label=kind)  # fmt: skip
+    if kind == "start":
+        return Line2D([], [], linestyle="none", marker="*", markersize=11, color=START,
+                      markeredgecolor="white", label="start")  # fmt: skip
+    if kind == "keep-out region":
+        return Patch(facecolor=KEEPOUT_FACE, edgecolor=DISC_EDGE, label=kind)
+    if kind == "avoided":
+        return Patch(facecolor=DISC_FACE, edgecolor=DISC_EDGE, linestyle="--",
+                     label="keep-out disc")  # fmt: skip
+    raise KeyError(kind)
+
+
+def legend(ax: Any, entries: Sequence[Any], ncol: int | None = None, fontsize: float = 7) -> Any:
+    """A legend under the axes (below the x label). ``entries``: names for
+    :func:`legend_handle` or artists with labels."""
+    from matplotlib.transforms import ScaledTranslation
+
+    handles = [legend_handle(e) if isinstance(e, str) else e for e in entries]
+    below = ax.transAxes + ScaledTranslation(0, -30 / 72, ax.figure.dpi_scale_trans)
+    return ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0),
+                     bbox_transform=below, ncol=ncol or min(len(handles), 4), fontsize=fontsize,
+                     frameon=False, handletextpad=0.4, columnspacing=1.2)  # fmt: skip
+
+
+# -- drawing -------------------------------------------------------------------
+
+
+def _draw_map(ax: Any, sc: Any, keepout: bool = True) -> None:
+    """The occupancy map (or the bounds), boxes and polygons; with
+    ``keepout``, the scenario's keep-out mask over them."""
     from matplotlib.patches import Polygon as PolygonPatch
     from matplotlib.patches import Rectangle
 
@@ -116,23 +396,51 @@ def _draw_map(ax: Any, sc: Any) -> None:
         img = np.full(m.cells.shape + (3,), 0.62)  # unknown: grey
         img[m.cells == FREE] = 1.0
         img[m.cells == OCCUPIED] = 0.0
-        if sc.keepout is not None and sc.keepout.shape == m.shape:
-            mark = sc.keepout.cells == OCCUPIED
-            img[mark & (m.cells == FREE)] = (1.0, 0.82, 0.82)
         x0, y0, x1, y1 = m.bounds
         ax.imshow(img, origin="lower", extent=(x0, x1, y0, y1), interpolation="nearest", zorder=0)
-    if sc.keepout is not None and (sc.map is None or sc.keepout.shape != sc.map.shape):
+    if keepout and sc.keepout is not None:
         k = sc.keepout
+        marked = k.cells == OCCUPIED
         rgba = np.zeros(k.cells.shape + (4,))
-        rgba[k.cells == OCCUPIED] = (1.0, 0.3, 0.3, 0.3)
+        rgba[marked] = KEEPOUT_FACE
         x0, y0, x1, y1 = k.bounds
-        ax.imshow(rgba, origin="lower", extent=(x0, x1, y0, y1), interpolation="nearest", zorder=1)
+        im = ax.imshow(rgba, origin="lower", extent=(x0, x1, y0, y1), interpolation="nearest",
+                       zorder=1)  # fmt: skip
+        im.set_gid("keepout-region")
+        if marked.any():
+            cs = ax.contour(marked.astype(float), levels=[0.5], origin="lower",
+                            extent=(x0, x1, y0, y1), colors=[DISC_EDGE], linewidths=0.8,
+                            zorder=1)  # fmt: skip
+            cs.set_gid("keepout-region")
     for b in sc.boxes:
         ax.add_patch(
             Rectangle((b.xmin, b.ymin), b.xmax - b.xmin, b.ymax - b.ymin, color="0.15", zorder=1)
         )
     for p in sc.polygons:
         ax.add_patch(PolygonPatch(np.array(p.points), closed=True, color="0.15", zorder=1))
+
+
+def draw_keepouts(ax: Any, discs: Any = (), rects: Any = (), zorder: float = 3) -> list[Any]:
+    """Keep-out discs (K, 3: x, y, radius; dashed red circles, gid
+    "keepout-disc") and rectangles (K, 4: xmin, ymin, xmax, ymax; red,
+    gid "keepout-region"). Returns the collections added."""
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Circle, Rectangle
+
+    out = []
+    d = np.asarray(discs, dtype=float).reshape(-1, 3)
+    r = np.asarray(rects, dtype=float).reshape(-1, 4)
+    if len(r):
+        c = PatchCollection([Rectangle((x0, y0), x1 - x0, y1 - y0) for x0, y0, x1, y1 in r],
+                            facecolor=KEEPOUT_FACE, edgecolor="none", zorder=zorder)  # fmt: skip
+        c.set_gid("keepout-region")
+        out.append(ax.add_collection(c))
+    if len(d):
+        c = PatchCollection([Circle((x, y), rad) for x, y, rad in d], facecolor=DISC_FACE,
+                            edgecolor=DISC_EDGE, linestyle="--", linewidth=0.9, zorder=zorder)  # fmt: skip
+        c.set_gid("keepout-disc")
+        out.append(ax.add_collection(c))
+    return out
 
 
 def _draw_roadmap(ax: Any, roadmap: Any) -> None:
@@ -147,19 +455,6 @@ def _draw_roadmap(ax: Any, roadmap: Any) -> None:
         )
     if len(v):
         ax.scatter(v[:, 0], v[:, 1], s=0.8, color=(0.35, 0.55, 0.85, 0.35), zorder=2, linewidths=0)
-
-
-def _draw_avoid(ax: Any, sc: Any) -> None:
-    from matplotlib.patches import Circle
-
-    if sc.keepout_radius <= 0:
-        return
-    for name in sc.avoid:
-        s = sc.site(name)
-        ax.add_patch(
-            Circle(s.point, sc.keepout_radius, facecolor=(0.9, 0.2, 0.2, 0.12),
-                   edgecolor=(0.8, 0.1, 0.1, 0.8), linestyle="--", linewidth=0.8, zorder=3)
-        )  # fmt: skip
 
 
 def _draw_legs(ax: Any, legs: Sequence[np.ndarray]) -> None:
@@ -184,38 +479,37 @@ def _draw_legs(ax: Any, legs: Sequence[np.ndarray]) -> None:
             )  # fmt: skip
 
 
-def _draw_sites(ax: Any, sc: Any, plan: Sequence[str], mission_sites: Sequence[str] | None) -> None:
-    named = set(mission_sites) if mission_sites is not None else set(sc.site_names)
+def label_props(kind: str) -> dict[str, Any]:
+    color, weight, style = _KIND_TEXT[kind]
+    return {"fontsize": 7, "color": color, "fontweight": weight, "fontstyle": style, "zorder": 9,
+            "bbox": {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.75}}  # fmt: skip
+
+
+def _draw_sites(ax: Any, sc: Any, plan: Sequence[str], kinds: dict[str, str]) -> None:
     order: dict[str, list[int]] = {}
     for k, name in enumerate(plan, start=1):
         order.setdefault(name, []).append(k)
-    span = max(sc.bounds[2] - sc.bounds[0], sc.bounds[3] - sc.bounds[1])
-    off = span * 0.008
+    x0, x1 = ax.get_xlim()
+    off = (x1 - x0) * 0.008
+    obstacles = []
+    labels: list[tuple[str, tuple[float, float], dict]] = []
+    x, y = sc.start
+    ax.scatter([x], [y], **_START)
+    obstacles.append(marker_box(ax, x, y, _START["s"]))
+    labels.append(("start", (x, y), {"fontsize": 7, "color": "#1b6e1b", "fontweight": "bold",
+                                     "zorder": 9}))  # fmt: skip
     for s in sc.sites:
-        if s.name in sc.avoid:
-            ax.scatter([s.x], [s.y], marker="X", s=60, color="#d62728", zorder=8, linewidths=0.5,
-                       edgecolors="white")  # fmt: skip
-            color, weight = "#d62728", "bold"
-        elif s.name in named:
-            ax.scatter([s.x], [s.y], marker="o", s=42, color="#1f77b4", zorder=8,
-                       edgecolors="white", linewidths=0.8)  # fmt: skip
-            color, weight = "#0b3c6b", "bold"
-        else:
-            ax.scatter([s.x], [s.y], marker="o", s=22, facecolors="white", edgecolors="0.45",
-                       zorder=7, linewidths=0.8)  # fmt: skip
-            color, weight = "0.35", "normal"
+        kind = kinds[s.name]
+        draw_site_marker(ax, s.x, s.y, kind)
+        obstacles.append(marker_box(ax, s.x, s.y, _KIND_STYLE[kind]["s"]))
+        color = _KIND_TEXT[kind][0]
         if s.heading is not None:
             ax.arrow(s.x, s.y, 2.5 * off * np.cos(s.heading), 2.5 * off * np.sin(s.heading),
                      width=off * 0.25, color=color, zorder=8, length_includes_head=True)  # fmt: skip
-        ax.annotate(s.name, (s.x, s.y), xytext=(5, 4), textcoords="offset points",
-                    fontsize=7, color=color, fontweight=weight, zorder=9,
-                    bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.7})  # fmt: skip
+        labels.append((s.name, s.point, label_props(kind)))
+    for s in sc.sites:
         if s.name in order:
-            ax.annotate(",".join(map(str, order[s.name])), (s.x, s.y), xytext=(4, -11),
-                        textcoords="offset points", fontsize=7, color="white", zorder=10,
-                        bbox={"boxstyle": "circle,pad=0.2", "fc": "#6a1b9a", "ec": "none"})  # fmt: skip
-    x, y = sc.start
-    ax.scatter([x], [y], marker="*", s=160, color="#2ca02c", edgecolors="white", linewidths=0.8,
-               zorder=9)  # fmt: skip
-    ax.annotate("start", (x, y), xytext=(5, 5), textcoords="offset points", fontsize=7,
-                color="#1b6e1b", fontweight="bold", zorder=9)  # fmt: skip
+            labels.append((",".join(map(str, order[s.name])), s.point,
+                           {"fontsize": 7, "color": "white", "zorder": 10,
+                            "bbox": {"boxstyle": "round,pad=0.2", "fc": "#6a1b9a", "ec": "none"}}))  # fmt: skip
+    place_labels(ax, labels, obstacles)
