@@ -131,7 +131,7 @@ def plot_scenario(
     legend(ax, sorted(set(kinds.values()), key=list(_KIND_STYLE).index) + ["start"]
            + (["keep-out region"] if sc.keepout is not None else [])
            + (["avoided"] if sc.avoid and sc.keepout_radius > 0 else []))  # fmt: skip
-    fig.tight_layout()
+    tight_layout(fig)
     # Labels last: their placement measures the final layout.
     _draw_sites(ax, sc, plan, kinds)
     if path is not None:
@@ -357,6 +357,12 @@ def legend_handle(kind: str) -> Any:
         edge = st.get("edgecolors", "none")
         if kind == "avoided site":
             edge = face
+        if kind == "negated in a task":  # the circle and its bar
+            return (Line2D([], [], linestyle="none", marker="o", markersize=math.sqrt(st["s"]),
+                           markerfacecolor=face, markeredgecolor=edge, markeredgewidth=1.4,
+                           label=kind),
+                    Line2D([], [], linestyle="none", marker="_", markersize=math.sqrt(st["s"]) * 0.8,
+                           markeredgecolor=edge, markeredgewidth=1.4))  # fmt: skip
         return Line2D([], [], linestyle="none", marker=st["marker"], markersize=math.sqrt(st["s"]),
                       markerfacecolor=face, markeredgecolor=edge, label=kind)  # fmt: skip
     if kind == "start":
@@ -370,16 +376,25 @@ def legend_handle(kind: str) -> Any:
     raise KeyError(kind)
 
 
-def legend(ax: Any, entries: Sequence[Any], ncol: int | None = None, fontsize: float = 7) -> Any:
-    """A legend under the axes (below the x label). ``entries``: names for
-    :func:`legend_handle` or artists with labels."""
-    from matplotlib.transforms import ScaledTranslation
-
+def legend(ax: Any, entries: Sequence[Any], rows: int = 2, fontsize: float = 7) -> Any:
+    """A legend at the bottom of the figure, in ``rows``. ``entries``: names for
+    :func:`legend_handle` or artists with labels. Lay the figure out with
+    :func:`tight_layout` afterwards, which keeps the room it takes."""
     handles = [legend_handle(e) if isinstance(e, str) else e for e in entries]
-    below = ax.transAxes + ScaledTranslation(0, -30 / 72, ax.figure.dpi_scale_trans)
-    return ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0),
-                     bbox_transform=below, ncol=ncol or min(len(handles), 4), fontsize=fontsize,
-                     frameon=False, handletextpad=0.4, columnspacing=1.2)  # fmt: skip
+    labels = [(h[0] if isinstance(h, tuple) else h).get_label() for h in handles]
+    return ax.figure.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.0),
+                            ncol=max(1, math.ceil(len(handles) / rows)), fontsize=fontsize, frameon=False,
+                            handletextpad=0.4, columnspacing=1.2, borderaxespad=0.2)  # fmt: skip
+
+
+def tight_layout(fig: Any, pad: float = 1.08) -> None:
+    """``fig.tight_layout`` above the figure's legend (if any)."""
+    bottom = 0.0
+    if fig.legends:
+        renderer = fig.canvas.get_renderer()
+        h = max(leg.get_window_extent(renderer).y1 for leg in fig.legends)
+        bottom = min(0.5, h / fig.bbox.height)
+    fig.tight_layout(pad=pad, rect=(0.0, bottom, 1.0, 1.0))
 
 
 # -- drawing -------------------------------------------------------------------
