@@ -260,15 +260,24 @@ def _overlap(a: Any, b: Any) -> float:
     return w * h if w > 0 and h > 0 else 0.0
 
 
+def _distance(b: Any, pts: np.ndarray) -> np.ndarray:
+    """Distances (display units) from a Bbox to points (K, 2)."""
+    dx = np.maximum(np.maximum(b.x0 - pts[:, 0], 0.0), pts[:, 0] - b.x1)
+    dy = np.maximum(np.maximum(b.y0 - pts[:, 1], 0.0), pts[:, 1] - b.y1)
+    return np.hypot(dx, dy)
+
+
 def place_labels(ax: Any, labels: Sequence[tuple[str, tuple[float, float], dict]],
                  obstacles: Sequence[Any] = (), *, distances: Sequence[float] = (4, 8, 13, 20),
-                 pad: float = 1.5) -> list[Any]:  # fmt: skip
+                 pad: float = 1.5, ambiguous: float = 40.0) -> list[Any]:  # fmt: skip
     """Adds each label ``(text, (x, y), text properties)`` next to its point,
     greedily, in order: the first candidate offset (eight directions at each
     of ``distances`` points) whose rendered extent, grown by ``pad`` points,
     meets no label placed before and no ``obstacles`` (display-space Bboxes,
-    such as :func:`marker_box`) and lies inside the axes; when none is clear,
-    the one overlapping least. Measure the final layout: place labels after
+    such as :func:`marker_box`), lies inside the axes and is nearer its own
+    point than any other label's; when none is clear, the one that costs
+    least (pixels overlapped, a hundredfold outside the axes, ``ambiguous``
+    for being nearer another point). Measure the final layout: place labels after
     ``tight_layout`` and the limits. Returns the annotations (gid "label")."""
     from matplotlib.transforms import Bbox
 
@@ -279,10 +288,13 @@ def place_labels(ax: Any, labels: Sequence[tuple[str, tuple[float, float], dict]
     taken = list(obstacles)
     grow = pad * fig.dpi / 72
     placed = []
+    anchors = np.unique(ax.transData.transform([p for _, p, _ in labels]).reshape(-1, 2), axis=0)
     for text, (x, y), props in labels:
         ann = ax.annotate(text, (x, y), xytext=(0, 0), textcoords="offset points",
                           annotation_clip=False, **props)  # fmt: skip
         ann.set_gid("label")
+        own = ax.transData.transform((x, y))
+        others = anchors[np.hypot(*(anchors - own).T) > 0.5]
         best: tuple[float, tuple[float, float], str, str, Any] | None = None
         for d in distances:
             for ux, uy in _DIRECTIONS:
@@ -295,6 +307,8 @@ def place_labels(ax: Any, labels: Sequence[tuple[str, tuple[float, float], dict]
                 b = Bbox.from_extents(b.x0 - grow, b.y0 - grow, b.x1 + grow, b.y1 + grow)
                 inside = _overlap(b, frame)
                 cost = 100.0 * (b.width * b.height - inside) + sum(_overlap(b, t) for t in taken)
+                if len(others) and _distance(b, others).min() < _distance(b, own[None])[0]:
+                    cost += ambiguous  # nearer another label's point than its own
                 if best is None or cost < best[0]:
                     best = (cost, (ux * d, uy * d), ha, va, b)
                 if cost == 0:
@@ -325,6 +339,8 @@ _KIND_STYLE: dict[str, dict[str, Any]] = {
 _KIND_TEXT = {"mission site": ("#0b3c6b", "bold", "normal"),
               "negated in a task": (NEGATED, "bold", "italic"),
               "avoided site": (AVOID, "bold", "normal"), "other site": ("0.35", "normal", "normal")}  # fmt: skip
+START_LABEL = {"fontsize": 7, "color": "#1b6e1b", "fontweight": "bold", "zorder": 9,
+               "bbox": {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.75}}  # fmt: skip
 _START = {"marker": "*", "s": 160, "color": START, "edgecolors": "white", "linewidths": 0.8,
           "zorder": 9}  # fmt: skip
 
@@ -511,8 +527,7 @@ def _draw_sites(ax: Any, sc: Any, plan: Sequence[str], kinds: dict[str, str]) ->
     x, y = sc.start
     ax.scatter([x], [y], **_START)
     obstacles.append(marker_box(ax, x, y, _START["s"]))
-    labels.append(("start", (x, y), {"fontsize": 7, "color": "#1b6e1b", "fontweight": "bold",
-                                     "zorder": 9}))  # fmt: skip
+    labels.append(("start", (x, y), START_LABEL))
     for s in sc.sites:
         kind = kinds[s.name]
         draw_site_marker(ax, s.x, s.y, kind)

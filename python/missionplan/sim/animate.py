@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from ..plot import (
-    START, _draw_map, draw_keepouts, draw_site_marker, label_props, legend,
+    START, START_LABEL, _draw_map, draw_keepouts, draw_site_marker, label_props, legend,
     legend_handle, marker_box, place_labels, require_matplotlib, scenario_negated_sites,
     tight_layout, view_bounds,
 )  # fmt: skip
@@ -45,13 +45,16 @@ def _view(result: Any) -> tuple[float, float, float, float]:
     return tuple(float(v) for v in result.static.bounds)
 
 
-def _figure(result: Any, width: float, dpi: float, extra_height: float):
+def _figure(result: Any, width: float, dpi: float, extra_height: float, side: float = 1.0):
+    """A Figure ``width`` inches wide whose axes, ``side`` inches narrower,
+    hold the view at equal aspect, with ``extra_height`` inches for the
+    title, labels and legend."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
     xmin, ymin, xmax, ymax = _view(result)
     aspect = (ymax - ymin) / max(xmax - xmin, 1e-9)
-    fig = Figure(figsize=(width, max(3.0, (width - 1.0) * aspect + extra_height)), dpi=dpi)
+    fig = Figure(figsize=(width, max(3.0, (width - side) * aspect + extra_height)), dpi=dpi)
     FigureCanvasAgg(fig)
     ax = fig.add_subplot(1, 1, 1)
     ax.set_xlim(xmin, xmax)
@@ -133,8 +136,7 @@ def _labels_and_marks(ax: Any, result: Any, plan_names: dict[str, str], size: fl
     ax.scatter([x], [y], marker="*", s=150, color=START, edgecolors="white", linewidths=0.8,
                zorder=6)  # fmt: skip
     obstacles.append(marker_box(ax, x, y, 150))
-    labels.append(("start", (x, y), {"fontsize": 7, "color": "#1b6e1b", "fontweight": "bold",
-                                     "zorder": 7}))  # fmt: skip
+    labels.append(("start", (x, y), dict(START_LABEL, zorder=7)))
     for name, p in plan_sites.items():
         obstacles.append(marker_box(ax, *p, size))
         labels.append((plan_names[name], p, dict(label_props("mission site"), zorder=7)))
@@ -169,7 +171,7 @@ def plot_run(result: Any, path: str | os.PathLike[str] | None = None, *, dpi: in
     driven trajectory coloured by speed, visits numbered, collisions and
     recoveries marked. Returns the Figure."""
     require_matplotlib()
-    fig, ax = _figure(result, 9.0, 100, 1.8)
+    fig, ax = _figure(result, 9.0, 100, 1.6, side=2.0)
     entries = _draw_static(ax, result)
     _draw_guides(ax, result)
     tr = result.trajectory
@@ -191,7 +193,7 @@ def plot_run(result: Any, path: str | os.PathLike[str] | None = None, *, dpi: in
         r = np.array([(e["x"], e["y"]) for e in m.recoveries])
         handles.append(ax.scatter(r[:, 0], r[:, 1], marker="D", s=28, color=RECOVERY, zorder=8,
                                   edgecolors="white", linewidths=0.5,
-                                  label=f"recovery ({len(r)})"))  # fmt: skip
+                                  label=f"recovery ({len(r)})", gid="recovery"))  # fmt: skip
     ax.set_title(title or _title(result), fontsize=9)
     kinds = [k for n, _, k in _other_sites(result, plan_sites)]
     legend(ax, handles + [_done_handle(True), _done_handle(False)]
@@ -314,7 +316,7 @@ class Animation:
                                                     reverse=True)]
                + [_recovery_handle(), _collision_handle()]
                + [legend_handle(k) for k in ("start", *entries)], rows=2)  # fmt: skip
-        tight_layout(fig, pad=0.4)
+        tight_layout(fig, pad=1.0)
         _labels_and_marks(ax, r, {n: n for n in self.names})
         renderer = fig.canvas.get_renderer()
         height = fig.bbox.height
