@@ -402,7 +402,9 @@ class Animation:
         done = np.array([self.visit_times.get(n, math.inf) <= t + 1e-9 for n in self.names])
         self.site_dots.set_facecolor(np.where(done, DONE, TODO))
         self.collision_marks.set_offsets(self.collisions[self.collisions[:, 0] <= t + 1e-9, 1:])
-        self.recovery_marks.set_offsets(self.recoveries[self.recoveries[:, 0] <= t + 1e-9, 1:])
+        # A recovery's time is that of the command starting it; its state is
+        # the next step's.
+        self.recovery_marks.set_offsets(self.recoveries[self.recoveries[:, 0] < t - 1e-9, 1:])
         state = r.states[k] if r.states is not None else "driving"
         recovering = state.startswith("recovery")
         self.halo.set_edgecolor(RECOVERY if recovering else ROBOT)
