@@ -165,8 +165,11 @@ def view_bounds(sc: Any, margin: float | None = None) -> tuple[float, float, flo
     if sc.map is not None:
         known = known_bounds(sc.map)
         if known is not None:
-            x0, y0, x1, y1 = max(bx0, known[0]), max(by0, known[1]), min(bx1, known[2]), min(
-                by1, known[3]
+            x0, y0, x1, y1 = (
+                max(bx0, known[0]),
+                max(by0, known[1]),
+                min(bx1, known[2]),
+                min(by1, known[3]),
             )
             if x0 >= x1 or y0 >= y1:
                 x0, y0, x1, y1 = bx0, by0, bx1, by1

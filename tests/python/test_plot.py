@@ -12,13 +12,19 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from missionplan.maps import load_map  # noqa: E402
-from missionplan.mission import compile_mission  # noqa: E402
-from missionplan.planning import RoadmapCache, ScenarioPlanner  # noqa: E402
-from missionplan.plot import (  # noqa: E402
-    NEGATED, known_bounds, label_extent, marker_box, negated_sites, plot_scenario, view_bounds,
-)  # fmt: skip
-from missionplan.scenario import load_scenario, parse_scenario  # noqa: E402
+from missionplan.maps import load_map
+from missionplan.mission import compile_mission
+from missionplan.planning import RoadmapCache, ScenarioPlanner
+from missionplan.plot import (
+    NEGATED,
+    known_bounds,
+    label_extent,
+    marker_box,
+    negated_sites,
+    plot_scenario,
+    view_bounds,
+)
+from missionplan.scenario import load_scenario, parse_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 SANDBOX = ROOT / "examples" / "maps" / "tb3_sandbox.yaml"
@@ -82,7 +88,8 @@ def test_view_is_the_known_area_of_the_sandbox_with_a_margin():
 
 def test_view_without_a_map_is_the_bounds():
     sc = parse_scenario(
-        "bounds: 0 0 12 8\nrobot radius: 0.3\nstart: 1 1\nsite A: 6 4\nmission:\n    A\n", "b.mission"
+        "bounds: 0 0 12 8\nrobot radius: 0.3\nstart: 1 1\nsite A: 6 4\nmission:\n    A\n",
+        "b.mission",
     )
     assert view_bounds(sc) == (0.0, 0.0, 12.0, 8.0)
 
@@ -140,7 +147,9 @@ def test_keepout_mask_and_avoided_discs_drawn_and_negated_sites_marked_apart():
     desk = marker_at("DESK")
     assert any(np.allclose(c.get_edgecolor()[0][:3], _rgb(NEGATED)) for c in desk)
     for name in ("QA1", "IN1"):  # mission sites: not in the negated style
-        assert not any(np.allclose(c.get_edgecolor()[0][:3], _rgb(NEGATED)) for c in marker_at(name))
+        assert not any(
+            np.allclose(c.get_edgecolor()[0][:3], _rgb(NEGATED)) for c in marker_at(name)
+        )
     legend = [t.get_text() for t in fig.legends[0].get_texts()]
     assert {"negated in a task", "avoided site", "keep-out region", "keep-out disc"} <= set(legend)
 
@@ -152,7 +161,9 @@ def _rgb(colour):
 
 
 def test_negated_sites_are_those_under_an_odd_number_of_nots():
-    m = compile_mission("!(A & !B) | atleast(1, !C, D) ; !(E | F) ; G & !G2", list("ABCDEFG") + ["G2"])
+    m = compile_mission(
+        "!(A & !B) | atleast(1, !C, D) ; !(E | F) ; G & !G2", list("ABCDEFG") + ["G2"]
+    )
     assert negated_sites(m) == {"A", "C", "E", "F", "G2"}
     sc = load_scenario(ROOT / "examples" / "office_mission8.mission")
     assert negated_sites(compile_mission(sc.mission, sc.site_names, sc.avoid)) == {"L"}

@@ -13,15 +13,21 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from matplotlib.colors import to_rgb  # noqa: E402
-from missionplan.planning import RoadmapCache  # noqa: E402
-from missionplan.scenario import load_scenario  # noqa: E402
-from missionplan.sim import Leg, Route, SimConfig, Simulation, simulate  # noqa: E402
-from missionplan.sim.animate import (  # noqa: E402
-    PERSON, RECOVERY, ROBOT, Animation, animate_run, plot_run, site_counter,
-)  # fmt: skip
-from PIL import Image  # noqa: E402
-from sim_worlds import corridor_world  # noqa: E402
+from matplotlib.colors import to_rgb
+from missionplan.planning import RoadmapCache
+from missionplan.scenario import load_scenario
+from missionplan.sim import Leg, Route, SimConfig, Simulation, simulate
+from missionplan.sim.animate import (
+    PERSON,
+    RECOVERY,
+    ROBOT,
+    Animation,
+    animate_run,
+    plot_run,
+    site_counter,
+)
+from PIL import Image
+from sim_worlds import corridor_world
 
 ROOT = Path(__file__).resolve().parents[2]
 SANDBOX = ROOT / "examples" / "maps" / "tb3_sandbox.yaml"
@@ -81,7 +87,7 @@ def run(sandbox):
 def pixel(anim: Animation, image, x: float, y: float) -> np.ndarray:
     """The RGB (0..255) at (x, y) metres in an image of the animation."""
     px, py = anim.ax.transData.transform((x, y))
-    w, h = anim.size
+    h = anim.size[1]
     return np.asarray(image.convert("RGB"), dtype=int)[int(h - py), int(px)]
 
 
@@ -106,7 +112,9 @@ def test_animation_is_800_px_wide_and_every_frame_shows_the_keepouts(run, tmp_pa
     region = [(x, y) for x in np.linspace(x0 + 0.05, x1 - 0.05, 4)
               for y in np.linspace(y0 + 0.05, y1 - 0.05, 3)]  # fmt: skip
     wx, wy = run.scenario.site("WET").point
-    ring = [(wx + 0.24 * np.cos(a), wy + 0.24 * np.sin(a)) for a in np.linspace(0, 2 * np.pi, 17)[:-1]]
+    ring = [
+        (wx + 0.24 * np.cos(a), wy + 0.24 * np.sin(a)) for a in np.linspace(0, 2 * np.pi, 17)[:-1]
+    ]
     renderer = anim.fig.canvas.get_renderer()
     label_boxes = [t.get_window_extent(renderer) for t in anim.ax.texts if t.get_gid() == "label"]
     checked = 0
@@ -122,8 +130,10 @@ def test_animation_is_800_px_wide_and_every_frame_shows_the_keepouts(run, tmp_pa
                 c = np.vstack([run.agents[k].reshape(-1, 2), run.trajectory[k, 1:3]])
                 r = np.append(run.agent_radii, 2 * run.robot_radius)
                 near_p = np.asarray(p) + [(0, 0), (0.03, 0), (-0.03, 0), (0, 0.03), (0, -0.03)]
-                cone = anim.cone.get_visible() and MplPath(anim.cone.get_xy()).contains_points(
-                    near_p).any()  # its antialiased edge too
+                cone = (
+                    anim.cone.get_visible()
+                    and MplPath(anim.cone.get_xy()).contains_points(near_p).any()
+                )  # its antialiased edge too
                 d = anim.ax.transData.transform(p)
                 return bool((np.hypot(*(c - p).T) < r + 0.05).any() or cone
                             or any(b.contains(*d) for b in label_boxes))  # fmt: skip
@@ -144,7 +154,7 @@ def test_robot_in_its_own_colour_with_its_sensor_cone(run):
     k = next(k for k, s in enumerate(run.states)
              if s == "driving" and k > 20 and np.isfinite(run.scans[k]).all())  # fmt: skip
     image = anim.render(k)
-    t, x, y, th = run.trajectory[k, :4]
+    x, y, th = run.trajectory[k, 1:4]
     r = run.robot_radius
     body = pixel(anim, image, x - 0.5 * r * np.cos(th), y - 0.5 * r * np.sin(th))
     assert near(body, ROBOT) and not near(body, PERSON)
@@ -191,7 +201,7 @@ def test_recoveries_shown_as_they_happen():
     k0 = next(k for k, s in enumerate(res.states) if s.startswith("recovery"))
     anim = Animation(res)
     assert k0 in anim.frames()
-    w, h = anim.size
+    h = anim.size[1]
     band = slice(0, int(h - anim.ax.get_window_extent().y1))  # the captions above the map
 
     def caption_pixels(image):

@@ -21,10 +21,21 @@ from typing import Any
 import numpy as np
 
 from ..plot import (
-    START, START_LABEL, _draw_map, draw_keepouts, draw_site_marker, label_props, legend,
-    legend_handle, marker_box, place_labels, require_matplotlib, scenario_negated_sites,
-    tight_layout, view_bounds,
-)  # fmt: skip
+    START,
+    START_LABEL,
+    _draw_map,
+    draw_keepouts,
+    draw_site_marker,
+    label_props,
+    legend,
+    legend_handle,
+    marker_box,
+    place_labels,
+    require_matplotlib,
+    scenario_negated_sites,
+    tight_layout,
+    view_bounds,
+)
 
 __all__ = ["animate_run", "plot_run", "site_counter"]
 
@@ -484,4 +495,3 @@ def _collision_handle() -> Any:
 
     return Line2D([], [], linestyle="none", marker="x", markersize=6, color="red",
                   markeredgewidth=1.5, label="collision")  # fmt: skip
-

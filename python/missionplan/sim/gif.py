@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, Self
 
 __all__ = ["GifWriter", "blends"]
 
@@ -61,10 +61,10 @@ class GifWriter:
         else:
             self.images.append(image.quantize(colors=64, method=Image.Quantize.FASTOCTREE))
 
-    def __enter__(self) -> GifWriter:
+    def __enter__(self) -> Self:
         return self
 
-    def __exit__(self, kind: Any, *_: Any) -> None:
+    def __exit__(self, kind: type[BaseException] | None, *_: object) -> None:
         if kind is None and self.images:
             first, *rest = self.images
             first.save(self.path, save_all=True, append_images=rest, duration=self.duration,
