@@ -245,6 +245,9 @@ def animate_run(result: Any, path: str | os.PathLike[str], *, fps: int = 10,
     recovery. Returns the number of frames."""
     from .gif import GifWriter
 
+    for name, value in (("fps", fps), ("frame_dt", frame_dt), ("max_frames", max_frames)):
+        if value is not None and not value > 0:
+            raise ValueError(f"animate_run: {name} must be > 0 (got {value!r})")
     require_matplotlib()
     animation = Animation(result, width_px=max(800, int(width_px)), dpi=dpi)
     frames = animation.frames(frame_dt, max_frames)

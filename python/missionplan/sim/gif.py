@@ -35,31 +35,27 @@ def blends(colours: Sequence[str], unders: Sequence[str],
 class GifWriter:
     """``with GifWriter(path, fps, palette) as gif: gif.add(image)`` for
     each frame (a Pillow RGB image); the file is written on leaving the
-    block. ``palette``: up to 256 RGB colours every frame is mapped to
-    (nearest colour, no dithering); None: each frame gets its own."""
+    block. ``palette``: the 1 to 256 RGB colours every frame is mapped to
+    (the nearest, no dithering)."""
 
-    def __init__(self, path: str | os.PathLike[str], fps: float = 10,
-                 palette: Sequence[tuple[int, int, int]] | None = None) -> None:  # fmt: skip
+    def __init__(self, path: str | os.PathLike[str], fps: float,
+                 palette: Sequence[tuple[int, int, int]]) -> None:  # fmt: skip
         from PIL import Image
 
+        colours = list(dict.fromkeys(tuple(int(v) for v in c) for c in palette))
+        if not 1 <= len(colours) <= 256:
+            raise ValueError(f"a GIF palette has 1 to 256 colours (got {len(colours)})")
         self.path = os.fspath(path)
         self.duration = round(1000 / fps)
         self.images: list[Any] = []
-        self._palette = None
-        if palette is not None:
-            colours = list(dict.fromkeys(tuple(int(v) for v in c) for c in palette))[:256]
-            flat = [v for c in colours for v in c]
-            pal = Image.new("P", (1, 1))
-            pal.putpalette(flat + flat[-3:] * (256 - len(colours)))
-            self._palette = pal
+        flat = [v for c in colours for v in c]
+        self._palette = Image.new("P", (1, 1))
+        self._palette.putpalette(flat + flat[-3:] * (256 - len(colours)))
 
     def add(self, image: Any) -> None:
         from PIL import Image
 
-        if self._palette is not None:
-            self.images.append(image.quantize(palette=self._palette, dither=Image.Dither.NONE))
-        else:
-            self.images.append(image.quantize(colors=64, method=Image.Quantize.FASTOCTREE))
+        self.images.append(image.quantize(palette=self._palette, dither=Image.Dither.NONE))
 
     def __enter__(self) -> Self:
         return self
