@@ -44,6 +44,7 @@ OTHER_ROBOT = "#7b3fb5"
 ROBOT = "#0d2f8f"
 CONE = "#2979ff"
 NOSE = "#ffeb3b"
+CONE_ALPHA = 0.18
 RECOVERY = "#c2185b"
 DONE = "#2ca02c"
 TODO = "#d62728"
@@ -282,8 +283,8 @@ class Animation:
             self.visit_times.setdefault(n, t)
         (self.trail,) = ax.plot([], [], color="black", linewidth=1.0, zorder=5)
         self.radius = radius = r.robot_radius
-        self.cone = Polygon(np.zeros((3, 2)), closed=True, facecolor=CONE, alpha=0.18, zorder=4,
-                            linewidth=0)  # fmt: skip
+        self.cone = Polygon(np.zeros((3, 2)), closed=True, facecolor=CONE, alpha=CONE_ALPHA,
+                            zorder=4, linewidth=0)  # fmt: skip
         self.halo = Circle(r.start, radius, fill=False, edgecolor=ROBOT, linewidth=1.4, zorder=9)
         self.body = Circle(r.start, radius, facecolor=ROBOT, edgecolor="white", linewidth=0.8,
                            zorder=10)  # fmt: skip
@@ -360,21 +361,22 @@ class Animation:
         return int(w), int(h)
 
     def palette(self) -> list[tuple[int, int, int]]:
-        """The GIF's colours: the background's and those of the moving
-        parts, blended over white, grey and black (the edges' antialiasing)."""
+        """The GIF's colours: the background's, as they are and under the
+        translucent sensor cone, and those of the moving parts blended over
+        white, grey and black (their edges' antialiasing)."""
+        from matplotlib.colors import to_rgb
         from PIL import Image
 
         from .gif import blends
 
-        w, h = self.size
-        still = Image.frombuffer("RGBA", (w, h), np.asarray(self.fig.canvas.buffer_rgba()).copy(),
-                                 "raw", "RGBA", 0, 1).convert("RGB")  # fmt: skip
-        q = still.quantize(colors=120, method=2)
-        base = np.array(q.getpalette()[: 3 * 120], dtype=int).reshape(-1, 3)
+        still = np.asarray(self.fig.canvas.buffer_rgba())[..., :3].astype(float)
+        coned = (1 - CONE_ALPHA) * still + CONE_ALPHA * 255 * np.array(to_rgb(CONE))
+        both = np.vstack([still, coned]).round().astype(np.uint8)
+        q = Image.fromarray(both, "RGB").quantize(colors=150, method=Image.Quantize.FASTOCTREE)
+        base = np.array(q.getpalette()[: 3 * 150], dtype=int).reshape(-1, 3)
         moving = [PERSON, OTHER_ROBOT, ROBOT, RECOVERY, DONE, TODO, "#ff0000", NOSE, "#000000",
                   "#ffffff"]  # fmt: skip
-        cone = [_blend(CONE, under, 0.18) for under in ("#ffffff", "#9e9e9e", "#000000")]
-        return [tuple(c) for c in base] + blends(moving + cone, ("#ffffff", "#9e9e9e", "#000000"))
+        return [tuple(c) for c in base] + blends(moving, ("#ffffff", "#9e9e9e", "#000000"))
 
     def frames(self, frame_dt: float | None = None, max_frames: int = 200) -> list[int]:
         """The steps drawn: every ``frame_dt`` s, the last step, and the
@@ -463,13 +465,6 @@ def _fonts(size_px: float) -> tuple[Any, Any]:
         except OSError:  # pragma: no cover - matplotlib ships DejaVu Sans
             out.append(ImageFont.load_default())
     return out[0], out[1]
-
-
-def _blend(colour: str, under: str, alpha: float) -> str:
-    from matplotlib.colors import to_hex, to_rgb
-
-    c, u = np.array(to_rgb(colour)), np.array(to_rgb(under))
-    return to_hex(alpha * c + (1 - alpha) * u)
 
 
 def _robot_handle() -> Any:
