@@ -6,6 +6,7 @@ the keep-outs and the recoveries."""
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -15,6 +16,7 @@ pytest.importorskip("matplotlib")
 
 from matplotlib.colors import to_rgb
 from missionplan.planning import RoadmapCache
+from missionplan.plot import label_extent
 from missionplan.scenario import load_scenario
 from missionplan.sim import Leg, Route, SimConfig, Simulation, simulate
 from missionplan.sim.animate import (
@@ -228,5 +230,11 @@ def test_trajectory_plot_draws_the_keepouts_and_crops(run, tmp_path):
     assert any(np.allclose(c, run.scenario.site("WET").point, atol=0.02) for c in centres)
     x0, x1 = ax.get_xlim()
     assert x1 - x0 < 7.0  # the 5.7 m arena, not the 19.2 m image
-    labels = {t.get_text().split(" (")[0] for t in ax.texts if t.get_gid() == "label"}
-    assert {"start", "PACK", "LAB", "WET", "DOOR"} <= labels
+    texts = [t for t in ax.texts if t.get_gid() == "label"]
+    assert {"start", "PACK", "LAB", "WET", "DOOR"} <= {t.get_text().split(" (")[0] for t in texts}
+    renderer = fig.canvas.get_renderer()
+    boxes = [label_extent(t, renderer) for t in texts]
+    assert not any(a.overlaps(b) for a, b in itertools.combinations(boxes, 2))
+    frame = ax.get_window_extent(renderer)
+    assert all(frame.x0 <= b.x0 and b.x1 <= frame.x1 and frame.y0 <= b.y0 and b.y1 <= frame.y1
+               for b in boxes)  # fmt: skip
