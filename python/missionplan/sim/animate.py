@@ -208,7 +208,8 @@ def plot_run(result: Any, path: str | os.PathLike[str] | None = None, *, dpi: in
                                   label=f"recovery ({len(r)})", gid="recovery"))  # fmt: skip
     ax.set_title(title or _title(result), fontsize=9)
     kinds = [k for n, _, k in _other_sites(result, plan_sites)]
-    legend(ax, handles + [_done_handle(True), _done_handle(False)]
+    todo = [_done_handle(False)] if set(plan_sites) - set(visited) else []
+    legend(ax, handles + [_done_handle(True)] + todo
            + [legend_handle(k) for k in sorted(set(kinds), reverse=True)]
            + [legend_handle(e) for e in ["start"] + entries], rows=2)  # fmt: skip
     tight_layout(fig)
@@ -233,8 +234,13 @@ def _title(result: Any) -> str:
     name = getattr(result.scenario, "name", None) or "run"
     return (
         f"{name}: {'success' if m.success else 'failed'}, {m.time:.0f} s, {m.distance:.1f} m "
-        f"(plan {m.plan_cost:.1f} m), {len(m.collisions)} collisions, {len(m.replans)} replan(s)"
+        f"(plan {m.plan_cost:.1f} m), {_count(len(m.collisions), 'collision')}, "
+        f"{_count(len(m.replans), 'replan')}"
     )
+
+
+def _count(n: int, what: str) -> str:
+    return f"{n} {what}" + ("" if n == 1 else "s")
 
 
 def animate_run(result: Any, path: str | os.PathLike[str], *, fps: int = 10,
