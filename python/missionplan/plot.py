@@ -28,7 +28,7 @@ import numpy as np
 from .maps import FREE, OCCUPIED, UNKNOWN
 
 __all__ = [
-    "PlotUnavailable", "draw_keepouts", "known_bounds", "label_extent", "negated_sites",
+    "PlotUnavailable", "check_picture_path", "draw_keepouts", "known_bounds", "label_extent", "negated_sites",
     "place_labels", "plot_plan", "plot_scenario", "require_matplotlib", "view_bounds",
 ]  # fmt: skip
 
@@ -54,6 +54,33 @@ def require_matplotlib() -> None:
             "drawing needs matplotlib, which is not installed: pip install 'missionplan[plot]' "
             "(or pip install matplotlib)"
         ) from None
+
+
+def check_picture_path(path: str | os.PathLike[str], flag: str, *, animation: bool = False) -> None:
+    """Raises :class:`~missionplan.InputError` naming ``flag`` when no
+    picture can be written to ``path``: its folder does not exist, or its
+    extension is not a format matplotlib writes (``.png``, ``.svg``,
+    ``.pdf``, ...) or, for an ``animation``, not ``.gif``. Call it before the
+    work whose result is drawn."""
+    from .errors import InputError
+
+    p = os.fspath(path)
+    folder = os.path.dirname(p) or "."
+    if not os.path.isdir(folder):
+        raise InputError.of(flag, f"cannot write {p}: the folder {folder} does not exist")
+    ext = os.path.splitext(p)[1].lower()
+    if animation:
+        if ext != ".gif":
+            raise InputError.of(flag, f"expected a .gif file name (got {p})")
+        return
+    require_matplotlib()
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    formats = sorted(FigureCanvasBase.get_supported_filetypes())
+    if ext[1:] not in formats:
+        raise InputError.of(
+            flag, f"expected a file name ending in .{', .'.join(formats)} (got {p})"
+        )
 
 
 def plot_plan(planned: Any, path: str | os.PathLike[str] | None = None, **kwargs: Any):

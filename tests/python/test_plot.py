@@ -167,3 +167,17 @@ def test_negated_sites_are_those_under_an_odd_number_of_nots():
     assert negated_sites(m) == {"A", "C", "E", "F", "G2"}
     sc = load_scenario(ROOT / "examples" / "office_mission8.mission")
     assert negated_sites(compile_mission(sc.mission, sc.site_names, sc.avoid)) == {"L"}
+
+
+@pytest.mark.parametrize(
+    ("name", "message"),
+    [
+        ("plan.xyz", "--plot: expected a file name ending in"),
+        ("nowhere/plan.png", "--plot: cannot write"),
+    ],
+)
+def test_plot_to_a_bad_file_name_exit_2(tmp_path, cli, name, message):
+    path = tmp_path / "close.mission"
+    path.write_text(CLOSE_SITES)
+    status, out, err = cli("plan", path, "--plot", tmp_path / name)
+    assert status == 2 and out == "" and message in err and "Traceback" not in err

@@ -238,3 +238,18 @@ def test_trajectory_plot_draws_the_keepouts_and_crops(run, tmp_path):
     frame = ax.get_window_extent(renderer)
     assert all(frame.x0 <= b.x0 and b.x1 <= frame.x1 and frame.y0 <= b.y0 and b.y1 <= frame.y1
                for b in boxes)  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("flag", "name", "message"),
+    [
+        ("--animate", "run.png", "--animate: expected a .gif file name"),
+        ("--animate", "nowhere/run.gif", "--animate: cannot write"),
+        ("--plot", "run.xyz", "--plot: expected a file name ending in"),
+    ],
+)
+def test_bad_picture_file_names_exit_2_before_the_run(cli, tmp_path, flag, name, message):
+    status, out, err = cli("simulate", tmp_path / "never-read.mission", flag, tmp_path / name)
+    # Reported before the scenario is even read (it does not exist).
+    assert status == 2 and out == "" and message in err and "Traceback" not in err
+    assert not list(tmp_path.glob("run*"))

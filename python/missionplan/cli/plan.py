@@ -80,12 +80,13 @@ def make_planner(args: argparse.Namespace) -> ScenarioPlanner:
 
 def run(args: argparse.Namespace) -> int:
     if args.plot:
-        from ..plot import PlotUnavailable, require_matplotlib
+        from ..plot import PlotUnavailable, check_picture_path, require_matplotlib
 
         try:
             require_matplotlib()
         except PlotUnavailable as e:
             raise InputError.of("--plot", str(e)) from None
+        check_picture_path(args.plot, "--plot")
     planner = make_planner(args)
     display = ProgressLine(args.solver)
     try:

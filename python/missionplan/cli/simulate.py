@@ -114,11 +114,24 @@ def _config(args: argparse.Namespace):
         raise
 
 
+def _check_pictures(args: argparse.Namespace) -> None:
+    """Bad picture file names are reported before the run, not after it."""
+    from ..plot import PlotUnavailable, check_picture_path
+
+    for flag, path, animation in (("--plot", args.plot, False), ("--animate", args.animate, True)):
+        if path:
+            try:
+                check_picture_path(path, flag, animation=animation)
+            except PlotUnavailable as e:
+                raise InputError.of(flag, str(e)) from None
+
+
 def run(args: argparse.Namespace) -> int:
     from ..scenario import load_scenario
     from ..sim import simulate
 
     config = _config(args)
+    _check_pictures(args)
     scenario = load_scenario(args.scenario)
     for w in scenario.warnings:
         warn(w)
