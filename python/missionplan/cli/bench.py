@@ -11,7 +11,7 @@ from pathlib import Path
 from ..errors import InputError
 from .common import EXIT_OK
 
-NAMES = ("convergence", "runtime", "deviation", "exact", "public", "deap")
+NAMES = ("convergence", "runtime", "deviation", "exact", "public", "deap", "navigation")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -20,7 +20,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="run a benchmark or one of the paper's experiments",
         description="Run an experiment: convergence (Fig. 6), runtime (Fig. 7), deviation "
         "(Figs. 8, 9), exact (ucs vs exact), public (TSPLIB / GTSPLIB with known optima, "
-        "optionally against peers), deap (the paper's GA in DEAP: speed ratio). Writes "
+        "optionally against peers), deap (the paper's GA in DEAP: speed ratio), navigation "
+        "(the simulated robot among people on the bundled scenarios). Writes "
         "NAME.csv, NAME.md and bench_NAME.png. Runs stopped by time depend on the machine.",
     )
     p.add_argument("name", metavar="NAME", choices=NAMES, help=" | ".join(NAMES))
@@ -42,6 +43,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--instances", default="", metavar="LIST",
                    help="public: comma-separated instance names (default: the mode's)")  # fmt: skip
     p.add_argument("--budgets", default="", metavar="LIST", help="public: time budgets in seconds")
+    p.add_argument("--scenarios", default="", metavar="LIST",
+                   help="navigation: comma-separated scenarios (default: all: office7, office8, "
+                   "office9, depot, warehouse, tb3_sandbox)")  # fmt: skip
+    p.add_argument("--people", default="", metavar="LIST",
+                   help="navigation: comma-separated people counts (default 0,10,20,40)")  # fmt: skip
+    p.add_argument("--models", default="", metavar="LIST",
+                   help="navigation: people models (default social-force,walkers)")  # fmt: skip
     p.set_defaults(run=run)
 
 
@@ -60,6 +68,27 @@ def run(args: argparse.Namespace) -> int:
         dask_scheduler=args.dask_scheduler, seeds=args.seeds, shape=args.shape,
         peers=tuple(p for p in args.peers.split(",") if p),
     )  # fmt: skip
+    if args.name == "navigation":
+        from ..bench import navigation
+
+        scen = tuple(s for s in args.scenarios.split(",") if s)
+        for s in scen:
+            if s not in navigation.SCENARIOS:
+                raise InputError.of("--scenarios", f"unknown scenario {s!r} (known: "
+                                    f"{', '.join(navigation.SCENARIOS)})")  # fmt: skip
+        try:
+            people = tuple(int(n) for n in args.people.split(",") if n)
+        except ValueError:
+            raise InputError.of("--people", f"expected integers, got {args.people!r}") from None
+        if any(n < 0 or n > 500 for n in people):
+            raise InputError.of("--people", "each count must be between 0 and 500")
+        models = tuple(m for m in args.models.split(",") if m)
+        for m in models:
+            if m not in navigation.MODELS:
+                raise InputError.of("--models", f"unknown model {m!r} (known: "
+                                    f"{', '.join(navigation.MODELS)})")  # fmt: skip
+        sys.stdout.write(navigation.run(opts, scenarios=scen, people=people, models=models))
+        return EXIT_OK
     if args.name in ("public", "deap"):
         from ..bench import public
 

@@ -17,8 +17,9 @@ class Collision:
     ``other`` ("wall" or an agent's label such as "person 3");
     ``robot_speed`` at the start; ``robot_closing`` and ``other_closing``
     how fast each was moving towards the other (m/s). ``robot_at_fault``:
-    the robot was moving and closing faster than the other (a wall never
-    moves); otherwise the other ran into the robot."""
+    the robot was moving towards the other (closing at more than 2 cm/s) and
+    closing at least as fast as the other (a wall never moves); otherwise the
+    other ran into the robot."""
 
     time: float
     other: str
@@ -30,7 +31,7 @@ class Collision:
 
     @property
     def robot_at_fault(self) -> bool:
-        return (abs(self.robot_speed) > 0.02 and self.robot_closing > 0.0
+        return (abs(self.robot_speed) > 0.02 and self.robot_closing > 0.02
                 and self.robot_closing >= self.other_closing)
 
 

@@ -203,6 +203,7 @@ class Navigator:
         self.visits: list[tuple[str, float]] = []
         self.blocked_for = 0.0
         self.blocked_site: str | None = None  # set when the timeout passes
+        self.site_unavailable = False  # the current site is declared unavailable
         self.dwell_until: float | None = None
         self.reguides = 0
         self.last_reguide = -math.inf
@@ -340,7 +341,7 @@ class Navigator:
                 state = "done" if self.done else "dwelling"
                 return Command(0.0, 0.0, r.theta, (r.x, r.y), math.inf, state=state, events=events)
             leg = self.legs[self.leg]
-        self._update_blocked(t, leg, centers, radii)
+        self._update_blocked(t, leg, centers, radii, velocities)
 
         goal = self.local_goal()
         # The stall detector and the recovery behaviours.
@@ -438,8 +439,51 @@ class Navigator:
         v = self._speed(c_drive, err, centers, radii)
         site_dist = float(np.hypot(*(leg.point - here)))
         v = min(v, math.sqrt(2 * r.max_accel * site_dist) + 0.05)
+        v = self._monitor(v, w, centers, radii, velocities)
         state = "driving" if v > 1e-3 or abs(err) > 0.05 else "waiting"
         return Command(v, w, heading, (float(goal[0]), float(goal[1])), c_heading, scan, state)
+
+    def _monitor(self, v: float, w: float, centers: np.ndarray, radii: np.ndarray,
+                 velocities: np.ndarray | None) -> float:  # fmt: skip
+        """A collision monitor (as Nav2's): 0 when driving at ``v`` for the
+        next step would bring the robot's disc within 1 cm of someone, who
+        keeps walking at their velocity."""
+        if v <= 0:
+            return v
+        r = self.robot
+        dt = self.config.dt
+        th = r.theta + w * dt / 2
+        v = self._wall_monitor(v, th)
+        if v <= 0 or not len(centers):
+            return v
+        nxt = np.array([r.x + v * dt * math.cos(th), r.y + v * dt * math.sin(th)])
+        there = centers + (velocities * dt if velocities is not None else 0.0)
+        gap_next = np.hypot(*(there - nxt).T) - radii - r.radius
+        gap_now = np.hypot(*(there - (r.x, r.y)).T) - radii - r.radius
+        # Only those it would get closer to: moving away from someone it
+        # already touches is allowed.
+        if ((gap_next < 0.01) & (gap_next < gap_now)).any():
+            return 0.0
+        return v
+
+    def _wall_monitor(self, v: float, th: float) -> float:
+        """The fastest of v, v/2, v/4 from which the robot could still brake
+        to a stop before touching a wall (the core's exact motion check along
+        the braking distance), else 0. The sensor's rays sample the walls;
+        this check does not."""
+        r = self.robot
+        dt = self.config.dt
+        here = (r.x, r.y)
+        c, s_ = math.cos(th), math.sin(th)
+        if not self.static.workspace.is_valid(r.x, r.y):
+            return v  # already touching: the speed law decides
+        for u in (v, v / 2, v / 4):
+            if u < 0.02:
+                break
+            d = u * dt + u * u / (2 * r.max_accel) + 0.01
+            if self.static.visible(here, (r.x + d * c, r.y + d * s_)):
+                return u
+        return 0.0
 
     # -- recovery behaviours -----------------------------------------------------------
 
@@ -479,7 +523,7 @@ class Navigator:
                     return Command(0.0, cfg.heading_gain * err, rec.heading, goal_t, 0.0, state=state)
                 scan = self.sensor.scan(r.x, r.y, rec.heading, *self._sensed(centers, radii, None))
                 c = float(self._clearances(scan, np.array([rec.heading, r.theta]))[0])
-                v = self._speed(c, err, centers, radii)
+                v = self._monitor(self._speed(c, err, centers, radii), 0.0, centers, radii, None)
                 if v > 1e-3:
                     return Command(v, cfg.heading_gain * err, rec.heading, goal_t, c, scan, state)
         elif name == "reroute":
@@ -554,16 +598,23 @@ class Navigator:
         self.recovery.progressed()
         self.stall_exhausted = False
 
-    def _update_blocked(self, t: float, leg: Leg, centers: np.ndarray, radii: np.ndarray) -> None:
+    def _update_blocked(self, t: float, leg: Leg, centers: np.ndarray, radii: np.ndarray,
+                        velocities: np.ndarray | None = None) -> None:  # fmt: skip
         cfg = self.config
         r = self.robot
         since = cfg.unavailable.get(leg.name)
-        blocked = since is not None and t >= since
+        self.site_unavailable = since is not None and t >= since
+        blocked = self.site_unavailable
         if not blocked and len(centers):
             near = math.hypot(leg.point[0] - r.x, leg.point[1] - r.y) <= cfg.block_radius
             if near:
                 d = np.hypot(*(centers - leg.point).T)
-                blocked = bool((d < radii + r.radius).any())
+                on = d < radii + r.radius
+                if velocities is not None and len(velocities) == len(centers):
+                    # Someone standing there (people walking through a
+                    # busy spot do not block it).
+                    on &= np.hypot(velocities[:, 0], velocities[:, 1]) < 0.2
+                blocked = bool(on.any())
         if not blocked:
             self.blocked_since = None
         elif self.blocked_since is None:

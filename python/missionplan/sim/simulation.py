@@ -218,12 +218,18 @@ class Simulation:
                         replans.append(outcome.describe().replace(" blocked;", f" {why};", 1))
                         event = (event + "; " if event else "") + f"replan ({site} {why})"
                         if outcome.legs is None:
-                            if not stall:
+                            if not stall and nav.site_unavailable:
                                 stop_reason = f"replanning impossible: {outcome.reason}"
                                 break
-                            # Stuck, and the site cannot be given up: keep
-                            # trying the recoveries (the time limit decides).
-                            nav.recovery.restart()
+                            # People in the way (on the site or the passage),
+                            # and the site cannot be given up: wait for them
+                            # and keep trying the recoveries (the time limit
+                            # decides).
+                            if stall:
+                                nav.recovery.restart()
+                            else:
+                                nav.blocked_site = None
+                                nav.blocked_since = t
                         else:
                             excluded.append(site)
                             guide_done += sum(_length(leg.path) for leg in nav.legs[: nav.leg])
@@ -457,7 +463,8 @@ def simulate(
         return sim.run()
 
     result = run(config)
-    if baseline and (config.people or config.robots or config.routes):
+    interrupted = result.metrics.stop_reason.startswith("interrupted")
+    if baseline and not interrupted and (config.people or config.robots or config.routes):
         # The same run with nobody about, for the time ratio.
         empty = run(dataclasses.replace(config, people=0, robots=0, routes=[]))
         if empty.metrics.success:

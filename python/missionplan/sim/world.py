@@ -215,6 +215,7 @@ class Agents:
         self.best_dist = np.full(n, np.inf)  # to the current waypoint
         self.progress_t = np.zeros(n)
         self.walls = WallIndex(static) if n else None
+        self._walls_cache: tuple[np.ndarray, np.ndarray] | None = None
         for i, r in enumerate(routes):
             if r is not None:
                 self.wait_until[i] = r.start_time + r.waits[0]
@@ -251,10 +252,12 @@ class Agents:
         along the core's shortened roadmap path."""
         here = tuple(self.pos[i])
         v = self.vertices
+        # Goals some metres away (3 m, or 60 % of the farthest vertex in a
+        # small arena).
+        dist = np.hypot(*(v - self.pos[i]).T)
+        far = np.flatnonzero(dist >= min(3.0, 0.6 * float(dist.max())))
         for _ in range(8):
-            goal = v[self.rng.integers(len(v))]
-            if np.hypot(*(goal - self.pos[i])) < 3.0:
-                continue
+            goal = v[far[self.rng.integers(len(far))]]
             self.path_requests += 1
             try:
                 c = _core.compute_costs(
@@ -369,7 +372,9 @@ class Agents:
             a = np.where(self.attentive, cfg.sf_robot_strength, 0.0)[:, None]
             force += social_forces(self.pos, self.vel, self.radius, robot_xy[None, :],
                                    robot_vel[None, :], np.array([robot_radius]), a, **kw)  # fmt: skip
-        d_w, n_w = self.walls.nearest(self.pos)
+        if self._walls_cache is None:
+            self._walls_cache = self.walls.nearest(self.pos)
+        d_w, n_w = self._walls_cache  # where everyone stands now (from _solid)
         gap = d_w - self.radius
         force += (cfg.sf_wall_strength * np.exp(-np.maximum(gap, 0.0) / cfg.sf_wall_range))[:, None] * n_w
         vel = self.vel + force * dt
@@ -402,6 +407,10 @@ class Agents:
         inside = d_w < r
         if inside.any():
             pos[inside] += (r[inside] - d_w[inside])[:, None] * n_w[inside]
+            d_w = np.where(inside, r, d_w)
+        # The next step's wall forces use these (the robot's push below
+        # moves people by millimetres along its edge).
+        self._walls_cache = (d_w, n_w)
         rel = pos - robot_xy
         dist = np.hypot(rel[:, 0], rel[:, 1])
         touch = dist < r + robot_radius

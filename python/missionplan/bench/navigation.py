@@ -1,0 +1,271 @@
+"""The navigation benchmark: ``missionplan bench navigation``.
+
+The bundled scenarios (office missions 7, 8, 9, the depot, the warehouse and
+the TurtleBot3 sandbox) x people counts (0, 10, 20, 40) x seeds, with the
+default people model (the social force model) and with walkers who ignore
+the robot. Each run plans once per scenario (cached per process), then
+simulates; the time ratio divides by the same plan's run with nobody about
+(computed once per scenario: an empty world does not depend on the seed).
+Metrics as in CrowdNav and the social-navigation benchmarks: success,
+collisions split by who was at fault, time and its ratio to the empty
+world, path length against the plan, minimum gap to people, personal-space
+intrusions, stalls and recoveries, keep-out entries.
+
+A job is a plain dict ``{"scenario": path, "people": n, "seed": s,
+"model": "social-force"}``; :func:`run_job` returns one row. Rows do not
+depend on where they ran (but for the wall-clock columns).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import statistics
+import time
+from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any
+
+from .common import Options, machine, say, table, write_csv
+
+__all__ = ["SCENARIOS", "jobs", "run", "run_job", "summarise"]
+
+ROOT = Path(__file__).resolve().parents[3]
+SCENARIOS = {
+    "office7": "examples/office_mission7.mission",
+    "office8": "examples/office_mission8.mission",
+    "office9": "examples/office_mission9.mission",
+    "depot": "examples/depot.mission",
+    "warehouse": "examples/warehouse.mission",
+    "tb3_sandbox": "examples/tb3_sandbox.mission",
+}
+PEOPLE = (0, 10, 20, 40)
+MODELS = ("social-force", "walkers")
+WALL_KEYS = ("wall_s", "speedup")
+
+_PLANS: dict[str, Any] = {}
+_EMPTY: dict[str, float | None] = {}
+
+
+def _planned(path: str):
+    from ..planning import ScenarioPlanner
+    from ..scenario import load_scenario
+
+    if path not in _PLANS:
+        sc = load_scenario(path)
+        _PLANS[path] = ScenarioPlanner(sc).plan(seed=1)
+    return _PLANS[path]
+
+
+def _empty_time(path: str) -> float | None:
+    from ..sim import SimConfig, simulate
+
+    if path not in _EMPTY:
+        planned = _planned(path)
+        m = simulate(planned.scenario, SimConfig(), planned=planned, baseline=False).metrics
+        _EMPTY[path] = m.time if m.success else None
+    return _EMPTY[path]
+
+
+def run_job(job: dict[str, Any]) -> dict[str, Any]:
+    """Simulates one job and returns its row."""
+    from ..sim import SimConfig, simulate
+
+    os.environ.setdefault("SKBUILD_EDITABLE_VERBOSE", "0")
+    path = job["scenario"]
+    if not os.path.isabs(path):
+        path = str(ROOT / path)
+    planned = _planned(path)
+    empty = _empty_time(path)
+    cfg = SimConfig(people=job["people"], seed=job["seed"], people_model=job["model"])
+    t0 = time.perf_counter()
+    m = simulate(planned.scenario, cfg, planned=planned, baseline=False).metrics
+    wall = time.perf_counter() - t0
+    own = m.collisions_by_robot
+    towards = m.collisions_robot_moving_towards
+    stuck = (not m.success) and "stuck" in m.stop_reason
+    return {
+        "scenario": job.get("name", Path(path).stem), "model": job["model"],
+        "people": job["people"], "seed": job["seed"], "success": m.success,
+        "stop_reason": m.stop_reason, "stuck": stuck, "time": round(m.time, 3),
+        "time_empty": empty,
+        "time_ratio": (m.time / empty) if (m.success and empty) else math.nan,
+        "distance": round(m.distance, 3), "plan_cost": round(m.plan_cost, 3),
+        "distance_ratio": round(m.distance_ratio, 4), "collisions": len(m.collisions),
+        "robot_at_fault": len(own), "other_at_fault": len(m.collisions) - len(own),
+        "moving_towards": len(towards),
+        "min_gap_people": m.min_clearance_agents if math.isfinite(m.min_clearance_agents) else None,
+        "intrusions": m.intrusions, "intrusion_time": round(m.intrusion_time, 2),
+        "stalls": m.stalls, "recoveries": len(m.recoveries),
+        "recoveries_used": ",".join(r["behaviour"] for r in m.recoveries),
+        "keepout_entries": len(m.keepout_entries), "replans": len(m.replans),
+        "wall_s": round(wall, 3), "speedup": round(m.time / wall, 1) if wall > 0 else None,
+    }  # fmt: skip
+
+
+def jobs(scenarios: Sequence[str], people: Sequence[int], seeds: Sequence[int],
+         models: Sequence[str]) -> list[dict[str, Any]]:  # fmt: skip
+    out = []
+    for name in scenarios:
+        for model in models:
+            for n in people:
+                # With nobody about the run does not depend on the seed.
+                for s in seeds if n else seeds[:1]:
+                    out.append({"name": name, "scenario": SCENARIOS[name], "people": n,
+                                "seed": s, "model": model})  # fmt: skip
+    return out
+
+
+def _run_all(job_list: list[dict[str, Any]], opts: Options) -> list[dict[str, Any]]:
+    rows: list[dict[str, Any]] = []
+
+    def progress(i: int, row: dict[str, Any]) -> None:
+        if opts.verbose and ((i + 1) % 10 == 0 or i + 1 == len(job_list)):
+            ok = sum(r["success"] for r in rows)
+            say(opts, f"  {i + 1}/{len(job_list)} runs, {ok} succeeded")
+
+    if opts.dask_scheduler:
+        try:
+            from distributed import Client
+        except ImportError:
+            from ..errors import InputError
+
+            raise InputError.of(
+                "--dask-scheduler",
+                "needs dask.distributed (pip install 'missionplan[bench]')",
+            ) from None
+        with Client(opts.dask_scheduler) as client:
+            rows = list(client.gather(client.map(run_job, job_list, pure=False)))
+        return rows
+    if opts.workers <= 1:
+        for i, job in enumerate(job_list):
+            rows.append(run_job(job))
+            progress(i, rows[-1])
+        return rows
+    with ProcessPoolExecutor(max_workers=opts.workers) as pool:
+        for i, row in enumerate(pool.map(run_job, job_list)):
+            rows.append(row)
+            progress(i, row)
+    return rows
+
+
+def _median(xs: list[float]) -> float:
+    xs = [x for x in xs if x is not None and not math.isnan(x)]
+    return statistics.median(xs) if xs else math.nan
+
+
+def summarise(rows: list[dict[str, Any]]) -> str:
+    """The tables (by model, scenario and density; and overall) and the
+    targets of issue 10, as Markdown."""
+    headers = ["model", "scenario", "people", "runs", "success %", "robot at fault",
+               "other at fault", "stuck", "time ratio (median)", "path / plan",
+               "min gap (m)", "intrusions (mean)", "stalls", "recoveries", "keep-out entries",
+               "x real time (median)"]  # fmt: skip
+    groups: dict[tuple, list[dict[str, Any]]] = {}
+    for r in rows:
+        groups.setdefault((r["model"], r["scenario"], r["people"]), []).append(r)
+    lines = []
+    for key in sorted(groups, key=lambda k: (MODELS.index(k[0]) if k[0] in MODELS else 9,
+                                             k[1], k[2])):  # fmt: skip
+        g = groups[key]
+        gaps = [r["min_gap_people"] for r in g if r["min_gap_people"] is not None]
+        lines.append([
+            key[0], key[1], key[2], len(g), 100.0 * sum(r["success"] for r in g) / len(g),
+            sum(r["robot_at_fault"] for r in g), sum(r["other_at_fault"] for r in g),
+            sum(r["stuck"] for r in g), _median([r["time_ratio"] for r in g]),
+            _median([r["distance_ratio"] for r in g]), min(gaps) if gaps else None,
+            sum(r["intrusions"] for r in g) / len(g), sum(r["stalls"] for r in g),
+            sum(r["recoveries"] for r in g), sum(r["keepout_entries"] for r in g),
+            _median([r["speedup"] for r in g]),
+        ])  # fmt: skip
+    out = [table(headers, lines), "", "Targets (issue 10):", ""]
+
+    def pick(model: str, lo: int, hi: int) -> list[dict[str, Any]]:
+        return [r for r in rows if r["model"] == model and lo <= r["people"] <= hi]
+
+    def rate(g: list[dict[str, Any]]) -> str:
+        if not g:
+            return "no runs"
+        ok = sum(r["success"] for r in g)
+        return f"{100.0 * ok / len(g):.1f} % of {len(g)} runs"
+
+    sf20, sf40 = pick("social-force", 0, 20), pick("social-force", 40, 40)
+    wk20 = pick("walkers", 0, 20)
+    at20 = [r for r in rows if r["model"] == "social-force" and r["people"] == 20]
+    speed20 = _median([r["speedup"] for r in at20])
+    out += [
+        f"- social force, up to 20 people: success {rate(sf20)} (target >= 99.5 %); "
+        f"robot-at-fault collisions {sum(r['robot_at_fault'] for r in sf20)} (target 0); "
+        f"stuck runs {sum(r['stuck'] for r in sf20)} (target 0)",
+        f"- social force, 40 people: success {rate(sf40)} (target >= 97 %)",
+        f"- walkers, up to 20 people: success {rate(wk20)} (target >= 98 %); collisions while "
+        f"the robot moved towards the other {sum(r['moving_towards'] for r in wk20)} (target 0)",
+        f"- median time ratio at 20 people (social force): "
+        f"{_median([r['time_ratio'] for r in at20]):.3f} (target <= 1.5)",
+        f"- median speed at 20 people (social force): {speed20:.0f}x real time "
+        "(target >= 50x; one process per core, see the machine line)",
+    ]
+    return "\n".join(out) + "\n"
+
+
+def plot(rows: list[dict[str, Any]], path: Path) -> Path | None:
+    try:
+        from .common import pyplot
+
+        plt = pyplot()
+    except ImportError:
+        return None
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for model, style in zip(MODELS, ("-o", "--s"), strict=True):
+        for name in sorted({r["scenario"] for r in rows}):
+            g = [r for r in rows if r["model"] == model and r["scenario"] == name]
+            if not g:
+                continue
+            ns = sorted({r["people"] for r in g})
+            succ = [100.0 * sum(r["success"] for r in g if r["people"] == n)
+                    / max(1, sum(1 for r in g if r["people"] == n)) for n in ns]  # fmt: skip
+            ratio = [_median([r["time_ratio"] for r in g if r["people"] == n]) for n in ns]
+            intr = [sum(r["intrusions"] for r in g if r["people"] == n)
+                    / max(1, sum(1 for r in g if r["people"] == n)) for n in ns]  # fmt: skip
+            label = f"{name} ({model})"
+            axes[0].plot(ns, succ, style, label=label, markersize=4)
+            axes[1].plot(ns, ratio, style, label=label, markersize=4)
+            axes[2].plot(ns, intr, style, label=label, markersize=4)
+    axes[0].set_ylabel("success (%)")
+    axes[1].set_ylabel("time / time with nobody (median)")
+    axes[2].set_ylabel("personal-space intrusions per run")
+    for ax in axes:
+        ax.set_xlabel("people")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=6, ncol=2)
+    fig.suptitle("missionplan bench navigation", fontsize=10)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def run(opts: Options, *, scenarios: Sequence[str] = (), people: Sequence[int] = (),
+        models: Sequence[str] = ()) -> str:  # fmt: skip
+    """Runs the benchmark, writes navigation.csv, navigation.md and
+    bench_navigation.png, and returns the summary."""
+    scenarios = tuple(scenarios) or tuple(SCENARIOS)
+    people = tuple(people) or PEOPLE
+    models = tuple(models) or MODELS
+    n_seeds = opts.seeds or (2 if opts.quick else 13)
+    seeds = tuple(range(1, n_seeds + 1))
+    job_list = jobs(scenarios, people, seeds, models)
+    say(opts, f"navigation: {len(job_list)} runs ({len(scenarios)} scenarios x people "
+              f"{', '.join(map(str, people))} x {n_seeds} seeds x {len(models)} models)")  # fmt: skip
+    t0 = time.perf_counter()
+    rows = _run_all(job_list, opts)
+    text = summarise(rows)
+    header = (f"missionplan bench navigation ({'quick' if opts.quick else 'full'}), "
+              f"{len(rows)} runs in {time.perf_counter() - t0:.0f} s; {machine()}\n\n")  # fmt: skip
+    write_csv(opts.out / "navigation.csv", rows)
+    (opts.out / "navigation.md").write_text(header + text)
+    png = plot(rows, opts.images / "bench_navigation.png")
+    return header + text + f"\nWrote {opts.out / 'navigation.csv'}, {opts.out / 'navigation.md'}" + (
+        f", {png}" if png else "") + "\n"  # fmt: skip
