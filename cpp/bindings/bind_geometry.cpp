@@ -179,6 +179,34 @@ void bindGeometry(py::module_& m) {
             "in_keepout",
             [](const Workspace& ws, double x, double y) { return ws.keepout().contains({x, y}); }, py::arg("x"),
             py::arg("y"))
+        .def(
+            "segments_enter_keepout",
+            [](const Workspace& ws, const py::handle& a, const py::handle& b, const py::handle& discs) {
+                const std::vector<Point2> from = toPoints(a, "a"), to = toPoints(b, "b");
+                if (from.size() != to.size()) throw InputError("b", "expected as many points as a");
+                // The workspace's regions plus the caller's discs (e.g. avoided sites).
+                KeepoutRegions regions = ws.keepout();
+                std::size_t i = 0;
+                for (const py::handle d : py::iter(discs)) {
+                    const std::string field = "discs[" + std::to_string(i++) + "]";
+                    std::vector<double> v;
+                    try {
+                        v = d.cast<std::vector<double>>();
+                    } catch (const py::cast_error&) {
+                    }
+                    if (v.size() != 3) throw InputError(field, "expected (x, y, radius)");
+                    regions.addDisc({v[0], v[1]}, v[2]);
+                }
+                std::vector<bool> enters(from.size());
+                {
+                    py::gil_scoped_release release;
+                    for (std::size_t k = 0; k < from.size(); ++k) enters[k] = regions.segmentEnters(from[k], to[k]);
+                }
+                return boolArray(enters, static_cast<py::ssize_t>(enters.size()), 0);
+            },
+            py::arg("a"), py::arg("b"), py::arg("discs") = py::tuple(),
+            "For segments a[k] -> b[k] ((M, 2) each): whether each enters a keep-out region of the "
+            "workspace or one of the extra discs [(x, y, radius), ...] (bool array (M,)).")
         .def_property_readonly("bounds",
                                [](const Workspace& ws) {
                                    const Rect& b = ws.bounds();

@@ -3,25 +3,33 @@
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 
 from ..maps import OccupancyMap
 from .errors import Location
 
-__all__ = ["Box", "PlannerSettings", "Polygon", "Scenario", "Site", "TaskLine"]
+__all__ = ["DEFAULT_FRAME", "Box", "PlannerSettings", "Polygon", "Scenario", "Site", "TaskLine"]
 
 DEFAULT_KEEPOUT_RADIUS = 1.0
+DEFAULT_FRAME = "map"
 
 
 @dataclass(frozen=True)
 class Site:
-    """A named point; ``heading`` in radians (None when not given)."""
+    """A named point; ``heading`` in radians (None when not given: the robot
+    then faces the direction it arrives from). ``dwell`` is the time to
+    stay there (seconds) and ``action`` the work done there (a free-form
+    name such as ``photograph``, or None); both travel with every visit into
+    the exports."""
 
     name: str
     x: float
     y: float
     heading: float | None = None
     location: Location | None = field(default=None, compare=False, repr=False)
+    dwell: float = 0.0
+    action: str | None = None
 
     @property
     def point(self) -> tuple[float, float]:
@@ -89,6 +97,8 @@ class Scenario:
     ``bounds`` is (xmin, ymin, xmax, ymax): the map's extent unless given.
     ``mission`` is the mission text as the core compiles it (task lines
     joined with ``" ; "``); ``task_lines`` map its columns back to the file.
+    ``frame_id`` is the frame that coordinates are in (``frame:``, default
+    ``map``); ``map_name`` the ``map name:`` entry (see :attr:`map_id`).
     """
 
     path: str | None
@@ -109,6 +119,8 @@ class Scenario:
     planner: PlannerSettings = field(default_factory=PlannerSettings)
     start_heading: float | None = None
     task_lines: list[TaskLine] = field(default_factory=list, repr=False)
+    frame_id: str = DEFAULT_FRAME
+    map_name: str | None = None
     warnings: list[str] = field(default_factory=list, repr=False)
     locations: dict[str, Location] = field(default_factory=dict, repr=False, compare=False)
 
@@ -121,6 +133,17 @@ class Scenario:
             if s.name == name:
                 return s
         raise KeyError(name)
+
+    @property
+    def map_id(self) -> str | None:
+        """The map's name, as exports give it (VDA 5050's ``mapId``): the
+        ``map name:`` entry, else the map file's name without ``.yaml``;
+        None for a scenario with inline obstacles only and no ``map name:``."""
+        if self.map_name:
+            return self.map_name
+        if self.map_path:
+            return os.path.splitext(os.path.basename(self.map_path))[0] or None
+        return None
 
     @property
     def site_points(self) -> dict[str, tuple[float, float]]:

@@ -16,15 +16,22 @@ from ..errors import InputError
 from ..maps import MapError, OccupancyMap, load_map
 from .errors import Location, ScenarioError
 from .lexer import NAME_RE, Line, Token, split_lines, tokenize
-from .model import DEFAULT_KEEPOUT_RADIUS, Box, PlannerSettings, Polygon, Scenario, Site, TaskLine
+from .model import DEFAULT_FRAME, DEFAULT_KEEPOUT_RADIUS, Box, PlannerSettings, Polygon, Scenario, Site, TaskLine
 
 __all__ = ["load_scenario", "parse_scenario"]
 
 ENTRIES = (
-    "name", "map", "keepout", "bounds", "box", "polygon", "robot radius", "start", "site",
-    "avoid", "keepout radius", "mission",
+    "name", "map", "map name", "frame", "keepout", "bounds", "box", "polygon", "robot radius",
+    "start", "site", "avoid", "keepout radius", "mission",
 )  # fmt: skip
-_ONCE = ("name", "map", "keepout", "bounds", "robot radius", "start", "keepout radius", "mission")
+_ONCE = (
+    "name", "map", "map name", "frame", "keepout", "bounds", "robot radius", "start",
+    "keepout radius", "mission",
+)  # fmt: skip
+# What may follow a site's point, in any order, each once.
+SITE_OPTIONS = ("heading", "dwell", "action")
+# A ROS frame id: no spaces, no leading '/' (tf2 rejects it).
+_FRAME_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_./-]*")
 PLANNER_ENTRIES = (
     "milestones", "neighbors", "sampler", "seed", "expansion", "attach", "shortcut",
 )  # fmt: skip
@@ -36,7 +43,7 @@ _CONTINUES = ("&", "|", "&&", "||", "and", "or", "then", ";", ",", "!", "~", "no
 _COLUMN_RE = re.compile(r"\bcolumn (\d+)")
 # The mission language has no ':', so a line "ENTRY ...:" is never a task.
 _ENTRY_LINE_RE = re.compile(
-    r"(?i)(name|map|keepout|bounds|box|polygon|robot|start|site|avoid|mission)\b[^:]*:"
+    r"(?i)(name|map|frame|keepout|bounds|box|polygon|robot|start|site|avoid|mission)\b[^:]*:"
 )
 
 
@@ -239,6 +246,8 @@ class _Parser:
         second_end = len(text) - len(text[end:].lstrip()) + (second.end() if second else 0)
         if word in ("robot", "keepout") and second_word == "radius":
             entry, end = f"{word} radius", second_end
+        elif word == "map" and second_word == "name" and _word_ends(text, second_end):
+            entry, end = "map name", second_end
         elif word == "robot":
             raise line.error(col0 + end, "expected 'robot radius: R'", "robot radius")
         elif word == "site":
@@ -265,11 +274,18 @@ class _Parser:
 
     def _value(self, entry: str, line: Line, col: int) -> None:
         rest = line.text[col - line.indent - 1 :]
-        if entry in ("name", "map", "keepout"):
+        if entry in ("name", "map", "keepout", "map name", "frame"):
             value = rest.strip()
             if not value:
                 raise line.error(col, f"expected {_WHAT[entry]} after '{entry}:'", entry)
             start = col + len(rest) - len(rest.lstrip())
+            if entry == "frame" and not _FRAME_RE.fullmatch(value):
+                raise line.error(
+                    start,
+                    f"frame must be one ROS frame id such as 'map' (letters, digits, '_', '.', "
+                    f"'-', '/'; no spaces, not starting with '/'), found '{value}'",
+                    entry,
+                )
             self.values[entry] = (value, line.location(start))
             return
         v = _Values(line, tokenize(rest, col), line.indent + len(line.text) + 1, entry)
@@ -327,11 +343,40 @@ class _Parser:
         v.entry = f"site {t.text}"
         v.accept(":")
         point = v.point(f"site {t.text}")
-        heading = v.heading()
-        v.end()
+        options: dict[str, object] = {}
+        while (opt := v.peek()) is not None:
+            word = opt.text.lower() if opt.kind == "name" else ""
+            if word not in SITE_OPTIONS:
+                raise v.error(
+                    f"unexpected '{opt.text}' after the point of site {t.text} (expected "
+                    f"'heading DEG', 'dwell SECONDS' or 'action NAME')"
+                )
+            if word in options:
+                raise v.error(f"duplicate '{word}' for site {t.text}")
+            if word == "heading":
+                options[word] = v.heading()
+                continue
+            v.i += 1
+            v.accept(":")
+            if word == "dwell":
+                options[word] = v.positive("dwell in seconds", allow_zero=True)
+            else:
+                name = v.peek()
+                if name is None or name.kind not in ("name", "word", "number"):
+                    raise v.error(
+                        f"expected an action name after 'action' (such as photograph), "
+                        f"found {v.found()}"
+                    )
+                v.i += 1
+                options[word] = name.text
         loc = line.location(t.column)
         self.site_lines[t.text] = loc
-        self.sites.append(Site(t.text, point[0], point[1], heading, loc))
+        self.sites.append(
+            Site(
+                t.text, point[0], point[1], options.get("heading"), loc,
+                dwell=float(options.get("dwell", 0.0)), action=options.get("action"),
+            )  # fmt: skip
+        )
 
     def _avoid(self, v: _Values) -> None:
         first = True
@@ -514,6 +559,8 @@ class _Parser:
             planner=self.planner,
             task_lines=self.task_lines,
             locations=dict(self.seen),
+            frame_id=self.values["frame"][0] if "frame" in self.values else DEFAULT_FRAME,
+            map_name=self.values["map name"][0] if "map name" in self.values else None,
         )
         scenario.locations["mission"] = self.values["mission"]
         for name, loc in self.site_lines.items():
@@ -543,7 +590,16 @@ class _Parser:
             ) from None
 
 
-_WHAT = {"name": "a title", "map": "the map's YAML file", "keepout": "the keepout mask's YAML file"}
+_WHAT = {
+    "name": "a title", "map": "the map's YAML file", "keepout": "the keepout mask's YAML file",
+    "map name": "the map's name (VDA 5050 mapId)", "frame": "a frame id such as map",
+}  # fmt: skip
+
+
+def _word_ends(text: str, end: int) -> bool:
+    """The word ending at ``end`` is whole: the line ends, or a space or ':'
+    follows (so ``map: name.yaml`` stays a map file)."""
+    return end >= len(text) or text[end].isspace() or text[end] == ":"
 
 
 def _ends_open(text: str) -> bool:

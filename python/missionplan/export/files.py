@@ -1,0 +1,108 @@
+"""Writing an export without leaving a partial file behind: everything goes
+to a temporary file (or folder) beside the target, which is renamed onto it
+only once complete. A failure removes the temporary and leaves any earlier
+file at the target untouched."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+from ..errors import InputError
+
+__all__ = ["atomic_directory", "atomic_file", "check_writable", "write_bytes", "write_text"]
+
+
+def check_writable(path: str | os.PathLike[str], field: str = "output") -> Path:
+    """The output path, after checking that it can be created: its folder
+    exists and is a folder, and the path itself is not a folder. Raises
+    :class:`~missionplan.InputError` naming ``field`` otherwise."""
+    p = Path(path)
+    folder = p.parent if str(p.parent) else Path(".")
+    if not folder.exists():
+        raise InputError.of(field, f"cannot write {p}: the folder {folder} does not exist")
+    if not folder.is_dir():
+        raise InputError.of(field, f"cannot write {p}: {folder} is not a folder")
+    if p.is_dir():
+        raise InputError.of(field, f"cannot write {p}: it is a folder")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise InputError.of(field, f"cannot write {p}: the folder {folder} is not writable")
+    return p
+
+
+def _os_error(p: Path, e: OSError, field: str) -> InputError:
+    return InputError.of(field, f"cannot write {p}: {e.strerror or e}")
+
+
+@contextmanager
+def atomic_file(path: str | os.PathLike[str], field: str = "output") -> Iterator[Path]:
+    """``with atomic_file(path) as tmp:`` write ``tmp``; on success it
+    replaces ``path``, on any error it is removed."""
+    p = check_writable(path, field)
+    try:
+        fd, tmp = tempfile.mkstemp(dir=p.parent if str(p.parent) else ".", prefix=f".{p.name}.",
+                                   suffix=".tmp")  # fmt: skip
+        os.close(fd)
+    except OSError as e:
+        raise _os_error(p, e, field) from None
+    try:
+        yield Path(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, p)
+    except OSError as e:
+        raise _os_error(p, e, field) from None
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+@contextmanager
+def atomic_directory(path: str | os.PathLike[str], field: str = "output") -> Iterator[Path]:
+    """Like :func:`atomic_file` for a folder that must not exist yet:
+    ``with atomic_directory(path) as tmp:`` fill ``tmp`` (a new, empty
+    folder); on success it is renamed to ``path``."""
+    p = check_writable(path, field)
+    if p.exists():
+        raise InputError.of(field, f"cannot write {p}: it exists already")
+    try:
+        tmp = tempfile.mkdtemp(dir=p.parent if str(p.parent) else ".", prefix=f".{p.name}.",
+                               suffix=".tmp")  # fmt: skip
+    except OSError as e:
+        raise _os_error(p, e, field) from None
+    try:
+        yield Path(tmp)
+        os.chmod(tmp, 0o777 & ~_umask())
+        os.rename(tmp, p)
+    except OSError as e:
+        raise _os_error(p, e, field) from None
+    finally:
+        if os.path.exists(tmp):
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def write_text(path: str | os.PathLike[str], text: str, field: str = "output") -> None:
+    with atomic_file(path, field) as tmp:
+        tmp.write_text(text, encoding="utf-8")
+
+
+def write_bytes(path: str | os.PathLike[str], data: bytes, field: str = "output") -> None:
+    with atomic_file(path, field) as tmp:
+        tmp.write_bytes(data)
+
+
+def write_with(
+    path: str | os.PathLike[str], writer: Callable[[Path], None], field: str = "output"
+) -> None:
+    """``writer(tmp)`` writes the file at ``tmp``; then it replaces ``path``."""
+    with atomic_file(path, field) as tmp:
+        writer(tmp)
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
