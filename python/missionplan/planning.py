@@ -35,6 +35,7 @@ import numpy as np
 from . import _core
 from .errors import InputError
 from .maps import UNKNOWN
+from .poses import Pose, Visit, plan_poses
 from .problem import Problem
 from .result import Result
 from .scenario import Scenario, ScenarioError, load_scenario
@@ -171,10 +172,48 @@ class PlannedMission:
     costs: Any = field(repr=False)
     roadmap_from_cache: bool = False
     timings: dict[str, float] = field(default_factory=dict)
+    _pose_cache: Any = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def plan(self) -> list[str]:
         return list(self.result.plan)
+
+    # -- poses (see missionplan.poses) ---------------------------------------------
+
+    @property
+    def frame_id(self) -> str:
+        """The frame the poses are in (the scenario's ``frame:``, default ``map``)."""
+        return self.scenario.frame_id
+
+    @property
+    def map_name(self) -> str | None:
+        """The map's name (``map name:``, else the map file's stem), or None."""
+        return self.scenario.map_id
+
+    def _poses(self) -> tuple[Pose, list[Visit], list[np.ndarray]]:
+        if self._pose_cache is None:
+            sc = self.scenario
+            self._pose_cache = plan_poses(
+                sc.start, sc.start_heading, sc.sites, self.plan, self.legs, self.result.leg_costs
+            )
+        return self._pose_cache
+
+    @property
+    def start_pose(self) -> Pose:
+        """Where the robot starts and which way it faces."""
+        return self._poses()[0]
+
+    @property
+    def visits(self) -> list[Visit]:
+        """One :class:`~missionplan.poses.Visit` per plan entry: the site's
+        pose (its heading, else the direction of arrival), dwell and action."""
+        return list(self._poses()[1])
+
+    @property
+    def leg_poses(self) -> list[np.ndarray]:
+        """``leg_poses[i]`` (P, 3): x, y, yaw along ``legs[i]``; each point
+        faces along the path, the last one is the visit's pose."""
+        return [p.copy() for p in self._poses()[2]]
 
     @property
     def cost(self) -> float | None:
@@ -199,9 +238,17 @@ class PlannedMission:
         )
 
     def to_dict(self) -> dict[str, Any]:
-        """The result JSON (``missionplan.result/1``) with two extensions:
-        ``legs`` (from, to, cost, path) and ``roadmap`` (size, cache)."""
+        """The result JSON (``missionplan.result/1``) with extensions:
+        ``frame_id`` and ``map_name``; ``start`` and ``visits`` as poses (x,
+        y, yaw, orientation quaternion; per visit also site, facing, cost,
+        dwell, action); ``legs`` (from, to, cost, path [[x, y], ...] and
+        poses [[x, y, yaw], ...]); and ``roadmap`` (size, cache)."""
         d = self.result.to_dict()
+        start, visits, leg_poses = self._poses()
+        d["frame_id"] = self.frame_id
+        d["map_name"] = self.map_name
+        d["start"] = start.to_dict()
+        d["visits"] = [v.to_dict() for v in visits]
         names = ["start"] + self.plan
         d["legs"] = [
             {
@@ -209,6 +256,7 @@ class PlannedMission:
                 "to": names[i + 1],
                 "cost": float(self.result.leg_costs[i]),
                 "path": [[float(x), float(y)] for x, y in leg],
+                "poses": [[float(x), float(y), float(yaw)] for x, y, yaw in leg_poses[i]],
             }
             for i, leg in enumerate(self.legs)
         ]
