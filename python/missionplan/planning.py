@@ -172,6 +172,7 @@ class PlannedMission:
     costs: Any = field(repr=False)
     roadmap_from_cache: bool = False
     timings: dict[str, float] = field(default_factory=dict)
+    workspace: Any = field(default=None, repr=False)
     _pose_cache: Any = field(default=None, init=False, repr=False, compare=False)
 
     @property
@@ -271,6 +272,56 @@ class PlannedMission:
 
     def to_json(self, indent: int | None = 2) -> str:
         return json.dumps(self.to_dict(), indent=indent, ensure_ascii=False)
+
+    # -- exports (see missionplan.export and docs/export.md) ---------------------------
+
+    def to_nav2(self) -> dict[str, Any]:
+        """The Nav2 FollowWaypoints goal: ``{"poses": [PoseStamped, ...]}``,
+        one pose per visit in the scenario's frame."""
+        from .export.nav2 import follow_waypoints_goal
+
+        return follow_waypoints_goal(self)
+
+    def to_rviz_waypoints(self) -> dict[str, Any]:
+        """The waypoint file of Nav2's RViz panel (quaternions w first)."""
+        from .export.nav2 import rviz_waypoints
+
+        return rviz_waypoints(self)
+
+    def to_vda5050(self, version: str = "2.1.0", **options: Any) -> dict[str, Any]:
+        """A VDA 5050 order message (``version`` 2.1.0 or 3.0.0; options
+        ``manufacturer``, ``serial_number``, ``order_id``, ``header_id``,
+        ``order_update_id``, ``timestamp``)."""
+        from .export.vda5050 import order
+
+        return order(self, version, **options)
+
+    def to_geojson(self) -> dict[str, Any]:
+        """The roadmap as a Nav2 Route Server graph, with the route."""
+        from .export.geojson import route_graph
+
+        if self.workspace is None:
+            self.workspace = build_workspace(self.scenario)
+        return route_graph(self, self.workspace)
+
+    def write_bag(self, path: str | os.PathLike[str], ros_distro: str = "jazzy") -> None:
+        """A ROS 2 bag (MCAP) of the map, route, sites and markers; needs
+        ``pip install 'missionplan[ros]'``."""
+        from .export.rosbag import write_plan_bag
+
+        write_plan_bag(self, path, ros_distro)
+
+    def export(self, format: str, path: str | os.PathLike[str] | None = None,
+               **options: Any) -> str | None:  # fmt: skip
+        """Writes the export ``format`` (problem, nav2, vda5050, geojson,
+        rosbag2) to ``path`` atomically, or returns its text when ``path``
+        is None (not for rosbag2)."""
+        from .export import export, export_text
+
+        if path is None:
+            return export_text(self, format, **options)
+        export(self, format, path, **options)
+        return None
 
     def plot(self, path: str | os.PathLike[str] | None = None, **kwargs: Any):
         """Draws the map, roadmap, legs and sites (see :func:`missionplan.plot.plot_plan`)."""
@@ -448,6 +499,7 @@ class ScenarioPlanner:
             costs=self.costs,
             roadmap_from_cache=self.roadmap_from_cache,
             timings=dict(self.timings),
+            workspace=self.workspace,
         )
 
     def leg_paths(self, plan_indices: list[int]) -> list[np.ndarray]:
