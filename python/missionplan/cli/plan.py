@@ -11,7 +11,7 @@ import time
 from typing import TextIO
 
 from ..errors import InputError
-from ..planning import RoadmapCache, ScenarioPlanner
+from ..planning import PlannedMission, RoadmapCache, ScenarioPlanner
 from ..scenario import load_scenario
 from .common import EXIT_OK, warn
 from .progress import ProgressLine
@@ -28,6 +28,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("scenario", metavar="SCENARIO", help="scenario file (see docs/scenarios.md)")
     add_roadmap_flags(p)
+    add_solver_flags(p)
+    p.add_argument("--plot", metavar="FILE", help="draw the plan into FILE (.png, .svg, .pdf)")
+    p.add_argument("--json", action="store_true", help="print the result JSON alone on stdout")
+    p.set_defaults(run=run)
+
+
+def add_solver_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--solver", choices=["auto", "ga", "exact", "ucs"], default="auto",
         help="solver (default: auto: exact when it fits the time, else the GA)"
@@ -42,9 +49,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--max-states", type=int, metavar="N", help="give up after N states (exact, ucs)"
     )
-    p.add_argument("--plot", metavar="FILE", help="draw the plan into FILE (.png, .svg, .pdf)")
-    p.add_argument("--json", action="store_true", help="print the result JSON alone on stdout")
-    p.set_defaults(run=run)
 
 
 def add_roadmap_flags(p: argparse.ArgumentParser) -> None:
@@ -86,7 +90,23 @@ def run(args: argparse.Namespace) -> int:
             require_matplotlib()
         except PlotUnavailable as e:
             raise InputError.of("--plot", str(e)) from None
-    planner = make_planner(args)
+    planned = solve_planner(make_planner(args), args)
+    if args.plot:
+        planned.plot(args.plot)
+    if args.json:
+        sys.stdout.write(planned.to_json() + "\n")
+    else:
+        sc = planned.scenario
+        sys.stdout.write(f"Scenario: {sc.name or sc.path}\n" + planned.summary() + "\n")
+        if args.plot:
+            sys.stdout.write(f"Picture: {args.plot}\n")
+    sys.stdout.flush()
+    return EXIT_OK
+
+
+def solve_planner(planner: ScenarioPlanner, args: argparse.Namespace) -> PlannedMission:
+    """Solves with the solver flags (see :func:`add_solver_flags`), showing
+    progress on a terminal; warns when interrupted."""
     display = ProgressLine(args.solver)
     try:
         planned = planner.plan(
@@ -108,17 +128,7 @@ def run(args: argparse.Namespace) -> int:
         display.clear()
     if planned.result.interrupted:
         warn("interrupted: this is the best plan found so far")
-    if args.plot:
-        planned.plot(args.plot)
-    if args.json:
-        sys.stdout.write(planned.to_json() + "\n")
-    else:
-        sc = planner.scenario
-        sys.stdout.write(f"Scenario: {sc.name or sc.path}\n" + planned.summary() + "\n")
-        if args.plot:
-            sys.stdout.write(f"Picture: {args.plot}\n")
-    sys.stdout.flush()
-    return EXIT_OK
+    return planned
 
 
 class Stage:

@@ -64,7 +64,16 @@ def export_text(planned: Any, format: str, **options: Any) -> str:
             _no_options(format, {k: options[k] for k in unknown})
         return json.dumps(vda5050.order(planned, version, **options), indent=2) + "\n"
     _no_options(format, options)
-    return json.dumps(planned.to_geojson(), indent=1) + "\n"
+    return geojson_text(planned.to_geojson())
+
+
+def geojson_text(doc: dict[str, Any]) -> str:
+    """A FeatureCollection with one feature a line (as compact as JSON and
+    still readable line by line)."""
+    head = {k: v for k, v in doc.items() if k != "features"}
+    lines = [json.dumps(f, separators=(",", ":"), ensure_ascii=False) for f in doc["features"]]
+    text = json.dumps(head, ensure_ascii=False)[:-1] + ', "features": [\n'
+    return text + ",\n".join(lines) + "\n]}\n"
 
 
 def export(planned: Any, format: str, path: str | os.PathLike[str], **options: Any) -> None:

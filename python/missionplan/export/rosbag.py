@@ -31,6 +31,7 @@ from __future__ import annotations
 import math
 import os
 import shutil
+import tempfile
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -40,7 +41,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..poses import leg_poses, normalize_angle, quaternion_from_yaw
-from .files import atomic_directory, atomic_file, check_writable
+from .files import check_writable
 
 __all__ = ["DISTROS", "ExportUnavailable", "read_bag", "require_rosbags", "write_plan_bag",
            "write_run_bag"]  # fmt: skip
@@ -273,29 +274,42 @@ class _Bag:
 
 @contextmanager
 def _open_bag(path: str | os.PathLike[str], distro: str, field: str) -> Iterator[_Bag]:
-    """A bag written into a temporary folder beside ``path``, moved onto it
-    (the folder, or its one .mcap file) only when complete."""
+    """A bag written into a temporary folder beside ``path`` and moved onto
+    it (the bag's folder, or its one .mcap file) only when complete."""
     require_rosbags()
     from rosbags.rosbag2 import StoragePlugin, Writer
 
     ts = _typestore(distro)
-    single = Path(path).suffix.lower() == ".mcap"
-    with (atomic_file if single else atomic_directory)(path, field) as tmp:
-        folder = tmp.with_name(tmp.name + ".bag") if single else tmp
-        if not single:
-            tmp.rmdir()  # rosbags makes the folder itself
+    target = check_writable(path, field)
+    single = target.suffix.lower() == ".mcap"
+    if not single and target.exists():
+        raise InputError.of(field, f"cannot write {target}: it exists already (a rosbag2 folder "
+                            "is never overwritten)")  # fmt: skip
+    parent = target.parent if str(target.parent) else Path(".")
+    try:
+        staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{target.name}.", suffix=".tmp"))
+    except OSError as e:
+        raise InputError.of(field, f"cannot write {target}: {e.strerror or e}") from None
+    try:
+        folder = staging / (target.stem if single else target.name)
         writer = Writer(folder, version=9, storage_plugin=StoragePlugin.MCAP)
+        writer.open()
         try:
-            writer.open()
             yield _Bag(writer, ts)
             writer.close()
-            if single:
-                (mcap,) = folder.glob("*.mcap")
-                os.replace(mcap, tmp)
         finally:
             writer.abort()  # after a failure; nothing left to do after close()
+        try:
             if single:
-                shutil.rmtree(folder, ignore_errors=True)
+                (mcap,) = folder.glob("*.mcap")
+                os.chmod(mcap, 0o644)
+                os.replace(mcap, target)
+            else:
+                os.rename(folder, target)
+        except OSError as e:
+            raise InputError.of(field, f"cannot write {target}: {e.strerror or e}") from None
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
 
 
 def _qos(latched: bool) -> list[Any]:
