@@ -304,12 +304,13 @@ class PlannedMission:
             self.workspace = build_workspace(self.scenario)
         return route_graph(self, self.workspace)
 
-    def write_bag(self, path: str | os.PathLike[str], ros_distro: str = "jazzy") -> None:
-        """A ROS 2 bag (MCAP) of the map, route, sites and markers; needs
+    def write_bag(self, path: str | os.PathLike[str]) -> None:
+        """A ROS 2 bag (MCAP) of the map, route, sites and markers: one .mcap
+        file, or a rosbag2 folder for a path without that suffix; needs
         ``pip install 'missionplan[ros]'``."""
         from .export.rosbag import write_plan_bag
 
-        write_plan_bag(self, path, ros_distro)
+        write_plan_bag(self, path)
 
     def export(self, format: str, path: str | os.PathLike[str] | None = None,
                **options: Any) -> str | None:  # fmt: skip

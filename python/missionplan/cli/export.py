@@ -21,7 +21,6 @@ _FLAGS = {
     "output": "--output", "format": "--format", "layout": "--layout",
     "vda_version": "--vda-version", "manufacturer": "--manufacturer",
     "serial_number": "--serial-number", "order_id": "--order-id", "timestamp": "--timestamp",
-    "ros_distro": "--ros-distro",
 }  # fmt: skip
 
 
@@ -53,8 +52,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--order-id", help="vda5050: the order's id (default: from the scenario "
                    "and the route)")  # fmt: skip
     p.add_argument("--timestamp", help="vda5050: the header's time, ISO 8601 (default: now)")
-    p.add_argument("--ros-distro", choices=("jazzy", "humble"), default="jazzy",
-                   help="rosbag2: whose message definitions (default: jazzy)")  # fmt: skip
     add_roadmap_flags(p)
     add_solver_flags(p)
     p.set_defaults(run=run)
@@ -67,8 +64,6 @@ def _options(args: argparse.Namespace) -> dict[str, object]:
         return {"vda_version": args.vda_version, "manufacturer": args.manufacturer,
                 "serial_number": args.serial_number, "order_id": args.order_id,
                 "timestamp": args.timestamp}  # fmt: skip
-    if args.format == "rosbag2":
-        return {"ros_distro": args.ros_distro}
     return {}
 
 

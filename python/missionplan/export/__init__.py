@@ -78,14 +78,13 @@ def geojson_text(doc: dict[str, Any]) -> str:
 
 def export(planned: Any, format: str, path: str | os.PathLike[str], **options: Any) -> None:
     """Writes the export to ``path`` (atomically; ``options`` as for
-    :func:`export_text`, and ``ros_distro`` for rosbag2)."""
+    :func:`export_text`)."""
     _check_format(format)
     if format == "rosbag2":
         from .rosbag import write_plan_bag
 
-        distro = options.pop("ros_distro", "jazzy")
         _no_options(format, options)
-        write_plan_bag(planned, path, distro)
+        write_plan_bag(planned, path)
         return
     if format != "problem" and not planned.valid:
         raise InputError.of("mission", "no valid plan was found, so there is nothing to export",

@@ -22,8 +22,9 @@ as the robot reaches it), ``/plan`` again at each replan, and at the end
 
 A path ending in ``.mcap`` gets one MCAP file (what Foxglove opens and
 ``ros2 bag play`` plays from Jazzy on); any other path a rosbag2 folder
-(``metadata.yaml`` and the MCAP file). Message definitions are those of the
-chosen ROS 2 distribution (``jazzy`` by default, or ``humble``).
+(``metadata.yaml`` and the MCAP file). The bag embeds the message
+definitions of ROS 2 Jazzy, which for these types are Humble's too (but for
+one constant of Marker that Humble lacks).
 """
 
 from __future__ import annotations
@@ -43,10 +44,9 @@ from ..errors import InputError
 from ..poses import leg_poses, normalize_angle, quaternion_from_yaw
 from .files import check_writable
 
-__all__ = ["DISTROS", "ExportUnavailable", "read_bag", "require_rosbags", "write_plan_bag",
+__all__ = ["ExportUnavailable", "read_bag", "require_rosbags", "write_plan_bag",
            "write_run_bag"]  # fmt: skip
 
-DISTROS = ("jazzy", "humble")
 INSTALL = "pip install 'missionplan[ros]'"
 # Marker types and actions (visualization_msgs/msg/Marker).
 CYLINDER, TEXT = 3, 9
@@ -68,14 +68,10 @@ def require_rosbags() -> None:
         ) from None
 
 
-def _typestore(distro: str):
+def _typestore():
     from rosbags.typesys import Stores, get_typestore
 
-    if distro not in DISTROS:
-        raise InputError.of(
-            "ros_distro", f"unknown ROS 2 distribution {distro!r} (known: {', '.join(DISTROS)})"
-        )
-    return get_typestore(Stores.ROS2_JAZZY if distro == "jazzy" else Stores.ROS2_HUMBLE)
+    return get_typestore(Stores.ROS2_JAZZY)
 
 
 class _Messages:
@@ -273,13 +269,13 @@ class _Bag:
 
 
 @contextmanager
-def _open_bag(path: str | os.PathLike[str], distro: str, field: str) -> Iterator[_Bag]:
+def _open_bag(path: str | os.PathLike[str], field: str) -> Iterator[_Bag]:
     """A bag written into a temporary folder beside ``path`` and moved onto
     it (the bag's folder, or its one .mcap file) only when complete."""
     require_rosbags()
     from rosbags.rosbag2 import StoragePlugin, Writer
 
-    ts = _typestore(distro)
+    ts = _typestore()
     target = check_writable(path, field)
     single = target.suffix.lower() == ".mcap"
     if not single and target.exists():
@@ -323,8 +319,7 @@ def _qos(latched: bool) -> list[Any]:
                 QosLiveliness.AUTOMATIC, zero, False)]  # fmt: skip
 
 
-def write_plan_bag(planned: Any, path: str | os.PathLike[str], distro: str = "jazzy",
-                   field: str = "output") -> None:  # fmt: skip
+def write_plan_bag(planned: Any, path: str | os.PathLike[str], field: str = "output") -> None:
     """The plan's bag at ``path`` (see the module's text)."""
     sc = planned.scenario
     if not planned.valid:
@@ -332,14 +327,13 @@ def write_plan_bag(planned: Any, path: str | os.PathLike[str], distro: str = "ja
                             sc.path)  # fmt: skip
     check_writable(path, field)
     frame = planned.frame_id
-    with _open_bag(path, distro, field) as bag:
+    with _open_bag(path, field) as bag:
         for topic, typename, msg in _static_messages(bag.msgs, sc, frame, planned.visits):
             bag.write(topic, typename, msg)
         bag.write("/plan", "nav_msgs/msg/Path", bag.msgs.path(frame, _route(planned.leg_poses)))
 
 
-def write_run_bag(result: Any, path: str | os.PathLike[str], distro: str = "jazzy",
-                  field: str = "--bag") -> None:  # fmt: skip
+def write_run_bag(result: Any, path: str | os.PathLike[str], field: str = "--bag") -> None:
     """A simulated run's bag (a :class:`~missionplan.sim.SimResult`): the
     plan's topics at time 0, then the robot, the people and robots, the
     visits and the replans at simulated time."""
@@ -351,7 +345,7 @@ def write_run_bag(result: Any, path: str | os.PathLike[str], distro: str = "jazz
     labels = list(result.agent_labels)
     radii = np.asarray(result.agent_radii, dtype=float)
     visits = list(result.metrics.visits)
-    with _open_bag(path, distro, field) as bag:
+    with _open_bag(path, field) as bag:
         m = bag.msgs
         for topic, typename, msg in _static_messages(m, sc, frame, []):
             bag.write(topic, typename, msg)
