@@ -160,3 +160,80 @@ def test_grid_of_inline_obstacles_draws_polygons():
     assert cells[int(7 / res), int(3 / res)] == 0  # beside it
     area = (cells == 100).sum() * res * res
     assert area == pytest.approx(0.5 * 6 * 6, rel=0.02)
+
+
+# -- simulated runs --------------------------------------------------------------------
+
+
+def _run(tmp_path, **config):
+    from missionplan.planning import RoadmapCache
+    from missionplan.sim import SimConfig, simulate
+    from sim_worlds import two_rooms
+
+    return simulate(two_rooms(), SimConfig(**config), cache=RoadmapCache(tmp_path / "c"))
+
+
+def test_run_bag_holds_the_robot_agents_and_visits(tmp_path):
+    result = _run(tmp_path, people=2, robots=1, seed=3)
+    path = tmp_path / "run.mcap"
+    rosbag.write_run_bag(result, path)
+    bag = read_bag(path)
+    steps = len(result.trajectory)
+    assert {k: len(v) for k, v in bag.items() if k not in PLAN_TOPICS} == {
+        "/robot_pose": steps, "/tf": steps, "/agents": steps,
+        "/visits": len(result.metrics.visits), "/trajectory": 1,
+    }  # fmt: skip
+    assert set(PLAN_TOPICS) <= set(bag)
+    t_ns = [t for t, _, _ in bag["/robot_pose"]]
+    assert t_ns == [round(t * 1e9) for t in result.trajectory[:, 0]]
+    xyt = np.array([[m.pose.position.x, m.pose.position.y,
+                     2 * math.atan2(m.pose.orientation.z, m.pose.orientation.w)]
+                    for _, _, m in bag["/robot_pose"]])  # fmt: skip
+    assert np.allclose(xyt[:, :2], result.trajectory[:, 1:3])
+    assert np.allclose(np.cos(xyt[:, 2] - result.trajectory[:, 3]), 1.0)
+    (_, _, tf0), *_ = bag["/tf"]
+    assert tf0.transforms[0].child_frame_id == "base_link"
+    assert tf0.transforms[0].header.frame_id == "map"
+    k = steps // 2
+    _, _, agents = bag["/agents"][k]
+    assert [m.text for m in agents.markers] == result.agent_labels
+    assert [m.ns for m in agents.markers] == ["people", "people", "robots"]
+    got = np.array([[m.pose.position.x, m.pose.position.y] for m in agents.markers])
+    assert np.allclose(got, result.agents[k])
+    texts = [m.text for _, _, ma in bag["/visits"] for m in ma.markers if m.type == 9]
+    assert texts == [f"{i + 1}. {n} at {t:.1f} s" for i, (n, t) in enumerate(result.metrics.visits)]
+    visit_ns = [t for t, _, _ in bag["/visits"]]
+    assert visit_ns == [round(t * 1e9) for _, t in result.metrics.visits]
+    (_, _, traj), = bag["/trajectory"]
+    assert len(traj.poses) == steps
+
+
+def test_run_bag_has_a_plan_per_replan(tmp_path):
+    result = _run(tmp_path, block_timeout=2.0, unavailable={"A": 3.0})
+    assert len(result.guides) == 2  # the first plan, then the replan around A
+    path = tmp_path / "run_bag"
+    rosbag.write_run_bag(result, path)
+    plans = read_bag(path)["/plan"]
+    assert [t for t, _, _ in plans] == [round(t * 1e9) for t, _ in result.guides]
+    for (_, _, msg), (_, legs) in zip(plans, result.guides, strict=True):
+        end = legs[-1].path[-1]
+        assert (msg.poses[-1].pose.position.x, msg.poses[-1].pose.position.y) == tuple(end)
+
+
+def test_simulate_bag_flag(cli, tmp_path, monkeypatch):
+    from sim_worlds import TWO_ROOMS
+
+    monkeypatch.setenv("MISSIONPLAN_CACHE_DIR", str(tmp_path / "cache"))
+    scenario = tmp_path / "two.mission"
+    scenario.write_text(TWO_ROOMS)
+    status, out, err = cli("simulate", scenario, "--people", "1", "--bag", tmp_path / "run.mcap")
+    assert status == 0, err
+    assert f"Bag: {tmp_path / 'run.mcap'}" in out
+    assert len(read_bag(tmp_path / "run.mcap")["/robot_pose"]) > 10
+    status, _, err = cli("simulate", scenario, "--bag", tmp_path / "no" / "run.mcap")
+    assert status == 2 and "--bag: cannot write" in err
+    for mod in [m for m in sys.modules if m == "rosbags" or m.startswith("rosbags.")]:
+        monkeypatch.delitem(sys.modules, mod)
+    monkeypatch.setitem(sys.modules, "rosbags", None)
+    status, _, err = cli("simulate", scenario, "--bag", tmp_path / "again.mcap")
+    assert status == 2 and "--bag: " in err and "pip install 'missionplan[ros]'" in err

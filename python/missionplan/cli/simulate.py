@@ -59,6 +59,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--animate", metavar="FILE", help="write an animation (GIF)")
     p.add_argument("--plot", metavar="FILE", help="draw the trajectory over the plan (.png)")
     p.add_argument("--log", metavar="FILE", help="write the robot's state per step (CSV)")
+    p.add_argument("--bag", metavar="FILE",
+                   help="write the run as a ROS 2 bag: FILE.mcap (one MCAP file), or a rosbag2 "
+                   "folder; needs pip install 'missionplan[ros]' (see docs/export.md)")  # fmt: skip
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
     p.set_defaults(run=run)
 
@@ -108,6 +111,16 @@ def run(args: argparse.Namespace) -> int:
             raise InputError.of("--unavailable", f"unknown site {site!r}")
     if args.plan_seed < 0:
         raise InputError.of("--plan-seed", f"must be >= 0 (got {args.plan_seed})")
+    if args.bag:
+        # Fail before the run, not after it.
+        from ..export.files import check_writable
+        from ..export.rosbag import ExportUnavailable, require_rosbags
+
+        try:
+            require_rosbags()
+        except ExportUnavailable as e:
+            raise InputError.of("--bag", e.reason) from None
+        check_writable(args.bag, "--bag")
     cache = RoadmapCache(args.cache_dir, enabled=not args.no_cache)
     try:
         result = simulate(
@@ -118,6 +131,10 @@ def run(args: argparse.Namespace) -> int:
         if e.field in _FLAGS and not e.path:
             raise e.with_field(_FLAGS[e.field]) from None
         raise
+    if args.bag:
+        from ..export.rosbag import write_run_bag
+
+        write_run_bag(result, args.bag, "--bag")
     m = result.metrics
     if args.json:
         sys.stdout.write(m.to_json() + "\n")
@@ -125,7 +142,8 @@ def run(args: argparse.Namespace) -> int:
         sc = result.scenario
         out = [f"Scenario: {sc.name or sc.path}", f"Plan: {' '.join(m.plan)} (cost {m.plan_cost:.2f})",
                m.summary()]  # fmt: skip
-        for flag, path in (("Animation", args.animate), ("Picture", args.plot), ("Log", args.log)):
+        for flag, path in (("Animation", args.animate), ("Picture", args.plot), ("Log", args.log),
+                           ("Bag", args.bag)):  # fmt: skip
             if path:
                 out.append(f"{flag}: {path}")
         sys.stdout.write("\n".join(out) + "\n")
