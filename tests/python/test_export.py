@@ -380,3 +380,34 @@ def test_export_python_errors(planned):
         planned.export("geojson", colour="red")
     with pytest.raises(InputError, match="vda_version: unknown VDA 5050 version '1.1'"):
         planned.to_vda5050("1.1")
+
+
+def _example():
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[2] / "examples" / "nav2_follow_plan.py"
+    spec = importlib.util.spec_from_file_location("nav2_follow_plan", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_nav2_example_reads_the_export(planned, tmp_path, capsys):
+    example = _example()
+    path = tmp_path / "plan.yaml"
+    planned.export("nav2", path)
+    poses = example.load_goal(str(path))
+    assert [(p["frame_id"], p["x"], p["y"]) for p in poses] == [
+        ("map", v.pose.x, v.pose.y) for v in planned.visits
+    ]
+    for p, v in zip(poses, planned.visits, strict=True):
+        assert (p["qx"], p["qy"], p["qz"], p["qw"]) == pytest.approx(v.pose.quaternion)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("waypoints: {}\n")
+    assert example.main([str(bad)]) == 2
+    assert "expected a FollowWaypoints goal" in capsys.readouterr().err
+    try:
+        import rclpy  # noqa: F401
+    except ImportError:
+        assert example.main([str(path)]) == 2  # no ROS 2 here: it says so
+        assert "needs ROS 2 with Nav2" in capsys.readouterr().err
