@@ -275,8 +275,8 @@ def test_graph_leaves_out_edges_into_the_avoided_disc(planned, tmp_path):
         a, b = np.array(g.nodes[s][:2]), np.array(g.nodes[e][:2])
         d = b - a
         u = np.clip(np.dot([lx, ly] - a, d) / max(np.dot(d, d), 1e-18), 0, 1)
-        assert np.hypot(*(a + u * d - [lx, ly])) >= r - 1e-9
-        assert cost == pytest.approx(np.hypot(*d))
+        assert np.hypot(*(a + u * d - [lx, ly])) >= r - 1e-3  # coordinates to 0.1 mm
+        assert cost == pytest.approx(np.hypot(*d), abs=1e-3)
     # Both directions of every roadmap edge that is left.
     pairs = {(s, e) for s, e, *_ in g.edges.values()}
     assert all((e, s) in pairs for s, e in pairs)

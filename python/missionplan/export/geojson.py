@@ -3,7 +3,7 @@ and a reader for such graphs.
 
 The layout is the one ``nav2_route``'s GeoJSON loader reads: a
 ``FeatureCollection`` whose ``Point`` features are nodes (``properties.id``,
-``properties.frame``, coordinates ``[x, y]`` in metres) and whose
+``properties.frame``, coordinates ``[x, y]`` in metres, to 0.1 mm) and whose
 ``MultiLineString`` (or ``LineString``) features are directed edges
 (``properties.id``, ``startid``, ``endid``, ``cost``). A roadmap edge is
 drivable both ways, so it becomes two edges. Edges that enter a keep-out
@@ -30,6 +30,7 @@ from ..errors import InputError
 
 __all__ = ["RouteGraph", "read_route_graph", "route_graph"]
 
+_DIGITS = 4
 # The CRS line of navigation2's own graphs (the coordinates are map metres).
 _CRS = {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::3857"}}
 
@@ -53,6 +54,9 @@ def route_graph(planned: Any, workspace: Any) -> dict[str, Any]:
         edges, lengths = edges[~blocked], lengths[~blocked]
     frame = planned.frame_id
     named = _named_vertices(sc, vertices)
+    # To 0.1 mm: the file stays small, and Nav2 gets what its maps resolve.
+    vertices = np.round(vertices, _DIGITS)
+    lengths = np.round(lengths, _DIGITS)
     features: list[dict[str, Any]] = []
     for i, (x, y) in enumerate(vertices):
         props: dict[str, Any] = {"id": i, "frame": frame}
@@ -66,11 +70,12 @@ def route_graph(planned: Any, workspace: Any) -> dict[str, Any]:
             coords = [[[float(c) for c in vertices[s]], [float(c) for c in vertices[e]]]]
             features.append(_feature(props, {"type": "MultiLineString", "coordinates": coords}))
             next_id += 1
-    route: list[list[float]] = [[float(c) for c in sc.start]]
+    route: list[list[float]] = [[round(float(c), _DIGITS) for c in sc.start]]
     for leg in planned.legs:
         for x, y in np.asarray(leg, dtype=float).reshape(-1, 2):
-            if [float(x), float(y)] != route[-1]:
-                route.append([float(x), float(y)])
+            p = [round(float(x), _DIGITS), round(float(y), _DIGITS)]
+            if p != route[-1]:
+                route.append(p)
     features.append(_feature(
         {"name": "route", "frame": frame, "plan": planned.plan, "cost": planned.cost},
         {"type": "GeometryCollection", "geometries": [{"type": "LineString", "coordinates": route}]},
