@@ -21,8 +21,9 @@ as the robot reaches it), ``/plan`` again at each replan, and at the end
 ``/trajectory`` nav_msgs/msg/Path (where the robot went).
 
 A path ending in ``.mcap`` gets one MCAP file (what Foxglove opens and
-``ros2 bag play`` plays from Jazzy on); any other path a rosbag2 folder
-(``metadata.yaml`` and the MCAP file). The bag embeds the message
+``ros2 bag play`` plays on Humble and later); any other path a rosbag2
+folder (``metadata.yaml`` version 9, for Jazzy and later, and the MCAP
+file). The bag embeds the message
 definitions of ROS 2 Jazzy, which for these types are Humble's too (but for
 one constant of Marker that Humble lacks).
 """
