@@ -15,7 +15,6 @@ import numpy as np
 import pytest
 import yaml
 from export_support import ROOMS, rooms_planned, schemas_dir
-
 from missionplan.errors import InputError
 from missionplan.export import export_text
 from missionplan.export.geojson import read_route_graph
@@ -205,7 +204,9 @@ def test_vda5050_same_plan_same_order(planned):
 
 def test_vda5050_needs_a_map_name():
     pm = rooms_planned(ROOMS.replace("map name: floor_2\n", ""))
-    with pytest.raises(InputError, match=r"rooms.mission: map name: a VDA 5050 order needs a mapId"):
+    with pytest.raises(
+        InputError, match=r"rooms.mission: map name: a VDA 5050 order needs a mapId"
+    ):
         pm.to_vda5050()
 
 
@@ -226,7 +227,9 @@ def test_reads_navigation2_graphs(name, nodes, edges):
 @needs_schemas
 def test_sample_graph_metadata_and_operations():
     g = read_route_graph(SCHEMAS / "nav2" / "route_sample_graph.geojson")
-    assert g.nodes[0][2] == "map" and g.nodes[0][3]["region"]["properties"]["number_of_lights"] == 10
+    assert (
+        g.nodes[0][2] == "map" and g.nodes[0][3]["region"]["properties"]["number_of_lights"] == 10
+    )
     start, end, cost, meta, ops = g.edges[9]
     assert (start, end, cost, meta["speed_limit"]) == (0, 1, 10.0, 0.85)
     assert ops["open_door"]["trigger"] == "ON_ENTER"
@@ -292,7 +295,9 @@ def test_graph_reader_names_a_bad_edge(tmp_path):
     ]}  # fmt: skip
     path = tmp_path / "g.geojson"
     path.write_text(json.dumps(doc))
-    with pytest.raises(InputError, match=r"g.geojson: features\[1\].properties.endid: no node has id 7"):
+    with pytest.raises(
+        InputError, match=r"g.geojson: features\[1\].properties.endid: no node has id 7"
+    ):
         read_route_graph(path)
 
 

@@ -11,13 +11,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 from export_support import ROOMS, rooms_planned
-
 from missionplan.errors import InputError
 
 pytest.importorskip("rosbags")
 
-from missionplan.export import rosbag  # noqa: E402
-from missionplan.export.rosbag import read_bag, scenario_grid  # noqa: E402
+from missionplan.export import rosbag
+from missionplan.export.rosbag import read_bag, scenario_grid
 
 PLAN_TOPICS = {
     "/map": "nav_msgs/msg/OccupancyGrid",
@@ -45,18 +44,20 @@ def test_plan_bag_reads_back(planned, tmp_path, name):
     assert _types(bag) == {k: {v} for k, v in PLAN_TOPICS.items()}
     assert all(len(msgs) == 1 for msgs in bag.values())
 
-    (_, _, grid), = bag["/map"]
+    ((_, _, grid),) = bag["/map"]
     cells, res, origin = scenario_grid(planned.scenario)
     assert (grid.info.width, grid.info.height) == (cells.shape[1], cells.shape[0])
     assert math.isclose(grid.info.resolution, res, rel_tol=1e-6)
     assert (grid.info.origin.position.x, grid.info.origin.position.y) == origin
     assert np.array_equal(np.asarray(grid.data).reshape(cells.shape), cells)
+
     # The wall box 5.8..6.2 x 0..6.8 is occupied, the room beside it free.
     def cell(x, y):
         return cells[int((y - origin[1]) / res), int((x - origin[0]) / res)]
+
     assert cell(6.0, 3.0) == 100 and cell(3.0, 3.0) == 0
 
-    (_, _, path_msg), = bag["/plan"]
+    ((_, _, path_msg),) = bag["/plan"]
     assert path_msg.header.frame_id == "map"
     xy = np.array([[p.pose.position.x, p.pose.position.y] for p in path_msg.poses])
     want = np.concatenate([planned.legs[0]] + [leg[1:] for leg in planned.legs[1:]])
@@ -65,11 +66,11 @@ def test_plan_bag_reads_back(planned, tmp_path, name):
     yaw = math.atan2(2 * last.w * last.z, 1 - 2 * last.z**2)
     assert math.isclose(yaw, planned.visits[-1].pose.yaw, abs_tol=1e-9)
 
-    (_, _, sites), = bag["/sites"]
+    ((_, _, sites),) = bag["/sites"]
     assert [(p.position.x, p.position.y) for p in sites.poses] == [
         s.point for s in planned.scenario.sites
     ]
-    (_, _, markers), = bag["/markers"]
+    ((_, _, markers),) = bag["/markers"]
     by_ns: dict[str, list] = {}
     for m in markers.markers:
         by_ns.setdefault(m.ns, []).append(m)
@@ -91,8 +92,8 @@ def test_keepout_mask_gets_its_own_topic(tmp_path, monkeypatch):
     path = tmp_path / "depot.mcap"
     planned.write_bag(path)
     bag = read_bag(path)
-    (_, _, mask), = bag["/keepout_filter_mask"]
-    (_, _, grid), = bag["/map"]
+    ((_, _, mask),) = bag["/keepout_filter_mask"]
+    ((_, _, grid),) = bag["/map"]
     assert (mask.info.width, mask.info.height) == sc.keepout.cells.shape[::-1]
     assert np.array_equal(np.asarray(grid.data).reshape(sc.map.cells.shape), sc.map.cells)
 
@@ -101,7 +102,7 @@ def test_cli_rosbag2(cli, tmp_path, monkeypatch):
     monkeypatch.setenv("MISSIONPLAN_CACHE_DIR", str(tmp_path / "cache"))
     scenario = tmp_path / "rooms.mission"
     scenario.write_text(ROOMS)
-    status, out, err = cli("export", scenario, "-f", "rosbag2", "-o", tmp_path / "r.mcap")
+    status, _, err = cli("export", scenario, "-f", "rosbag2", "-o", tmp_path / "r.mcap")
     assert status == 0, err
     assert set(read_bag(tmp_path / "r.mcap")) == set(PLAN_TOPICS)
 
@@ -204,7 +205,7 @@ def test_run_bag_holds_the_robot_agents_and_visits(tmp_path):
     assert texts == [f"{i + 1}. {n} at {t:.1f} s" for i, (n, t) in enumerate(result.metrics.visits)]
     visit_ns = [t for t, _, _ in bag["/visits"]]
     assert visit_ns == [round(t * 1e9) for _, t in result.metrics.visits]
-    (_, _, traj), = bag["/trajectory"]
+    ((_, _, traj),) = bag["/trajectory"]
     assert len(traj.poses) == steps
 
 

@@ -12,7 +12,6 @@ import sys
 import numpy as np
 import pytest
 from export_support import ROOMS, rooms_planned, rooms_scenario
-
 from missionplan.poses import (
     Pose,
     arrival_yaw,

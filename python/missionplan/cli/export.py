@@ -47,7 +47,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="nav2: a FollowWaypoints goal (default) or the RViz panel's waypoints")  # fmt: skip
     p.add_argument("--vda-version", choices=VERSIONS, default=DEFAULT_VERSION,
                    help=f"vda5050: the standard's version (default {DEFAULT_VERSION})")  # fmt: skip
-    p.add_argument("--manufacturer", default="missionplan", help="vda5050: the robot's manufacturer")
+    p.add_argument(
+        "--manufacturer", default="missionplan", help="vda5050: the robot's manufacturer"
+    )
     p.add_argument("--serial-number", default="robot1", help="vda5050: the robot's serial number")
     p.add_argument("--order-id", help="vda5050: the order's id (default: from the scenario "
                    "and the route)")  # fmt: skip

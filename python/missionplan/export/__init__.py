@@ -94,6 +94,4 @@ def export(planned: Any, format: str, path: str | os.PathLike[str], **options: A
 
 def _no_options(format: str, options: dict[str, Any]) -> None:
     if options:
-        raise InputError.of(
-            sorted(options)[0], f"not an option of the {format} export"
-        )
+        raise InputError.of(min(options), f"not an option of the {format} export")

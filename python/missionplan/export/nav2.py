@@ -54,10 +54,13 @@ def follow_waypoints_goal(planned: Any) -> dict[str, Any]:
 def goal_yaml(planned: Any) -> str:
     """The goal as YAML, headed by comments naming each waypoint."""
     sc = planned.scenario
+    source = os.path.basename(sc.path or "a scenario")
     lines = [
-        f"# Nav2 FollowWaypoints goal: {len(planned.visits)} waypoints in frame "
-        f"'{planned.frame_id}', written by missionplan from {os.path.basename(sc.path or 'a scenario')}",
-        "# ros2 action send_goal /follow_waypoints nav2_msgs/action/FollowWaypoints \"$(cat FILE)\"",
+        (
+            f"# Nav2 FollowWaypoints goal: {len(planned.visits)} waypoints in frame "
+            f"'{planned.frame_id}', written by missionplan from {source}"
+        ),
+        '# ros2 action send_goal /follow_waypoints nav2_msgs/action/FollowWaypoints "$(cat FILE)"',
         "# or: python examples/nav2_follow_plan.py FILE",
     ]
     for v in planned.visits:
@@ -94,7 +97,10 @@ def poses_to_rviz(poses: list[Pose]) -> dict[str, Any]:
     out = {}
     for i, p in enumerate(poses):
         qx, qy, qz, qw = quaternion_from_yaw(p.yaw)
-        out[f"waypoint{i}"] = {"pose": [float(p.x), float(p.y), 0.0], "orientation": [qw, qx, qy, qz]}
+        out[f"waypoint{i}"] = {
+            "pose": [float(p.x), float(p.y), 0.0],
+            "orientation": [qw, qx, qy, qz],
+        }
     return out
 
 
@@ -127,7 +133,9 @@ def read_rviz_waypoints(path: str | os.PathLike[str]) -> list[Pose]:
         key = f"waypoint{i}"
         w = wps.get(key)
         if not isinstance(w, dict):
-            raise InputError.of(f"waypoints.{key}", "missing (waypoints are numbered from 0)", where)
+            raise InputError.of(
+                f"waypoints.{key}", "missing (waypoints are numbered from 0)", where
+            )
         pos, q = w.get("pose"), w.get("orientation")
         if not (_numbers(pos, 3) and _numbers(q, 4)):
             raise InputError.of(

@@ -61,7 +61,7 @@ class ExportUnavailable(InputError):
 
 def require_rosbags() -> None:
     try:
-        import rosbags.rosbag2  # noqa: F401
+        import rosbags.rosbag2
         import rosbags.typesys  # noqa: F401
     except ImportError:
         raise ExportUnavailable.of(
@@ -212,12 +212,18 @@ def _static_messages(m: _Messages, sc: Any, frame: str, visits: list[Any]):
     yield "/map", "nav_msgs/msg/OccupancyGrid", m.grid(frame, cells, res, origin)
     if sc.keepout is not None:
         k = sc.keepout
-        yield "/keepout_filter_mask", "nav_msgs/msg/OccupancyGrid", m.grid(
-            frame, np.array(k.cells, dtype=np.int8), k.resolution, tuple(k.origin))
+        yield (
+            "/keepout_filter_mask",
+            "nav_msgs/msg/OccupancyGrid",
+            m.grid(frame, np.array(k.cells, dtype=np.int8), k.resolution, tuple(k.origin)),
+        )
     yaws = _site_yaws(sc, visits)
     poses = [m.pose(s.x, s.y, yaws[s.name]) for s in sc.sites]
-    yield "/sites", "geometry_msgs/msg/PoseArray", m.make(
-        "geometry_msgs/msg/PoseArray", header=m.header(frame), poses=poses)
+    yield (
+        "/sites",
+        "geometry_msgs/msg/PoseArray",
+        m.make("geometry_msgs/msg/PoseArray", header=m.header(frame), poses=poses),
+    )
     items = []
     for i, s in enumerate(sc.sites):
         avoided = s.name in sc.avoid
@@ -311,7 +317,12 @@ def _open_bag(path: str | os.PathLike[str], field: str) -> Iterator[_Bag]:
 
 def _qos(latched: bool) -> list[Any]:
     from rosbags.interfaces import (
-        Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime,
+        Qos,
+        QosDurability,
+        QosHistory,
+        QosLiveliness,
+        QosReliability,
+        QosTime,
     )  # fmt: skip
 
     zero = QosTime(0, 0)
@@ -411,7 +422,7 @@ def write_run_bag(result: Any, path: str | os.PathLike[str], field: str = "--bag
 
 
 def _ns(t: float) -> int:
-    return int(round(float(t) * 1e9))
+    return round(float(t) * 1e9)
 
 
 # -- reading ---------------------------------------------------------------------------
@@ -424,7 +435,7 @@ def read_bag(path: str | os.PathLike[str]) -> dict[str, list[tuple[int, str, Any
     require_rosbags()
     from rosbags.highlevel import AnyReader
     from rosbags.rosbag2.storage_mcap import McapReader
-    from rosbags.typesys import Stores, get_typestore, get_types_from_msg
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
     p = Path(path)
     out: dict[str, list[tuple[int, str, Any]]] = {}
@@ -432,7 +443,8 @@ def read_bag(path: str | os.PathLike[str]) -> dict[str, list[tuple[int, str, Any
         with AnyReader([p]) as reader:
             for conn, t, raw in reader.messages():
                 out.setdefault(conn.topic, []).append(
-                    (t, conn.msgtype, reader.deserialize(raw, conn.msgtype)))
+                    (t, conn.msgtype, reader.deserialize(raw, conn.msgtype))
+                )
         return out
     reader = McapReader(p)
     reader.open()
@@ -459,4 +471,3 @@ def _types(msgtype: str, msgdef: str, parse: Any) -> dict[str, Any]:
         if head.startswith("MSG: "):
             types.update(parse(body, head[5:].strip()))
     return types
-

@@ -158,7 +158,7 @@ def _timestamp(t: str | dt.datetime | None) -> str:
         t = dt.datetime.now(dt.UTC)
     elif isinstance(t, str):
         try:
-            t = dt.datetime.fromisoformat(t.replace("Z", "+00:00"))
+            t = dt.datetime.fromisoformat(t)
         except ValueError:
             raise InputError.of(
                 "timestamp", f"expected an ISO 8601 time such as 2026-01-31T08:00:00Z (got {t!r})"

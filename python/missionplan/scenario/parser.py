@@ -16,7 +16,16 @@ from ..errors import InputError
 from ..maps import MapError, OccupancyMap, load_map
 from .errors import Location, ScenarioError
 from .lexer import NAME_RE, Line, Token, split_lines, tokenize
-from .model import DEFAULT_FRAME, DEFAULT_KEEPOUT_RADIUS, Box, PlannerSettings, Polygon, Scenario, Site, TaskLine
+from .model import (
+    DEFAULT_FRAME,
+    DEFAULT_KEEPOUT_RADIUS,
+    Box,
+    PlannerSettings,
+    Polygon,
+    Scenario,
+    Site,
+    TaskLine,
+)
 
 __all__ = ["load_scenario", "parse_scenario"]
 
@@ -371,12 +380,9 @@ class _Parser:
                 options[word] = name.text
         loc = line.location(t.column)
         self.site_lines[t.text] = loc
-        self.sites.append(
-            Site(
-                t.text, point[0], point[1], options.get("heading"), loc,
-                dwell=float(options.get("dwell", 0.0)), action=options.get("action"),
-            )  # fmt: skip
-        )
+        heading, action = options.get("heading"), options.get("action")
+        dwell = float(options.get("dwell", 0.0))
+        self.sites.append(Site(t.text, point[0], point[1], heading, loc, dwell, action))
 
     def _avoid(self, v: _Values) -> None:
         first = True
