@@ -15,6 +15,7 @@ from ._core import Progress, SolveOptions, SolverResult
 from .errors import InputError, LimitReached, MissionSyntaxError
 from .mission import Mission, Task, compile_mission
 from .planning import PlannedMission, RoadmapCache, ScenarioPlanner, plan_scenario
+from .poses import Pose, Visit
 from .problem import Problem
 from .result import HistoryEntry, Result
 from .scenario import Scenario, ScenarioError, load_scenario
@@ -47,6 +48,7 @@ __all__ = [
     "MissionSyntaxError",
     "PlannedMission",
     "NoImprovement",
+    "Pose",
     "Problem",
     "Progress",
     "Result",
@@ -60,6 +62,7 @@ __all__ = [
     "StoppingCriterion",
     "Task",
     "Verification",
+    "Visit",
     "__version__",
     "compile_mission",
     "load_scenario",

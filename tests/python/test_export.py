@@ -416,3 +416,44 @@ def test_nav2_example_reads_the_export(planned, tmp_path, capsys):
     except ImportError:
         assert example.main([str(path)]) == 2  # no ROS 2 here: it says so
         assert "needs ROS 2 with Nav2" in capsys.readouterr().err
+
+
+# -- a real map: the Nav2 depot with its keepout mask ------------------------------------
+
+
+@pytest.fixture(scope="module")
+def depot(tmp_path_factory):
+    from missionplan.planning import RoadmapCache, ScenarioPlanner
+    from missionplan.scenario import load_scenario
+
+    root = Path(__file__).resolve().parents[2]
+    cache = RoadmapCache(tmp_path_factory.mktemp("cache"))
+    return ScenarioPlanner(load_scenario(root / "examples" / "depot.mission"), cache=cache).plan()
+
+
+def test_depot_graph_keeps_out_of_the_keepout_mask(depot, tmp_path):
+    from missionplan.planning import build_workspace
+
+    path = tmp_path / "depot.geojson"
+    depot.export("geojson", path)
+    g = read_route_graph(path)
+    ws = build_workspace(depot.scenario)
+    assert 0 < len(g.edges) < 2 * depot.roadmap.num_edges  # some edges are left out
+    u = np.linspace(0, 1, 25)
+    for s, e, *_ in g.edges.values():
+        a, b = np.array(g.nodes[s][:2]), np.array(g.nodes[e][:2])
+        inside = [ws.in_keepout(*(a + t * (b - a))) for t in u[1:-1]]
+        assert not any(inside), (s, e)
+    names = {m["name"]: nid for nid, (*_, m) in g.nodes.items() if "name" in m}
+    assert g.nodes[names["QA1"]][3] == {"name": "QA1", "heading": 0.0, "dwell": 30.0,
+                                         "action": "inspect"}  # fmt: skip
+
+
+@needs_schemas
+def test_depot_order_is_valid_and_names_the_map(depot):
+    for version in ("2.1.0", "3.0.0"):
+        order = depot.to_vda5050(version)
+        assert not list(_validator(version, strict=True).iter_errors(order))
+        assert {n["nodePosition"]["mapId"] for n in order["nodes"]} == {"depot"}
+        qa = next(n for n in order["nodes"] if n["nodeId"] in ("QA1", "QA2"))
+        assert [a["actionType"] for a in qa["actions"]] == ["inspect", "wait"]
