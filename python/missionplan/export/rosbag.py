@@ -42,7 +42,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
-from ..poses import leg_poses, normalize_angle, quaternion_from_yaw
+from ..poses import arrival_yaw, leg_poses, normalize_angle, quaternion_from_yaw
 from .files import check_writable
 
 __all__ = ["ExportUnavailable", "read_bag", "require_rosbags", "write_plan_bag",
@@ -362,18 +362,15 @@ def write_run_bag(result: Any, path: str | os.PathLike[str], field: str = "--bag
         for topic, typename, msg in _static_messages(m, sc, frame, []):
             bag.write(topic, typename, msg)
         for t, legs in result.guides:
+            # The same poses as a plan's (missionplan.poses): the site's
+            # heading, else the direction of arrival; the yaw carries over.
             poses = []
-            heading = None
+            yaw = 0.0
             for leg in legs:
-                p = np.asarray(leg.path, dtype=float)
-                site = sc.site(leg.name) if leg.name in sc.site_names else None
-                end = site.heading if site is not None and site.heading is not None else None
-                lp = leg_poses(p, 0.0)
-                if end is None:
-                    end = lp[-2, 2] if len(lp) > 1 else (heading if heading is not None else 0.0)
-                lp[-1, 2] = end
-                heading = end
-                poses.append(lp)
+                path = np.asarray(leg.path, dtype=float)
+                heading = sc.site(leg.name).heading if leg.name in sc.site_names else None
+                yaw = arrival_yaw(path, yaw) if heading is None else normalize_angle(heading)
+                poses.append(leg_poses(path, yaw))
             bag.write("/plan", "nav_msgs/msg/Path", m.path(frame, _route(poses), _ns(t)), _ns(t))
         pending = sorted(visits, key=lambda v: v[1])
         order = 0
