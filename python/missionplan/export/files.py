@@ -1,20 +1,19 @@
 """Writing an export without leaving a partial file behind: everything goes
-to a temporary file (or folder) beside the target, which is renamed onto it
-only once complete. A failure removes the temporary and leaves any earlier
+to a temporary file beside the target, which is renamed onto it only once
+complete (a bag's folder works the same way, in ``rosbag``). A failure removes the temporary and leaves any earlier
 file at the target untouched."""
 
 from __future__ import annotations
 
 import os
-import shutil
 import tempfile
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
 from ..errors import InputError
 
-__all__ = ["atomic_directory", "atomic_file", "check_writable", "write_bytes", "write_text"]
+__all__ = ["atomic_file", "check_writable", "file_mode", "write_text"]
 
 
 def check_writable(path: str | os.PathLike[str], field: str = "output") -> Path:
@@ -51,7 +50,7 @@ def atomic_file(path: str | os.PathLike[str], field: str = "output") -> Iterator
         raise _os_error(p, e, field) from None
     try:
         yield Path(tmp)
-        os.chmod(tmp, 0o666 & ~_umask())
+        os.chmod(tmp, file_mode())
         os.replace(tmp, p)
     except OSError as e:
         raise _os_error(p, e, field) from None
@@ -60,49 +59,14 @@ def atomic_file(path: str | os.PathLike[str], field: str = "output") -> Iterator
             os.unlink(tmp)
 
 
-@contextmanager
-def atomic_directory(path: str | os.PathLike[str], field: str = "output") -> Iterator[Path]:
-    """Like :func:`atomic_file` for a folder that must not exist yet:
-    ``with atomic_directory(path) as tmp:`` fill ``tmp`` (a new, empty
-    folder); on success it is renamed to ``path``."""
-    p = check_writable(path, field)
-    if p.exists():
-        raise InputError.of(field, f"cannot write {p}: it exists already")
-    try:
-        tmp = tempfile.mkdtemp(dir=p.parent if str(p.parent) else ".", prefix=f".{p.name}.",
-                               suffix=".tmp")  # fmt: skip
-    except OSError as e:
-        raise _os_error(p, e, field) from None
-    try:
-        yield Path(tmp)
-        os.chmod(tmp, 0o777 & ~_umask())
-        os.rename(tmp, p)
-    except OSError as e:
-        raise _os_error(p, e, field) from None
-    finally:
-        if os.path.exists(tmp):
-            shutil.rmtree(tmp, ignore_errors=True)
-
-
 def write_text(path: str | os.PathLike[str], text: str, field: str = "output") -> None:
     with atomic_file(path, field) as tmp:
         tmp.write_text(text, encoding="utf-8")
 
 
-def write_bytes(path: str | os.PathLike[str], data: bytes, field: str = "output") -> None:
-    with atomic_file(path, field) as tmp:
-        tmp.write_bytes(data)
-
-
-def write_with(
-    path: str | os.PathLike[str], writer: Callable[[Path], None], field: str = "output"
-) -> None:
-    """``writer(tmp)`` writes the file at ``tmp``; then it replaces ``path``."""
-    with atomic_file(path, field) as tmp:
-        writer(tmp)
-
-
-def _umask() -> int:
+def file_mode() -> int:
+    """The mode a new file gets under the current umask (mkstemp's files
+    are private)."""
     mask = os.umask(0)
     os.umask(mask)
-    return mask
+    return 0o666 & ~mask

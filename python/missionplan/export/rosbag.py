@@ -43,7 +43,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..poses import arrival_yaw, leg_poses, normalize_angle, quaternion_from_yaw
-from .files import check_writable
+from .files import check_writable, file_mode
 
 __all__ = ["ExportUnavailable", "read_bag", "require_rosbags", "write_plan_bag",
            "write_run_bag"]  # fmt: skip
@@ -305,7 +305,7 @@ def _open_bag(path: str | os.PathLike[str], field: str) -> Iterator[_Bag]:
         try:
             if single:
                 (mcap,) = folder.glob("*.mcap")
-                os.chmod(mcap, 0o644)
+                os.chmod(mcap, file_mode())
                 os.replace(mcap, target)
             else:
                 os.rename(folder, target)
