@@ -432,18 +432,23 @@ def depot(tmp_path_factory):
 
 
 def test_depot_graph_keeps_out_of_the_keepout_mask(depot, tmp_path):
-    from missionplan.planning import build_workspace
-
     path = tmp_path / "depot.geojson"
     depot.export("geojson", path)
     g = read_route_graph(path)
-    ws = build_workspace(depot.scenario)
     assert 0 < len(g.edges) < 2 * depot.roadmap.num_edges  # some edges are left out
-    u = np.linspace(0, 1, 25)
-    for s, e, *_ in g.edges.values():
-        a, b = np.array(g.nodes[s][:2]), np.array(g.nodes[e][:2])
-        inside = [ws.in_keepout(*(a + t * (b - a))) for t in u[1:-1]]
-        assert not any(inside), (s, e)
+    # Points every 2 cm along every edge, looked up in the mask itself.
+    mask = depot.scenario.keepout
+    ends = np.array([[g.nodes[s][:2], g.nodes[e][:2]] for s, e, *_ in g.edges.values()])
+    a, b = ends[:, 0], ends[:, 1]
+    n = np.maximum(2, np.ceil(np.hypot(*(b - a).T) / 0.02).astype(int))
+    k = np.repeat(np.arange(len(a)), n)
+    t = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n) + 0.5) / np.repeat(n, n)
+    pts = a[k] + t[:, None] * (b[k] - a[k])
+    cell = (pts - np.asarray(mask.origin)) / mask.resolution
+    on_line = (np.abs(cell - np.round(cell)) < 1e-6).any(axis=1)  # a cell's border
+    rows, cols = np.floor(cell[:, 1]).astype(int), np.floor(cell[:, 0]).astype(int)
+    ok = (rows >= 0) & (rows < mask.shape[0]) & (cols >= 0) & (cols < mask.shape[1]) & ~on_line
+    assert not mask.marked[rows[ok], cols[ok]].any()
     names = {m["name"]: nid for nid, (*_, m) in g.nodes.items() if "name" in m}
     assert g.nodes[names["QA1"]][3] == {"name": "QA1", "heading": 0.0, "dwell": 30.0,
                                          "action": "inspect"}  # fmt: skip
