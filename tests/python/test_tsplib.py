@@ -66,8 +66,9 @@ def test_coordinate_distances_and_header_quirks(tmp_path):
 
 @needs_data
 def test_every_reference_tour_has_its_known_length():
-    """All 28 TSP optimal tours and all 102 GTSP reference tours: EUC_2D,
-    CEIL_2D, ATT, GEO and every EXPLICIT format present."""
+    """Every TSP optimal tour and every GTSP reference tour in the shared
+    set (28 and 102 when this test was written; the set has grown since):
+    EUC_2D, CEIL_2D, ATT, GEO and every EXPLICIT format present."""
     checked = 0
     for row in T.known_optima(ROOT).values():
         if row["family"] in ("tsp", "gtsp") and row["reference_solution_file"]:
@@ -79,7 +80,7 @@ def test_every_reference_tour_has_its_known_length():
                 assert sorted(tour) == list(range(inst.dimension))
             assert T.tour_length(inst, tour) == int(row["value"]), row["instance"]
             checked += 1
-    assert checked == 130
+    assert checked >= 130  # none of the original tours went missing
 
 
 @needs_data
