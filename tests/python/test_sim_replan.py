@@ -98,3 +98,22 @@ def test_no_replanning_stops(cache):
     cfg = SimConfig(block_timeout=2.0, unavailable={"A": 0.0}, replan=False)
     m = simulate(two_rooms(), cfg, cache=cache).metrics
     assert not m.success and "replanning is off" in m.stop_reason
+
+
+def test_the_scenarios_site_dwell_is_kept(cache):
+    """A site's own dwell (scenario ``site A2: 3 6.5 dwell 6``) holds the
+    robot there that long before the next leg."""
+    from missionplan.scenario import parse_scenario
+    from sim_worlds import TWO_ROOMS
+
+    text = TWO_ROOMS.replace("site C: 3 6.5", "site A2: 3 6.5 dwell 6").replace(
+        "mission:\n    A | B\n    C\n", "mission:\n    A2\n    A | B\n")  # fmt: skip
+    res = simulate(parse_scenario(text, "dwell.mission"), SimConfig(), cache=cache)
+    m = res.metrics
+    assert m.success and m.visits[0][0] == "A2", m.summary()
+    t_a2 = m.visits[0][1]
+    tr = res.trajectory
+    during = (tr[:, 0] > t_a2 + 0.8) & (tr[:, 0] < t_a2 + 5.8)  # after braking
+    assert during.sum() > 45 and np.abs(tr[during, 4]).max() < 1e-9
+    after = tr[:, 0] > t_a2 + 6.5
+    assert np.abs(tr[after, 4]).max() > 0.3  # then it drove on

@@ -24,7 +24,7 @@ seconds later (at its current velocity); a person about to cross the path
 then blocks it before they are in it. ``predict_time = 0`` turns this off.
 
 A site counts as reached within ``site_tolerance``; the robot then stands for
-``dwell_time``. A site is *blocked* while it is unavailable, or while the
+``dwell_time`` (or the site's own ``dwell`` from the scenario, if longer). A site is *blocked* while it is unavailable, or while the
 robot is within ``block_radius`` and someone stands on it (their disc
 overlapping the robot's disc placed at the site); after ``block_timeout``
 seconds blocked, the navigator asks for a new plan (see
@@ -211,6 +211,7 @@ class Navigator:
         self.stall = StallDetector(config.stall_time, config.stall_progress)
         self.stall_exhausted = False  # set when every recovery was tried
         self.t = 0.0
+        self.site_dwell: dict[str, float] = {}  # the scenario's per-site dwell times
         self.set_legs(legs)
 
     # -- the guide ----------------------------------------------------------------
@@ -333,8 +334,9 @@ class Navigator:
             events.append(f"reached {leg.name}")
             self.blocked_for = 0.0
             self.blocked_since = None
-            if cfg.dwell_time > 0:
-                self.dwell_until = t + cfg.dwell_time
+            dwell = max(cfg.dwell_time, self.site_dwell.get(leg.name, 0.0))
+            if dwell > 0:
+                self.dwell_until = t + dwell
             else:
                 self._next_leg()
             if self.done or self.dwell_until is not None:

@@ -138,6 +138,9 @@ class Simulation:
         ]
         self.navigator = Navigator(static, config, self.robot, self.legs, reguide,
                                    self.keepout_discs, self.keepout_rects)  # fmt: skip
+        if scenario is not None:
+            self.navigator.site_dwell = {s.name: float(getattr(s, "dwell", 0.0) or 0.0)
+                                         for s in scenario.sites}  # fmt: skip
         self.start = (x, y)
 
     def run(self, max_time: float | None = None) -> SimResult:
@@ -148,7 +151,9 @@ class Simulation:
         if max_time is None:
             max_time = cfg.max_time
         if max_time is None:
-            max_time = 3 * plan_cost / cfg.max_speed + 120 + cfg.dwell_time * len(self.legs)
+            site_dwell = self.navigator.site_dwell
+            dwell = sum(max(cfg.dwell_time, site_dwell.get(leg.name, 0.0)) for leg in self.legs)
+            max_time = 3 * plan_cost / cfg.max_speed + 120 + dwell
         dt = cfg.dt
         n_steps = math.ceil(max_time / dt - 1e-9)
         if n_steps > LIMITS["steps"]:
