@@ -112,8 +112,8 @@ class SimConfig:
       which it drives at full speed); ``heading_gain`` 2.5 (rad/s per rad);
       ``site_tolerance`` 0.25 m; ``dwell_time`` 0 s at each site;
       ``lookahead`` 15 m of guide searched for the farthest visible point;
-      ``predict_time`` 1 s (moving people and robots are also sensed where
-      they will be after half and all of this time; 0 = off).
+      ``predict_time`` 1 s (people and robots coming closer are also sensed
+      where they will be after half and all of this time; 0 = off).
     Replanning:
       ``replan`` True; ``block_timeout`` 15 s that a site must stay blocked
       (the robot within ``block_radius`` 3 m of it and someone standing on

@@ -376,7 +376,12 @@ class Navigator:
         cfg = self.config
         if velocities is None or not len(centers) or cfg.predict_time <= 0:
             return centers, radii
-        moving = np.hypot(velocities[:, 0], velocities[:, 1]) > 0.05
+        # Only those coming closer (people walking away or giving way do not
+        # block the directions they are leaving).
+        r = self.robot
+        rel = centers - (r.x, r.y)
+        closing = -(velocities * rel).sum(axis=1) / np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-9)
+        moving = (np.hypot(velocities[:, 0], velocities[:, 1]) > 0.05) & (closing > 0.1)
         if not moving.any():
             return centers, radii
         steps = [cfg.predict_time / 2, cfg.predict_time]

@@ -216,6 +216,9 @@ class Agents:
         self.progress_t = np.zeros(n)
         self.walls = WallIndex(static) if n else None
         self._walls_cache: tuple[np.ndarray, np.ndarray] | None = None
+        self._destinations(n_random)
+        self.at_dest = np.full(n, -1)  # the destination a walker stands at
+        self.to_dest = np.full(n, -1)  # the destination it walks to
         for i, r in enumerate(routes):
             if r is not None:
                 self.wait_until[i] = r.start_time + r.waits[0]
@@ -247,10 +250,88 @@ class Agents:
         self.index[i] = nxt
         self.target[i] = r.points[nxt]
 
+    def _search(self, i: int, here: tuple[float, float], goal: tuple[float, float]) -> np.ndarray | None:
+        """The core's roadmap path from where walker i stands to goal (from
+        the nearest vertex when the robot's disc would not fit here)."""
+        v = self.vertices
+        for start, prefix in ((here, None), (tuple(v[np.hypot(*(v - self.pos[i]).T).argmin()]),
+                                             self.pos[i])):  # fmt: skip
+            self.path_requests += 1
+            try:
+                c = _core.compute_costs(self.static.workspace, self.roadmap, start,
+                                        [("goal", goal)], k_attach=4, threads=1)  # fmt: skip
+            except InputError:
+                continue
+            if not np.isfinite(c.start_costs[0]):
+                return None
+            path = np.asarray(c.start_paths[0], dtype=float)
+            if prefix is not None:
+                path = np.vstack([prefix, path])
+            return path if len(path) >= 2 else None
+        return None
+
+    def _destinations(self, n_random: int) -> None:
+        """Where random walkers go: up to 48 roadmap vertices (doors, desks,
+        corners, whatever the roadmap covers), with the core's shortened
+        roadmap paths between every two computed at once (one call), so
+        that a walk from one destination to the next costs no search."""
+        self.dest = np.zeros((0, 2))
+        self.dest_paths: list[list[Any]] = []
+        self.dest_cost = np.zeros((0, 0))
+        v = self.vertices
+        if not n_random or len(v) < 2:
+            return
+        k = min(len(v), max(24, min(48, 2 * n_random)))
+        pick = self.rng.choice(len(v), k, replace=False)
+        self.dest = v[pick]
+        self.path_requests += 1
+        try:
+            c = _core.compute_costs(
+                self.static.workspace, self.roadmap, tuple(self.dest[0]),
+                [(f"d{j}", tuple(p)) for j, p in enumerate(self.dest)], k_attach=4, threads=1,
+            )  # fmt: skip
+        except InputError:
+            self.dest = np.zeros((0, 2))
+            return
+        self.dest_paths = c.paths
+        self.dest_cost = np.asarray(c.costs, dtype=float).reshape(k, k)
+
+    def _walk_to(self, i: int, path: np.ndarray) -> None:
+        self.paths[i] = path
+        self.index[i] = 1
+        self.target[i] = path[1]
+
     def _new_goal(self, i: int) -> None:
-        """A random walker's next trip: a roadmap vertex some metres away,
-        along the core's shortened roadmap path."""
+        """A random walker's next trip: a destination some metres away, along
+        the core's shortened roadmap path (from the destination it stands at:
+        precomputed; from elsewhere: searched now)."""
         here = tuple(self.pos[i])
+        if len(self.dest):
+            dist = np.hypot(*(self.dest - self.pos[i]).T)
+            ok = dist >= min(3.0, 0.6 * float(dist.max()))
+            a = int(self.at_dest[i])
+            if a >= 0:
+                ok &= np.isfinite(self.dest_cost[a]) & (np.arange(len(self.dest)) != a)
+                cand = np.flatnonzero(ok)
+                if len(cand):
+                    j = int(cand[self.rng.integers(len(cand))])
+                    path = np.asarray(self.dest_paths[a][j], dtype=float)
+                    if len(path) >= 2:
+                        self.at_dest[i], self.to_dest[i] = -1, j
+                        self._walk_to(i, path)
+                        return
+            cand = np.flatnonzero(ok)
+            for _ in range(4 if len(cand) else 0):
+                j = int(cand[self.rng.integers(len(cand))])
+                path = self._search(i, here, tuple(self.dest[j]))
+                if path is not None:
+                    self.at_dest[i], self.to_dest[i] = -1, j
+                    self._walk_to(i, path)
+                    return
+            self.paths[i] = self.pos[i][None, :].copy()  # stay (try again after a pause)
+            self.index[i] = 0
+            self.target[i] = self.pos[i]
+            return
         v = self.vertices
         # Goals some metres away (3 m, or 60 % of the farthest vertex in a
         # small arena).
@@ -356,6 +437,14 @@ class Agents:
             for i in range(len(self.pos))
         ])  # fmt: skip
         reach = np.where(last, np.maximum(self.speed * dt, 0.15), 0.5)
+        if len(self.pos) > 1 and last.any():
+            # Someone already stands at a walker's final point: near it is
+            # there (a given route's points are kept exactly).
+            occ = np.hypot(*(self.target[:, None, :] - self.pos[None, :, :]).transpose(2, 0, 1))
+            np.fill_diagonal(occ, np.inf)
+            taken = (occ < self.radius[None, :] + self.radius[:, None]).any(axis=1)
+            walker = np.array([r is None for r in self.routes])
+            reach = np.where(last & taken & walker, 1.0, reach)
         for i in np.flatnonzero(moving & (dist <= reach)):
             self._arrived(int(i), t)
         moving = moving & (t >= self.wait_until) & ~self.stopped
@@ -431,6 +520,7 @@ class Agents:
             self.progress_t[i] = t
             self.best_dist[i] = np.inf
             if self.routes[i] is None:
+                self.at_dest[i] = self.to_dest[i] = -1
                 self._new_goal(int(i))
 
     def _arrived(self, i: int, t: float) -> None:
@@ -446,5 +536,8 @@ class Agents:
             self.index[i] = k + 1
             self.target[i] = path[k + 1]
         else:
+            if self.to_dest[i] >= 0 and np.hypot(*(self.pos[i] - self.dest[self.to_dest[i]])) < 1.2:
+                self.at_dest[i] = self.to_dest[i]
+            self.to_dest[i] = -1
             self.wait_until[i] = t + float(self.rng.uniform(0.0, self.config.person_pause))
             self._new_goal(i)
