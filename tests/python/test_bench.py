@@ -178,3 +178,35 @@ def test_bench_bad_flags(capsys):
     assert "--workers" in capsys.readouterr().err
     assert main(["bench", "runtime", "--shape", "star"]) == 2
     assert isinstance(Options(), Options)
+
+
+def test_bench_navigation_rows_and_summary(tmp_path, capsys):
+    """A small navigation sweep: one row per run with the social-navigation
+    metrics, the empty world's time, and the targets printed."""
+    import csv
+
+    from missionplan.bench import navigation
+    from missionplan.cli.main import main
+
+    args = ["bench", "navigation", "--scenarios", "office8", "--people", "0,3", "--seeds", "2",
+            "--models", "social-force,walkers", "--out", str(tmp_path)]  # fmt: skip
+    assert main(args) == 0
+    out = capsys.readouterr().out
+    assert "Targets (issue 10):" in out and "office8" in out
+    with open(tmp_path / "navigation.csv") as f:
+        rows = list(csv.DictReader(f))
+    # 0 people: one run per model (the seed does not matter); 3 people: two seeds.
+    assert len(rows) == 2 * (1 + 2)
+    for key in ("success", "robot_at_fault", "other_at_fault", "time_ratio", "intrusions",
+                "stalls", "recoveries", "keepout_entries", "distance_ratio", "min_gap_people"):
+        assert key in rows[0]
+    empty = [r for r in rows if r["people"] == "0"]
+    assert all(r["success"] == "True" and float(r["time_ratio"]) == 1.0 for r in empty)
+    # Rows do not depend on where they ran (but for the wall clock).
+    job = navigation.jobs(["office8"], [3], [1], ["social-force"])[0]
+    a, b = navigation.run_job(job), navigation.run_job(job)
+    assert {k: v for k, v in a.items() if k not in navigation.WALL_KEYS} == {
+        k: v for k, v in b.items() if k not in navigation.WALL_KEYS}
+    assert main(["bench", "navigation", "--scenarios", "nope"]) == 2
+    assert main(["bench", "navigation", "--set", "predict_time=-1"]) == 2
+    assert "--set predict_time: must be >= 0" in capsys.readouterr().err

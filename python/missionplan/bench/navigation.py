@@ -78,7 +78,8 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
         path = str(ROOT / path)
     planned = _planned(path)
     empty = _empty_time(path)
-    cfg = SimConfig(people=job["people"], seed=job["seed"], people_model=job["model"])
+    cfg = SimConfig(people=job["people"], seed=job["seed"], people_model=job["model"],
+                    **job.get("config", {}))  # fmt: skip
     t0 = time.perf_counter()
     m = simulate(planned.scenario, cfg, planned=planned, baseline=False).metrics
     wall = time.perf_counter() - t0
@@ -105,7 +106,7 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
 
 
 def jobs(scenarios: Sequence[str], people: Sequence[int], seeds: Sequence[int],
-         models: Sequence[str]) -> list[dict[str, Any]]:  # fmt: skip
+         models: Sequence[str], config: dict[str, Any] | None = None) -> list[dict[str, Any]]:  # fmt: skip
     out = []
     for name in scenarios:
         for model in models:
@@ -113,7 +114,7 @@ def jobs(scenarios: Sequence[str], people: Sequence[int], seeds: Sequence[int],
                 # With nobody about the run does not depend on the seed.
                 for s in seeds if n else seeds[:1]:
                     out.append({"name": name, "scenario": SCENARIOS[name], "people": n,
-                                "seed": s, "model": model})  # fmt: skip
+                                "seed": s, "model": model, "config": dict(config or {})})  # fmt: skip
     return out
 
 
@@ -248,7 +249,7 @@ def plot(rows: list[dict[str, Any]], path: Path) -> Path | None:
 
 
 def run(opts: Options, *, scenarios: Sequence[str] = (), people: Sequence[int] = (),
-        models: Sequence[str] = ()) -> str:  # fmt: skip
+        models: Sequence[str] = (), config: dict[str, Any] | None = None) -> str:  # fmt: skip
     """Runs the benchmark, writes navigation.csv, navigation.md and
     bench_navigation.png, and returns the summary."""
     scenarios = tuple(scenarios) or tuple(SCENARIOS)
@@ -256,13 +257,14 @@ def run(opts: Options, *, scenarios: Sequence[str] = (), people: Sequence[int] =
     models = tuple(models) or MODELS
     n_seeds = opts.seeds or (2 if opts.quick else 13)
     seeds = tuple(range(1, n_seeds + 1))
-    job_list = jobs(scenarios, people, seeds, models)
+    job_list = jobs(scenarios, people, seeds, models, config)
     say(opts, f"navigation: {len(job_list)} runs ({len(scenarios)} scenarios x people "
               f"{', '.join(map(str, people))} x {n_seeds} seeds x {len(models)} models)")  # fmt: skip
     t0 = time.perf_counter()
     rows = _run_all(job_list, opts)
     text = summarise(rows)
-    header = (f"missionplan bench navigation ({'quick' if opts.quick else 'full'}), "
+    settings = "".join(f", {k} = {v!r}" for k, v in (config or {}).items())
+    header = (f"missionplan bench navigation ({'quick' if opts.quick else 'full'}{settings}), "
               f"{len(rows)} runs in {time.perf_counter() - t0:.0f} s; {machine()}\n\n")  # fmt: skip
     write_csv(opts.out / "navigation.csv", rows)
     (opts.out / "navigation.md").write_text(header + text)

@@ -48,6 +48,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    "office9, depot, warehouse, tb3_sandbox)")  # fmt: skip
     p.add_argument("--people", default="", metavar="LIST",
                    help="navigation: comma-separated people counts (default 0,10,20,40)")  # fmt: skip
+    p.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                   help="navigation: a simulation setting for every run (SimConfig field, "
+                   "TOML value), e.g. --set predict_time=0; repeatable")  # fmt: skip
     p.add_argument("--models", default="", metavar="LIST",
                    help="navigation: people models (default social-force,walkers)")  # fmt: skip
     p.set_defaults(run=run)
@@ -87,7 +90,32 @@ def run(args: argparse.Namespace) -> int:
             if m not in navigation.MODELS:
                 raise InputError.of("--models", f"unknown model {m!r} (known: "
                                     f"{', '.join(navigation.MODELS)})")  # fmt: skip
-        sys.stdout.write(navigation.run(opts, scenarios=scen, people=people, models=models))
+        import tomllib
+
+        from ..sim import SimConfig
+
+        config = {}
+        for item in args.set:
+            key, eq, value = item.partition("=")
+            try:
+                config.update(tomllib.loads(f"{key.strip()} = {value}") if eq else {})
+            except tomllib.TOMLDecodeError:
+                raise InputError.of("--set", f"expected FIELD=VALUE (got {item!r})") from None
+            if not eq:
+                raise InputError.of("--set", f"expected FIELD=VALUE (got {item!r})")
+        from dataclasses import fields
+
+        known = {f.name for f in fields(SimConfig)}
+        for key in config:
+            if key not in known or key in ("people", "seed", "people_model"):
+                raise InputError.of("--set", f"unknown or fixed simulation setting {key!r} "
+                                    "(people, seed and people_model are the sweep's)")  # fmt: skip
+        try:
+            SimConfig(**config)
+        except InputError as e:
+            raise e.with_field(f"--set {e.field}") from None
+        sys.stdout.write(navigation.run(opts, scenarios=scen, people=people, models=models,
+                                        config=config))  # fmt: skip
         return EXIT_OK
     if args.name in ("public", "deap"):
         from ..bench import public
