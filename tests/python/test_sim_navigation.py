@@ -66,7 +66,9 @@ def test_corridor_blocked_for_a_while_the_robot_waits():
     waiting = (tr[:, 0] > 12.5) & (tr[:, 0] < 15.0)
     assert np.ptp(tr[waiting, 1]) < 0.5  # it moved less than half a metre
     assert tr[waiting, 1].max() < 10.0 - 0.6  # and stayed behind the blocker
-    assert m.time > 18.0 / 0.8 + 10.0
+    # Held up: about 5 s waiting, then behind the blocker (pushed to its
+    # top speed, 0.65 m/s, by the robot at its back) to the corridor's end.
+    assert m.time > 18.0 / 0.8 + 7.0
 
 
 def test_same_seed_same_trajectory():

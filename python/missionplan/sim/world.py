@@ -466,6 +466,13 @@ class Agents:
         d_w, n_w = self._walls_cache  # where everyone stands now (from _solid)
         gap = d_w - self.radius
         force += (cfg.sf_wall_strength * np.exp(-np.maximum(gap, 0.0) / cfg.sf_wall_range))[:, None] * n_w
+        if self.attentive.any():
+            # The robot is also an obstacle: the wall force from its edge.
+            rel = self.pos - robot_xy
+            dist = np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-9)
+            gap_r = np.maximum(dist - self.radius - robot_radius, 0.0)
+            push = cfg.sf_wall_strength * np.exp(-gap_r / cfg.sf_wall_range) * self.attentive
+            force += (push / dist)[:, None] * rel
         vel = self.vel + force * dt
         speed = np.hypot(vel[:, 0], vel[:, 1])
         cap = cfg.sf_max_speed * self.speed
