@@ -47,8 +47,13 @@ def test_cli_prints_metrics_and_writes_files(cli, scenario_file, tmp_path):
     assert out_png.stat().st_size > 0 and out_gif.read_bytes()[:6] in (b"GIF89a", b"GIF87a")
     with out_csv.open() as f:
         rows = list(csv.DictReader(f))
-    assert rows and {"t", "x", "y", "theta", "v", "target", "event"} <= set(rows[0])
+    assert rows and {"t", "x", "y", "theta", "v", "target", "event", "in_personal_space",
+                     "keepout_depth", "sites_done", "state"} <= set(rows[0])  # fmt: skip
     assert any("reached" in r["event"] for r in rows)
+    # The count of sites done grows to the plan's length, in step with the visits.
+    done = [int(r["sites_done"]) for r in rows]
+    assert done == sorted(done) and done[-1] == 2
+    assert all(float(r["keepout_depth"]) == 0.0 for r in rows)
 
 
 def test_cli_json(cli, scenario_file):

@@ -25,7 +25,8 @@ __all__ = ["SimResult", "Simulation", "simulate"]
 
 LOG_FIELDS = [
     "t", "x", "y", "theta", "v", "w", "target", "goal_x", "goal_y", "heading",
-    "clearance_walls", "clearance_agents", "state", "event",
+    "clearance_walls", "clearance_agents", "in_personal_space", "keepout_depth", "sites_done",
+    "state", "event",
 ]  # fmt: skip
 
 
@@ -291,7 +292,8 @@ class Simulation:
                     recent.append((robot.x, robot.y))
                     del recent[:-20]
                 if k % cfg.record_every == 0 or event:
-                    self._log_row(log, t, cmd, event, cw, ca, k)
+                    depth = max((e.depth for e in inside_now.values()), default=0.0)
+                    self._log_row(log, t, cmd, event, cw, ca, k, len(intruding), depth)
         except KeyboardInterrupt:
             interrupted = True
             stop_reason = "interrupted (Ctrl-C)"
@@ -370,14 +372,15 @@ class Simulation:
         return event
 
     def _log_row(self, log: list, t: float, cmd: Any, event: str, cw: float, ca: float,
-                 k: int) -> None:  # fmt: skip
+                 k: int, close: int = 0, depth: float = 0.0) -> None:  # fmt: skip
         r = self.robot
         target = self.navigator.target
         log.append({
             "t": round(t, 6), "x": r.x, "y": r.y, "theta": r.theta, "v": r.v, "w": r.w,
             "target": target.name if target is not None else "", "goal_x": cmd.goal[0],
             "goal_y": cmd.goal[1], "heading": cmd.heading, "clearance_walls": cw,
-            "clearance_agents": ca, "state": cmd.state, "event": event,
+            "clearance_agents": ca, "in_personal_space": close, "keepout_depth": depth,
+            "sites_done": len(self.navigator.visits), "state": cmd.state, "event": event,
         })  # fmt: skip
 
 
