@@ -178,3 +178,32 @@ def test_backs_up_when_boxed_in_front():
     assert (res.trajectory[:, 4] < -0.05).any()  # it did reverse
     assert res.trajectory[:, 4].min() >= -0.15 - 1e-9  # slowly
     assert m.collisions_by_robot == []
+
+
+def test_crossing_at_a_door_robot_and_person_both_get_through():
+    """The robot drives east through the 1 m door while a person walks west
+    through it: one waits or gives way, both get through, nobody touches."""
+    world = door_world()
+    person = Route([(14.0, 3.2), (10.0, 3.0), (4.0, 3.0)], speed=1.1)
+    res = run(world, straight_legs(), routes=[person])
+    m = res.metrics
+    assert m.success and m.collisions == [], m.summary()
+    assert res.agents[-1, 0, 0] < 5.0  # the person got through too
+
+
+@pytest.mark.parametrize(("people", "robots"), [(10, 0), (10, 1)])
+def test_the_runs_that_used_to_get_stuck_now_succeed(people, robots):
+    """Office mission 7: with 10 people and seed 5 the robot used to stand at
+    L2's door jamb until the time limit, and with 10 people and one other
+    robot (seed 1) in the corner of L1's room for 500 s."""
+    from pathlib import Path
+
+    from missionplan.sim import simulate
+
+    seed = 5 if robots == 0 else 1
+    mission = Path(__file__).resolve().parents[2] / "examples" / "office_mission7.mission"
+    m = simulate(mission, SimConfig(people=people, robots=robots,
+                 seed=seed), baseline=False).metrics  # fmt: skip
+    assert m.success, m.summary()
+    assert m.collisions_by_robot == []
+    assert m.time < 300.0
