@@ -25,7 +25,8 @@ __all__ = ["SimResult", "Simulation", "simulate"]
 
 LOG_FIELDS = [
     "t", "x", "y", "theta", "v", "w", "target", "goal_x", "goal_y", "heading",
-    "clearance_walls", "clearance_agents", "state", "event",
+    "clearance_walls", "clearance_agents", "in_personal_space", "keepout_depth", "sites_done",
+    "state", "event",
 ]  # fmt: skip
 
 
@@ -138,6 +139,9 @@ class Simulation:
         ]
         self.navigator = Navigator(static, config, self.robot, self.legs, reguide,
                                    self.keepout_discs, self.keepout_rects)  # fmt: skip
+        if scenario is not None:
+            self.navigator.site_dwell = {s.name: float(getattr(s, "dwell", 0.0) or 0.0)
+                                         for s in scenario.sites}  # fmt: skip
         self.start = (x, y)
 
     def run(self, max_time: float | None = None) -> SimResult:
@@ -148,7 +152,9 @@ class Simulation:
         if max_time is None:
             max_time = cfg.max_time
         if max_time is None:
-            max_time = 3 * plan_cost / cfg.max_speed + 120 + cfg.dwell_time * len(self.legs)
+            site_dwell = self.navigator.site_dwell
+            dwell = sum(max(cfg.dwell_time, site_dwell.get(leg.name, 0.0)) for leg in self.legs)
+            max_time = 3 * plan_cost / cfg.max_speed + 120 + dwell
         dt = cfg.dt
         n_steps = math.ceil(max_time / dt - 1e-9)
         if n_steps > LIMITS["steps"]:
@@ -218,12 +224,18 @@ class Simulation:
                         replans.append(outcome.describe().replace(" blocked;", f" {why};", 1))
                         event = (event + "; " if event else "") + f"replan ({site} {why})"
                         if outcome.legs is None:
-                            if not stall:
+                            if not stall and nav.site_unavailable:
                                 stop_reason = f"replanning impossible: {outcome.reason}"
                                 break
-                            # Stuck, and the site cannot be given up: keep
-                            # trying the recoveries (the time limit decides).
-                            nav.recovery.restart()
+                            # People in the way (on the site or the passage),
+                            # and the site cannot be given up: wait for them
+                            # and keep trying the recoveries (the time limit
+                            # decides).
+                            if stall:
+                                nav.recovery.restart()
+                            else:
+                                nav.blocked_site = None
+                                nav.blocked_since = t
                         else:
                             excluded.append(site)
                             guide_done += sum(_length(leg.path) for leg in nav.legs[: nav.leg])
@@ -280,7 +292,8 @@ class Simulation:
                     recent.append((robot.x, robot.y))
                     del recent[:-20]
                 if k % cfg.record_every == 0 or event:
-                    self._log_row(log, t, cmd, event, cw, ca, k)
+                    depth = max((e.depth for e in inside_now.values()), default=0.0)
+                    self._log_row(log, t, cmd, event, cw, ca, k, len(intruding), depth)
         except KeyboardInterrupt:
             interrupted = True
             stop_reason = "interrupted (Ctrl-C)"
@@ -359,14 +372,15 @@ class Simulation:
         return event
 
     def _log_row(self, log: list, t: float, cmd: Any, event: str, cw: float, ca: float,
-                 k: int) -> None:  # fmt: skip
+                 k: int, close: int = 0, depth: float = 0.0) -> None:  # fmt: skip
         r = self.robot
         target = self.navigator.target
         log.append({
             "t": round(t, 6), "x": r.x, "y": r.y, "theta": r.theta, "v": r.v, "w": r.w,
             "target": target.name if target is not None else "", "goal_x": cmd.goal[0],
             "goal_y": cmd.goal[1], "heading": cmd.heading, "clearance_walls": cw,
-            "clearance_agents": ca, "state": cmd.state, "event": event,
+            "clearance_agents": ca, "in_personal_space": close, "keepout_depth": depth,
+            "sites_done": len(self.navigator.visits), "state": cmd.state, "event": event,
         })  # fmt: skip
 
 
@@ -457,7 +471,8 @@ def simulate(
         return sim.run()
 
     result = run(config)
-    if baseline and (config.people or config.robots or config.routes):
+    interrupted = result.metrics.stop_reason.startswith("interrupted")
+    if baseline and not interrupted and (config.people or config.robots or config.routes):
         # The same run with nobody about, for the time ratio.
         empty = run(dataclasses.replace(config, people=0, robots=0, routes=[]))
         if empty.metrics.success:
