@@ -12,14 +12,13 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
+from missionplan.labels import label_extent, marker_box
 from missionplan.maps import load_map
 from missionplan.mission import compile_mission
 from missionplan.planning import RoadmapCache, ScenarioPlanner
 from missionplan.plot import (
     NEGATED,
     known_bounds,
-    label_extent,
-    marker_box,
     negated_sites,
     plot_scenario,
     view_bounds,

@@ -15,8 +15,8 @@ import pytest
 pytest.importorskip("matplotlib")
 
 from matplotlib.colors import to_rgb
+from missionplan.labels import label_extent
 from missionplan.planning import RoadmapCache
-from missionplan.plot import label_extent
 from missionplan.scenario import load_scenario
 from missionplan.sim import Leg, Route, SimConfig, Simulation, simulate
 from missionplan.sim.animate import (

@@ -9,7 +9,7 @@ Both are cropped to the map's known area (:func:`missionplan.plot.view_bounds`)
 and draw the keep-out regions and discs the run was bound by (the avoided
 sites' discs among them), avoided sites crossed out and sites negated in a
 task marked apart, with labels that overlap neither each other nor the
-markers (:func:`missionplan.plot.place_labels`).
+markers (:func:`missionplan.labels.place_labels`).
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from ..labels import marker_box, place_labels
 from ..plot import (
     START,
     START_LABEL,
@@ -29,8 +30,6 @@ from ..plot import (
     label_props,
     legend,
     legend_handle,
-    marker_box,
-    place_labels,
     require_matplotlib,
     scenario_negated_sites,
     tight_layout,
