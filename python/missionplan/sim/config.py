@@ -98,7 +98,10 @@ class SimConfig:
 
     Robot (a unicycle):
       ``robot_radius`` None = the scenario's; ``max_speed`` 0.8 m/s;
-      ``max_angular_speed`` 1.5 rad/s; ``max_accel`` 1.0 m/s^2;
+      ``max_angular_speed`` 1.5 rad/s; ``max_accel`` 1.0 m/s^2 (also the
+      comfortable braking the speed law plans with); ``max_decel`` 2.5 m/s^2
+      (the hardest braking, used by the collision monitors: Nav2's velocity
+      smoother's default);
       ``max_angular_accel`` 4.0 rad/s^2; ``dt`` 0.1 s time step.
     Sensor (a planar range finder centred on the robot):
       ``sensor_range`` 5 m; ``cone_angle`` 180 deg (the full opening of the
@@ -169,6 +172,7 @@ class SimConfig:
     max_speed: float = 0.8
     max_angular_speed: float = 1.5
     max_accel: float = 1.0
+    max_decel: float = 2.5
     max_angular_accel: float = 4.0
     dt: float = 0.1
     sensor_range: float = 5.0
@@ -231,7 +235,7 @@ class SimConfig:
         if self.robot_radius is not None:
             _check("robot_radius", self.robot_radius, positive=True)
         for name in (
-            "max_speed", "max_angular_speed", "max_accel", "max_angular_accel", "dt",
+            "max_speed", "max_angular_speed", "max_accel", "max_decel", "max_angular_accel", "dt",
             "sensor_range", "clearance_threshold", "slow_distance", "heading_gain",
             "site_tolerance", "lookahead", "block_timeout", "block_radius", "person_radius",
             "other_robot_radius", "other_robot_speed", "react_distance", "react_wait",

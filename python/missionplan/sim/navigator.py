@@ -446,6 +446,7 @@ class Navigator:
         v = self._speed(c_drive, err, centers, radii)
         site_dist = float(np.hypot(*(leg.point - here)))
         v = min(v, math.sqrt(2 * r.max_accel * site_dist) + 0.05)
+        v = min(v, self._oncoming_cap(centers, radii, velocities))
         v = self._monitor(v, w, centers, radii, velocities)
         state = "driving" if v > 1e-3 or abs(err) > 0.05 else "waiting"
         return Command(v, w, heading, (float(goal[0]), float(goal[1])), c_heading, scan, state)
@@ -473,6 +474,32 @@ class Navigator:
             return 0.0
         return v
 
+    def _oncoming_cap(self, centers: np.ndarray, radii: np.ndarray,
+                      velocities: np.ndarray | None) -> float:  # fmt: skip
+        """The fastest the robot may go with someone on a collision course:
+        it must be able to brake (at ``max_decel``) to a stop before they meet, while the other
+        keeps coming (v^2 / 2a + v c / a <= gap - 0.3 m, c their closing
+        speed). Only people whose straight walk, relative to the robot, comes
+        within 0.2 m of its edge count."""
+        if velocities is None or not len(centers):
+            return math.inf
+        r = self.robot
+        a = r.max_decel or r.max_accel
+        rel = centers - (r.x, r.y)
+        dist = np.hypot(rel[:, 0], rel[:, 1])
+        own = np.array([r.v * math.cos(r.theta), r.v * math.sin(r.theta)])
+        vrel = velocities - own
+        closing = -(velocities * rel).sum(axis=1) / np.maximum(dist, 1e-9)
+        vv = (vrel * vrel).sum(axis=1)
+        t_star = np.where(vv > 1e-9, -(rel * vrel).sum(axis=1) / np.maximum(vv, 1e-9), 0.0)
+        miss = np.hypot(*(rel + np.maximum(t_star, 0.0)[:, None] * vrel).T)
+        course = (closing > 0.1) & (t_star > 0) & (miss < radii + r.radius + 0.2) & (dist < 4.0)
+        if not course.any():
+            return math.inf
+        gap = np.maximum(dist[course] - radii[course] - r.radius - 0.3, 0.0)
+        c = closing[course]
+        return float(np.min(-c + np.sqrt(c * c + 2 * a * gap)))
+
     def _wall_monitor(self, v: float, th: float) -> float:
         """The fastest of v, v/2, v/4 from which the robot could still brake
         to a stop before touching a wall (the core's exact motion check along
@@ -487,7 +514,7 @@ class Navigator:
         for u in (v, v / 2, v / 4):
             if u < 0.02:
                 break
-            d = u * dt + u * u / (2 * r.max_accel) + 0.01
+            d = u * dt + u * u / (2 * (r.max_decel or r.max_accel)) + 0.01
             if self.static.visible(here, (r.x + d * c, r.y + d * s_)):
                 return u
         return 0.0

@@ -32,14 +32,19 @@ class Robot:
     v: float = 0.0
     w: float = 0.0
     max_reverse: float = 0.0  # the fastest it may back up (m/s, >= 0)
+    max_decel: float | None = None  # the hardest it can brake (m/s^2; None: max_accel)
 
     def step(self, v_cmd: float, w_cmd: float, dt: float) -> float:
         """Advances by ``dt`` and returns the distance driven."""
         v_cmd = min(max(v_cmd, -self.max_reverse), self.max_speed)
         w_cmd = min(max(w_cmd, -self.max_angular_speed), self.max_angular_speed)
-        dv = self.max_accel * dt
+        up = self.max_accel * dt
+        down = (self.max_decel or self.max_accel) * dt  # braking: towards zero speed
+        if v_cmd >= self.v:
+            self.v = min(v_cmd, self.v + (down if self.v < 0 else up))
+        else:
+            self.v = max(v_cmd, self.v - (down if self.v > 0 else up))
         dw = self.max_angular_accel * dt
-        self.v = min(max(v_cmd, self.v - dv), self.v + dv)
         self.w = min(max(w_cmd, self.w - dw), self.w + dw)
         # Exact integration of a constant (v, w) arc over the step.
         th = self.theta
@@ -56,7 +61,7 @@ class Robot:
         return abs(self.v) * dt
 
     def stopping_distance(self) -> float:
-        return self.v * self.v / (2 * self.max_accel)
+        return self.v * self.v / (2 * (self.max_decel or self.max_accel))
 
     @property
     def position(self) -> tuple[float, float]:

@@ -122,7 +122,7 @@ class Simulation:
         self.rng = np.random.default_rng(config.seed)
         self.robot = Robot(x, y, th, self.radius, config.max_speed, config.max_angular_speed,
                            config.max_accel, config.max_angular_accel,
-                           max_reverse=config.backup_speed)  # fmt: skip
+                           max_reverse=config.backup_speed, max_decel=config.max_decel)  # fmt: skip
         self.agents = Agents(static, config, self.rng, roadmap, (x, y))
         reguide = replanner.path_to if replanner is not None else None
         # The keep-outs bind the robot's centre: the workspace's regions and
