@@ -148,3 +148,26 @@ def test_config_file_that_is_not_text_exits_2(cli, scenario_file, tmp_path):
     bad.write_bytes(b"\xff\xfe\x00binary")
     status, _, err = cli("simulate", scenario_file, "--config", bad)
     assert status == 2 and "bin.toml" in err and "not UTF-8" in err
+
+
+def test_ctrl_c_prints_the_metrics_so_far_and_exits_130(scenario_file, tmp_path):
+    """One SIGINT during the run: the metrics so far are printed (stop
+    reason "interrupted (Ctrl-C)") and the exit status is 130."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    env = dict(os.environ, MISSIONPLAN_CACHE_DIR=str(tmp_path / "c"))
+    # A crawling robot: the run lasts minutes unless interrupted.
+    cmd = [sys.executable, "-m", "missionplan", "simulate", scenario_file, "--people", "2",
+           "--max-speed", "0.01", "--log", str(tmp_path / "run.csv")]  # fmt: skip
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env=env)  # fmt: skip
+    time.sleep(4.0)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, (out, err)
+    assert "Result: FAILED (interrupted (Ctrl-C))" in out
+    assert "Traceback" not in err

@@ -3,8 +3,8 @@ simulate the robot carrying the plan out among walking people and other
 robots, and print what happened (see docs/simulation.md).
 
 Exit status: 0 when the mission was carried out, 1 when it was not (time
-limit, stuck, a keep-out entered, replanning impossible, interrupted), 2 on
-bad input."""
+limit, stuck, a keep-out entered, replanning impossible), 2 on bad input,
+130 when interrupted by Ctrl-C (after printing the metrics so far)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ import sys
 
 from ..errors import InputError
 from ..planning import RoadmapCache
-from .common import EXIT_OK, warn
+from .common import EXIT_INTERRUPTED, EXIT_OK, warn
 
 EXIT_FAILED = 1  # the run did not carry the mission out
 from .plan import add_roadmap_flags
@@ -43,8 +43,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "print the metrics (success, collisions, clearance, time, distance, personal-space "
         "intrusions, stalls and recoveries, keep-out entries, replans).",
         epilog="Exit status: 0 when the mission was carried out; 1 when it was not (time limit, "
-        "stuck, a keep-out entered, replanning impossible, interrupted); 2 on bad input. "
-        "The same verdict is in --json as success and stop_reason.",
+        "stuck, a keep-out entered, replanning impossible); 2 on bad input; 130 when "
+        "interrupted by Ctrl-C (the metrics so far are printed first). The same verdict is in "
+        "--json as success and stop_reason.",
     )
     p.add_argument("scenario", metavar="SCENARIO", help="scenario file (see docs/scenarios.md)")
     p.add_argument("--people", type=int, metavar="N", help="random walking people (default 0)")
@@ -185,4 +186,6 @@ def run(args: argparse.Namespace) -> int:
                 out.append(f"{flag}: {path}")
         sys.stdout.write("\n".join(out) + "\n")
     sys.stdout.flush()
+    if m.stop_reason.startswith("interrupted"):
+        return EXIT_INTERRUPTED
     return EXIT_OK if m.success else EXIT_FAILED

@@ -30,6 +30,31 @@ LOG_FIELDS = [
 ]  # fmt: skip
 
 
+MAX_RECORD_BYTES = 4 * 2**30  # the most a run's per-step record may take
+
+
+class _Record:
+    """The per-step arrays of a run, grown by doubling up to ``limit`` rows."""
+
+    def __init__(self, rows: int, limit: int, agents: int, rays: int) -> None:
+        self.limit = limit
+        self.traj = np.zeros((rows, 6))
+        self.headings = np.zeros(rows)
+        self.goals = np.zeros((rows, 2))
+        self.scans = np.full((rows, rays, 2), np.nan, dtype=np.float32)  # angle, range
+        self.agent_pos = np.zeros((rows, agents, 2))
+        self.done_counts = np.zeros(rows, dtype=int)
+
+    def grow(self) -> None:
+        rows = min(self.limit, 2 * len(self.traj))
+        for name in ("traj", "headings", "goals", "scans", "agent_pos", "done_counts"):
+            old = getattr(self, name)
+            fill = np.nan if name == "scans" else 0
+            new = np.full((rows, *old.shape[1:]), fill, dtype=old.dtype)
+            new[: len(old)] = old
+            setattr(self, name, new)
+
+
 def _length(path: np.ndarray) -> float:
     p = np.asarray(path, dtype=float)
     return float(np.hypot(*np.diff(p, axis=0).T).sum()) if len(p) > 1 else 0.0
@@ -162,13 +187,21 @@ class Simulation:
                 "max_time", f"{max_time:g} s at a time step of {dt:g} s is {n_steps:,} steps "
                 f"(at most {LIMITS['steps']:,})",
             )  # fmt: skip
-        traj = np.zeros((n_steps + 1, 6))
-        headings = np.zeros(n_steps + 1)
-        goals = np.zeros((n_steps + 1, 2))
-        scans = np.full((n_steps + 1, cfg.num_rays, 2), np.nan)  # angle, range
-        agent_pos = np.zeros((n_steps + 1, len(agents), 2))
-        states: list[str] = ["driving"] * (n_steps + 1)
-        done_counts = np.zeros(n_steps + 1, dtype=int)
+        # What is kept per step grows with the run (doubling), so a long
+        # time limit costs memory only if the run lasts; the worst case is
+        # bounded before the start.
+        per_step = 8 * (6 + 1 + 2 + 1) + 16 * len(agents) + 8 * cfg.num_rays
+        if (n_steps + 1) * per_step > MAX_RECORD_BYTES:
+            raise InputError.of(
+                "max_time",
+                f"{n_steps:,} steps with {len(agents)} people and robots and {cfg.num_rays} rays "
+                f"would keep up to {(n_steps + 1) * per_step / 2**30:.1f} GiB of trajectory "
+                f"(at most {MAX_RECORD_BYTES / 2**30:.0f} GiB): shorten max_time or raise dt",
+            )  # fmt: skip
+        rec = _Record(min(n_steps + 1, 4096), n_steps + 1, len(agents), cfg.num_rays)
+        traj, headings, goals, scans, agent_pos, done_counts = (
+            rec.traj, rec.headings, rec.goals, rec.scans, rec.agent_pos, rec.done_counts)
+        states: list[str] = ["driving"]
         log: list[dict[str, Any]] = []
         guides: list[tuple[float, list[Leg]]] = [(0.0, list(self.legs))]
         collisions: list[Collision] = []
@@ -279,10 +312,15 @@ class Simulation:
                     event = (event + "; " if event else "") + f"collision with {other}"
                 in_contact = set(touching)
                 event = self._keepouts(t, dt, entries, inside_now, event)
+                if k >= len(traj):
+                    rec.grow()
+                    traj, headings, goals, scans, agent_pos, done_counts = (
+                        rec.traj, rec.headings, rec.goals, rec.scans, rec.agent_pos,
+                        rec.done_counts)  # fmt: skip
                 traj[k] = (t, robot.x, robot.y, robot.theta, robot.v, robot.w)
                 headings[k] = cmd.heading
                 goals[k] = cmd.goal
-                states[k] = cmd.state
+                states.append(cmd.state)
                 done_counts[k] = len(nav.visits)
                 if cmd.scan is not None and len(cmd.scan.angles) == cfg.num_rays:
                     scans[k, :, 0] = cmd.scan.angles
