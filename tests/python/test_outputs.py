@@ -36,17 +36,17 @@ def no_temp_files(directory: Path) -> bool:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["export", "{s}", "-o", "{s}"], "-o: {s} is an input file of this command"),
+        (["export", "{s}", "-o", "{s}"], "--output: {s} is an input file of this command"),
         (["simulate", "{s}", "--log", "{s}"], "--log: {s} is an input file of this command"),
         (
             ["plan", "{s}", "--plot", "{d}/x.xyz"],
-            "--plot: {d}/x.xyz: unknown picture format ('.xyz'",
+            "--plot: expected a file name ending in",
         ),
         (["plan", "{s}", "--plot", "{d}"], "--plot: {d} is a directory; give a file name"),
         (["simulate", "{s}", "--animate", "{d}"], "--animate: {d} is a directory"),
         (
             ["simulate", "{s}", "--animate", "{d}/a.xyz"],
-            "--animate: {d}/a.xyz: unknown picture format",
+            "--animate: expected a .gif file name",
         ),
         (
             ["simulate", "{s}", "--plot", "{d}/a.png", "--log", "{d}/a.png"],
@@ -54,7 +54,7 @@ def no_temp_files(directory: Path) -> bool:
         ),
         (
             ["plan", "{s}", "--plot", "{d}/no/such/dir/a.png"],
-            "the directory {d}/no/such/dir does not exist",
+            "cannot write {d}/no/such/dir/a.png: the folder {d}/no/such/dir does not exist",
         ),
         (["generate", "--sites", "3", "-o", "{d}"], "-o: {d} is a directory"),
     ],

@@ -12,7 +12,7 @@ from ..errors import InputError
 from .common import EXIT_OK
 from .outputs import write_stdout
 
-NAMES = ("convergence", "runtime", "deviation", "exact", "public", "deap")
+NAMES = ("convergence", "runtime", "deviation", "exact", "public", "deap", "navigation")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -21,7 +21,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="run a benchmark or one of the paper's experiments",
         description="Run an experiment: convergence (Fig. 6), runtime (Fig. 7), deviation "
         "(Figs. 8, 9), exact (ucs vs exact), public (TSPLIB / GTSPLIB with known optima, "
-        "optionally against peers), deap (the paper's GA in DEAP: speed ratio). Writes "
+        "optionally against peers), deap (the paper's GA in DEAP: speed ratio), navigation "
+        "(the simulated robot among people on the bundled scenarios). Writes "
         "NAME.csv, NAME.md and bench_NAME.png. Runs stopped by time depend on the machine.",
     )
     p.add_argument("name", metavar="NAME", choices=NAMES, help=" | ".join(NAMES))
@@ -43,6 +44,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--instances", metavar="LIST",
                    help="public: comma-separated instance names (default: the mode's)")  # fmt: skip
     p.add_argument("--budgets", metavar="LIST", help="public: time budgets in seconds")
+    p.add_argument("--scenarios", default="", metavar="LIST",
+                   help="navigation: comma-separated scenarios (default: all: office7, office8, "
+                   "office9, depot, warehouse, tb3_sandbox)")  # fmt: skip
+    p.add_argument("--people", default="", metavar="LIST",
+                   help="navigation: comma-separated people counts (default 0,10,20,40)")  # fmt: skip
+    p.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                   help="navigation: a simulation setting for every run (SimConfig field, "
+                   "TOML value), e.g. --set predict_time=0; repeatable")  # fmt: skip
+    p.add_argument("--models", default="", metavar="LIST",
+                   help="navigation: people models (default social-force,walkers)")  # fmt: skip
     p.set_defaults(run=run)
 
 
@@ -82,6 +93,52 @@ def run(args: argparse.Namespace) -> int:
         dask_scheduler=args.dask_scheduler, seeds=args.seeds, shape=args.shape,
         peers=peers,
     )  # fmt: skip
+    if args.name == "navigation":
+        from ..bench import navigation
+
+        scen = tuple(s for s in args.scenarios.split(",") if s)
+        for s in scen:
+            if s not in navigation.SCENARIOS:
+                raise InputError.of("--scenarios", f"unknown scenario {s!r} (known: "
+                                    f"{', '.join(navigation.SCENARIOS)})")  # fmt: skip
+        try:
+            people = tuple(int(n) for n in args.people.split(",") if n)
+        except ValueError:
+            raise InputError.of("--people", f"expected integers, got {args.people!r}") from None
+        if any(n < 0 or n > 500 for n in people):
+            raise InputError.of("--people", "each count must be between 0 and 500")
+        models = tuple(m for m in args.models.split(",") if m)
+        for m in models:
+            if m not in navigation.MODELS:
+                raise InputError.of("--models", f"unknown model {m!r} (known: "
+                                    f"{', '.join(navigation.MODELS)})")  # fmt: skip
+        import tomllib
+
+        from ..sim import SimConfig
+
+        config = {}
+        for item in args.set:
+            key, eq, value = item.partition("=")
+            try:
+                config.update(tomllib.loads(f"{key.strip()} = {value}") if eq else {})
+            except tomllib.TOMLDecodeError:
+                raise InputError.of("--set", f"expected FIELD=VALUE (got {item!r})") from None
+            if not eq:
+                raise InputError.of("--set", f"expected FIELD=VALUE (got {item!r})")
+        from dataclasses import fields
+
+        known = {f.name for f in fields(SimConfig)}
+        for key in config:
+            if key not in known or key in ("people", "seed", "people_model"):
+                raise InputError.of("--set", f"unknown or fixed simulation setting {key!r} "
+                                    "(people, seed and people_model are the sweep's)")  # fmt: skip
+        try:
+            SimConfig(**config)
+        except InputError as e:
+            raise e.with_field(f"--set {e.field}") from None
+        write_stdout(navigation.run(opts, scenarios=scen, people=people, models=models,
+                                    config=config))  # fmt: skip
+        return EXIT_OK
     if args.name in ("public", "deap"):
         from ..bench import public
 

@@ -114,10 +114,15 @@ def check_outputs(
                 raise OutputError.of(out.flag, f"{path} is not writable")
         if not _is_special(path):
             parent = os.path.dirname(os.path.abspath(path))
+            # Worded as export/files.py's check_writable.
             if not os.path.isdir(parent):
-                raise OutputError.of(out.flag, f"{path}: the directory {parent} does not exist")
+                raise OutputError.of(
+                    out.flag, f"cannot write {path}: the folder {parent} does not exist"
+                )
             if not os.access(parent, os.W_OK | os.X_OK):
-                raise OutputError.of(out.flag, f"{path}: the directory {parent} is not writable")
+                raise OutputError.of(
+                    out.flag, f"cannot write {path}: the folder {parent} is not writable"
+                )
         seen.append((out.flag, path))
 
 
@@ -144,6 +149,9 @@ def replace_atomically(path: str | os.PathLike[str], flag: str = "") -> Iterator
         raise OutputError.of(where, f"cannot write {target}: {e.strerror or e}") from None
     try:
         yield tmp
+        from ..export.files import file_mode
+
+        os.chmod(tmp, file_mode())  # mkstemp's files are private; the target should not be
         os.replace(tmp, target)
     except OSError as e:
         raise OutputError.of(where, f"cannot write {target}: {e.strerror or e}") from None

@@ -11,11 +11,11 @@ import time
 from typing import TextIO
 
 from ..errors import InputError
-from ..planning import RoadmapCache, ScenarioPlanner
+from ..planning import PlannedMission, RoadmapCache, ScenarioPlanner
 from ..scenario import load_scenario
 from .common import EXIT_INTERRUPTED, EXIT_OK, integer, number, warn
 from .interrupt import InterruptGuard
-from .outputs import PLOT_EXTENSIONS, Output, check_outputs, replace_atomically, write_stdout
+from .outputs import Output, check_outputs, replace_atomically, write_stdout
 from .progress import ProgressLine
 from .solve import _ARG_TO_FLAG  # the solve command's flag names, shared
 
@@ -30,6 +30,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("scenario", metavar="SCENARIO", help="scenario file (see docs/scenarios.md)")
     add_roadmap_flags(p)
+    add_solver_flags(p)
+    p.add_argument("--plot", metavar="FILE", help="draw the plan into FILE (.png, .svg, .pdf)")
+    p.add_argument("--json", action="store_true", help="print the result JSON alone on stdout")
+    p.set_defaults(run=run)
+
+
+def add_solver_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--solver",
         choices=["auto", "ga", "exact", "ucs"],
@@ -40,7 +47,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--time-limit", type=number, metavar="S", help="solver time limit in seconds")
     p.add_argument("--generations", type=integer, metavar="N", help="generations (ga)")
     p.add_argument(
-        "--population", type=integer, metavar="N", help="population size (ga; 1 = local search alone)"
+        "--population",
+        type=integer,
+        metavar="N",
+        help="population size (ga; 1 = local search alone)",
     )
     p.add_argument("--preset", choices=["default", "paper"], default="default", help="GA preset")
     p.add_argument("--no-improvement", type=integer, metavar="N",
@@ -48,9 +58,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--max-states", type=integer, metavar="N", help="give up after N states (exact, ucs)"
     )
-    p.add_argument("--plot", metavar="FILE", help="draw the plan into FILE (.png, .svg, .pdf)")
-    p.add_argument("--json", action="store_true", help="print the result JSON alone on stdout")
-    p.set_defaults(run=run)
 
 
 def add_roadmap_flags(p: argparse.ArgumentParser) -> None:
@@ -100,25 +107,42 @@ def make_planner(args: argparse.Namespace, outputs: list[Output] | None = None) 
 
 
 def run(args: argparse.Namespace) -> int:
+    # Formats are plot.py's to say (check_picture_path); the rest here,
+    # before the scenario is read, and again once it names its map.
+    outputs = [Output("--plot", args.plot)]
+    check_outputs(outputs, [args.scenario])
     if args.plot:
-        from ..plot import PlotUnavailable, require_matplotlib
+        from ..plot import PlotUnavailable, check_picture_path, require_matplotlib
 
         try:
             require_matplotlib()
         except PlotUnavailable as e:
             raise InputError.of("--plot", str(e)) from None
-    outputs = [Output("--plot", args.plot, PLOT_EXTENSIONS)]
-    check_outputs(outputs, [args.scenario])  # before the scenario is read, too
+        check_picture_path(args.plot, "--plot")
     with InterruptGuard() as guard:
         try:
             planner = make_planner(args, outputs)
         except KeyboardInterrupt:
             warn("interrupted while building the roadmap and costs: nothing planned yet")
             return EXIT_INTERRUPTED
-        return _plan(args, planner, guard)
+        planned = solve_planner(planner, args)
+        if args.plot:
+            with replace_atomically(args.plot, "--plot") as tmp:
+                planned.plot(tmp)
+        if args.json:
+            write_stdout(planned.to_json() + "\n")
+        else:
+            sc = planned.scenario
+            text = f"Scenario: {sc.name or sc.path}\n" + planned.summary() + "\n"
+            if args.plot:
+                text += f"Picture: {args.plot}\n"
+            write_stdout(text)
+        return EXIT_INTERRUPTED if planned.result.interrupted and guard.fired else EXIT_OK
 
 
-def _plan(args: argparse.Namespace, planner: ScenarioPlanner, guard: InterruptGuard) -> int:
+def solve_planner(planner: ScenarioPlanner, args: argparse.Namespace) -> PlannedMission:
+    """Solves with the solver flags (see :func:`add_solver_flags`), showing
+    progress on a terminal; warns when interrupted."""
     display = ProgressLine(args.solver)
     try:
         planned = planner.plan(
@@ -140,18 +164,7 @@ def _plan(args: argparse.Namespace, planner: ScenarioPlanner, guard: InterruptGu
         display.clear()
     if planned.result.interrupted:
         warn("interrupted: this is the best plan found so far")
-    if args.plot:
-        with replace_atomically(args.plot, "--plot") as tmp:
-            planned.plot(tmp)
-    if args.json:
-        write_stdout(planned.to_json() + "\n")
-    else:
-        sc = planner.scenario
-        text = f"Scenario: {sc.name or sc.path}\n" + planned.summary() + "\n"
-        if args.plot:
-            text += f"Picture: {args.plot}\n"
-        write_stdout(text)
-    return EXIT_INTERRUPTED if planned.result.interrupted and guard.fired else EXIT_OK
+    return planned
 
 
 class Stage:

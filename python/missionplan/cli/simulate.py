@@ -1,6 +1,10 @@
 """``missionplan simulate SCENARIO [options]``: plan the scenario, then
 simulate the robot carrying the plan out among walking people and other
-robots, and print what happened (see docs/simulation.md)."""
+robots, and print what happened (see docs/simulation.md).
+
+Exit status: 0 when the mission was carried out, 1 when it was not (time
+limit, stuck, a keep-out entered, replanning impossible), 2 on bad input,
+130 when interrupted by Ctrl-C (after printing the metrics so far)."""
 
 from __future__ import annotations
 
@@ -8,9 +12,11 @@ import argparse
 
 from ..errors import InputError
 from ..planning import RoadmapCache
-from .common import EXIT_OK, warn
-from .outputs import ANIMATION_EXTENSIONS, PLOT_EXTENSIONS, Output, check_outputs, write_stdout
+from .common import EXIT_INTERRUPTED, EXIT_OK, warn
+from .outputs import Output, check_outputs, write_stdout
 from .plan import add_roadmap_flags, scenario_inputs
+
+EXIT_FAILED = 1  # the run did not carry the mission out
 
 # SimConfig fields set by flags, to name the flag in an error.
 _FLAGS = {
@@ -23,6 +29,8 @@ _FLAGS = {
     "max_speed": "--max-speed",
     "robot_radius": "--robot-radius",
     "people_react": "--react",
+    "people_model": "--people-model",
+    "inattentive": "--inattentive",
 }
 
 
@@ -32,7 +40,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="simulate the robot driving its plan among moving people and robots",
         description="Plan a scenario, then simulate the robot carrying the plan out with the "
         "hybrid deliberative and reactive navigator among walking people and other robots; "
-        "print the metrics (success, collisions, clearance, time, distance, replans).",
+        "print the metrics (success, collisions, clearance, time, distance, personal-space "
+        "intrusions, stalls and recoveries, keep-out entries, replans).",
+        epilog="Exit status: 0 when the mission was carried out; 1 when it was not (time limit, "
+        "stuck, a keep-out entered, replanning impossible); 2 on bad input; 130 when "
+        "interrupted by Ctrl-C (the metrics so far are printed first). The same verdict is in "
+        "--json as success and stop_reason.",
     )
     p.add_argument("scenario", metavar="SCENARIO", help="scenario file (see docs/scenarios.md)")
     p.add_argument("--people", type=int, metavar="N", help="random walking people (default 0)")
@@ -47,7 +60,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--max-speed", type=float, metavar="V", help="robot top speed (default 0.8)")
     p.add_argument("--robot-radius", type=float, metavar="R",
                    help="robot radius in metres (default: the scenario's)")  # fmt: skip
-    p.add_argument("--react", action="store_true", help="people stop for the robot")
+    p.add_argument("--people-model", choices=["social-force", "walkers"],
+                   help="how people walk: the social force model, avoiding walls, each other "
+                   "and the robot (default), or walkers who ignore everyone")  # fmt: skip
+    p.add_argument("--inattentive", type=float, metavar="SHARE",
+                   help="share of people (0-1) who do not see the robot (default 0)")  # fmt: skip
+    p.add_argument("--react", action="store_true",
+                   help="walkers stop for the robot (with --people-model walkers)")  # fmt: skip
     p.add_argument("--unavailable", action="append", default=[], metavar="SITE@T",
                    help="mark SITE unavailable from time T (s); repeatable")  # fmt: skip
     p.add_argument("--no-replan", action="store_true", help="stop when a site stays blocked")
@@ -59,6 +78,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--animate", metavar="FILE", help="write an animation (GIF)")
     p.add_argument("--plot", metavar="FILE", help="draw the trajectory over the plan (.png)")
     p.add_argument("--log", metavar="FILE", help="write the robot's state per step (CSV)")
+    p.add_argument("--bag", metavar="FILE",
+                   help="write the run as a ROS 2 bag: FILE.mcap (one MCAP file), or a rosbag2 "
+                   "folder; needs pip install 'missionplan[ros]' (see docs/export.md)")  # fmt: skip
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
     p.set_defaults(run=run)
 
@@ -70,6 +92,7 @@ def _config(args: argparse.Namespace):
         "people": args.people, "robots": args.robots, "seed": args.seed, "dt": args.dt,
         "max_time": args.max_time, "dwell_time": args.dwell, "max_speed": args.max_speed,
         "robot_radius": args.robot_radius, "people_react": True if args.react else None,
+        "people_model": args.people_model, "inattentive": args.inattentive,
     }  # fmt: skip
     values = {k: v for k, v in values.items() if v is not None}
     if args.no_replan:
@@ -95,26 +118,56 @@ def _config(args: argparse.Namespace):
         raise
 
 
+def _check_pictures(args: argparse.Namespace) -> None:
+    """Bad picture file names are reported before the run, not after it."""
+    from ..plot import PlotUnavailable, check_picture_path
+
+    for flag, path, animation in (("--plot", args.plot, False), ("--animate", args.animate, True)):
+        if path:
+            try:
+                check_picture_path(path, flag, animation=animation)
+            except PlotUnavailable as e:
+                raise InputError.of(flag, str(e)) from None
+
+
 def run(args: argparse.Namespace) -> int:
     from ..scenario import load_scenario
     from ..sim import simulate
 
+    # Picture formats are plot.py's to say (_check_pictures); the rest here.
     outputs = [
-        Output("--animate", args.animate, ANIMATION_EXTENSIONS),
-        Output("--plot", args.plot, PLOT_EXTENSIONS),
+        Output("--animate", args.animate),
+        Output("--plot", args.plot),
         Output("--log", args.log),
+        Output("--bag", getattr(args, "bag", None)),
     ]
     check_outputs(outputs, [args.scenario, args.config])
     config = _config(args)
+    _check_pictures(args)
     scenario = load_scenario(args.scenario)
     for w in scenario.warnings:
         warn(w)
     check_outputs(outputs, scenario_inputs(args, scenario))
-    for site in config.unavailable:
+    for item in args.unavailable:
+        site = item.partition("@")[0]
         if site not in scenario.site_names:
             raise InputError.of("--unavailable", f"unknown site {site!r}")
+    try:
+        config.check_sites(scenario.site_names)
+    except InputError as e:
+        raise (e.with_path(args.config) if args.config else e) from None
     if args.plan_seed < 0:
         raise InputError.of("--plan-seed", f"must be >= 0 (got {args.plan_seed})")
+    if args.bag:
+        # Fail before the run, not after it.
+        from ..export.files import check_writable
+        from ..export.rosbag import ExportUnavailable, require_rosbags
+
+        try:
+            require_rosbags()
+        except ExportUnavailable as e:
+            raise InputError.of("--bag", e.reason) from None
+        check_writable(args.bag, "--bag")
     cache = RoadmapCache(args.cache_dir, enabled=not args.no_cache)
     try:
         result = simulate(
@@ -125,6 +178,10 @@ def run(args: argparse.Namespace) -> int:
         if e.field in _FLAGS and not e.path:
             raise e.with_field(_FLAGS[e.field]) from None
         raise
+    if args.bag:
+        from ..export.rosbag import write_run_bag
+
+        write_run_bag(result, args.bag, "--bag")
     m = result.metrics
     if args.json:
         write_stdout(m.to_json() + "\n")
@@ -132,8 +189,11 @@ def run(args: argparse.Namespace) -> int:
         sc = result.scenario
         out = [f"Scenario: {sc.name or sc.path}", f"Plan: {' '.join(m.plan)} (cost {m.plan_cost:.2f})",
                m.summary()]  # fmt: skip
-        for flag, path in (("Animation", args.animate), ("Picture", args.plot), ("Log", args.log)):
+        for flag, path in (("Animation", args.animate), ("Picture", args.plot), ("Log", args.log),
+                           ("Bag", args.bag)):  # fmt: skip
             if path:
                 out.append(f"{flag}: {path}")
         write_stdout("\n".join(out) + "\n")
-    return EXIT_OK
+    if m.stop_reason.startswith("interrupted"):
+        return EXIT_INTERRUPTED
+    return EXIT_OK if m.success else EXIT_FAILED
