@@ -79,9 +79,26 @@ std::vector<Token> tokenize(const std::string& text) {
         } else if (c == '<') {
             if (i + 1 < n && text[i + 1] == '>') {
                 push(Tok::Diamond, 2, 2);
+            } else if (i + 2 < n && (text[i + 1] == '-' || text[i + 1] == '=') && text[i + 2] == '>') {
+                push(Tok::Iff, 3, 3);
             } else {
-                throw SyntaxError(col, "expected '<>' (eventually), found a lone '<'");
+                throw SyntaxError(col, "expected '<>' (eventually) or '<->' (if and only if), found a lone '<'");
             }
+        } else if ((c == '-' || c == '=') && i + 1 < n && text[i + 1] == '>') {
+            push(Tok::Implies, 2, 2);
+        } else if (c == '-' || c == '=') {
+            throw SyntaxError(col, "unexpected character '" + std::string(1, static_cast<char>(c)) +
+                                       "' in the mission (implication is written '->'; tasks in order are "
+                                       "separated by ';')");
+        } else if (c == '[') {
+            if (i + 1 < n && text[i + 1] == ']') {
+                push(Tok::Box, 2, 2);
+            } else {
+                throw SyntaxError(col, "unexpected character '[' in the mission ('[]' is 'always', accepted only "
+                                       "as in '[] !WET': avoid WET for the whole mission)");
+            }
+        } else if (c == ']') {
+            throw SyntaxError(col, "unexpected character ']' in the mission");
         } else if (c == '&') {
             push(Tok::And, (i + 1 < n && text[i + 1] == '&') ? 2 : 1, (i + 1 < n && text[i + 1] == '&') ? 2 : 1);
         } else if (c == '|') {
@@ -106,6 +123,23 @@ std::vector<Token> tokenize(const std::string& text) {
                 case 0x2227: push(Tok::And, len, 1); break;      // ∧
                 case 0x2228: push(Tok::Or, len, 1); break;       // ∨
                 case 0x00A0: i += len, ++col; break;             // no-break space, as pasted from documents
+                case 0x2192:                                     // → ⇒ ⟶ ⟹
+                case 0x21D2:
+                case 0x27F6:
+                case 0x27F9:
+                    throw SyntaxError(col, "unexpected character '" + text.substr(i, len) + "' (" + codePointName(cp) +
+                                               ") in the mission: implication is written '->' (and tasks in order "
+                                               "are separated by ';')");
+                case 0x2194:  // ↔ ⇔ ⟷ ⟺
+                case 0x21D4:
+                case 0x27F7:
+                case 0x27FA:
+                    throw SyntaxError(col, "unexpected character '" + text.substr(i, len) + "' (" + codePointName(cp) +
+                                               ") in the mission: 'if and only if' is written '<->'");
+                case 0x25A1:  // □ ◻
+                case 0x25FB:
+                    throw SyntaxError(col, "unexpected character '" + text.substr(i, len) + "' (" + codePointName(cp) +
+                                               ") in the mission: 'always' is written '[]' or 'G', as in '[] !WET'");
                 default:
                     throw SyntaxError(col, "unexpected character '" + text.substr(i, len) + "' (" + codePointName(cp) +
                                                ") in the mission");

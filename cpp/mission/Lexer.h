@@ -21,6 +21,9 @@ enum class Tok : std::uint8_t {
     LParen,
     RParen,
     Comma,
+    Box,      // "[]": "always" (spec: Spellings from temporal logic); the word "always" is a Word
+    Implies,  // "->" "=>" (the word "implies" is a Word)
+    Iff,      // "<->" "<=>" (the word "iff" is a Word)
     End,  // end of the text; always the last token
 };
 

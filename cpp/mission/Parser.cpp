@@ -1,5 +1,6 @@
 #include "mission/Parser.h"
 
+#include <string>
 #include <string_view>
 
 #include "common/Error.h"
@@ -9,7 +10,7 @@ namespace missionplan::language {
 namespace {
 
 // Entries of the operator stack. LParen and AtLeast are the open groups.
-enum class FrameKind : std::uint8_t { LParen, AtLeast, Not, Next, And, Or };
+enum class FrameKind : std::uint8_t { LParen, AtLeast, Not, Next, Always, And, Or, Implies, Iff };
 
 struct Frame {
     FrameKind kind;
@@ -22,12 +23,38 @@ struct Frame {
 int precedence(FrameKind k) {
     switch (k) {
         case FrameKind::Not:
-        case FrameKind::Next: return 3;
-        case FrameKind::And: return 2;
-        case FrameKind::Or: return 1;
+        case FrameKind::Next:
+        case FrameKind::Always: return 5;
+        case FrameKind::And: return 4;
+        case FrameKind::Or: return 3;
+        case FrameKind::Implies: return 2;
+        case FrameKind::Iff: return 1;
         default: return 0;  // groups: never popped by an operator
     }
 }
+
+std::uint64_t saturatingAdd(std::uint64_t a, std::uint64_t b) { return a > ~b ? ~std::uint64_t{0} : a + b; }
+
+// What the temporal operators the language lacks are called.
+const char* temporalName(std::string_view w) {
+    if (w == "U") return "until";
+    if (w == "R") return "release";
+    if (w == "W") return "weak until";
+    if (w == "M") return "strong release";
+    if (w == "X") return "next";
+    if (w == "G" || w == "always") return "always";
+    return nullptr;
+}
+
+}  // namespace
+
+const char* const kTemporalInstead =
+    "write the tasks in order with ';' (for example 'A ; B'), keep a site out of a task with '!' (for example "
+    "'B & !A' reaches B without visiting A on the way), or out of the whole mission with avoid (or 'G !A')";
+
+namespace {
+
+const char* const kInstead = kTemporalInstead;
 
 class ShuntingYard {
 public:
@@ -45,6 +72,12 @@ public:
                         const std::string_view w = tokenText(text_, t);
                         if (w == "not") {
                             ops_.push_back({FrameKind::Not, i});
+                        } else if ((w == "G" || w == "always") && startsOperand(i + 1)) {
+                            ops_.push_back({FrameKind::Always, i});
+                        } else if (w == "X" && startsOperand(i + 1)) {
+                            throw SyntaxError(t.column, "'X' (next) is not part of the mission language: a plan is an "
+                                                        "order of visits, not of time steps; " +
+                                                            std::string(kInstead));
                         } else if (w == "and" || w == "or" || w == "then") {
                             if (w == "then" && i == segStart) emptyTask(i, prevSep);
                             expectedOperand(i, segStart);
@@ -61,6 +94,13 @@ public:
                     }
                     case Tok::Diamond: expectOperand = !eventually(i); break;
                     case Tok::Not: ops_.push_back({FrameKind::Not, i}); break;
+                    case Tok::Box:
+                        if (!startsOperand(i + 1))
+                            throw SyntaxError(tok(i + 1).column, "expected a negated site after '[]' (always), as in "
+                                                                 "'[] !WET' (avoid WET for the whole mission), found " +
+                                                                     describeToken(text_, tok(i + 1)));
+                        ops_.push_back({FrameKind::Always, i});
+                        break;
                     case Tok::LParen: openGroup(i), ops_.push_back({FrameKind::LParen, i}); break;
                     default:
                         if ((t.kind == Tok::Semi || t.kind == Tok::End) && i == segStart) emptyTask(i, prevSep);
@@ -75,6 +115,14 @@ public:
             } else if (t.kind == Tok::Or || w == "or") {
                 binary(FrameKind::Or, i);
                 expectOperand = true;
+            } else if (t.kind == Tok::Implies || w == "implies") {
+                binary(FrameKind::Implies, i);
+                expectOperand = true;
+            } else if (t.kind == Tok::Iff || w == "iff") {
+                binary(FrameKind::Iff, i);
+                expectOperand = true;
+            } else if (w == "U" || w == "R" || w == "W" || w == "M") {
+                temporalBinary(i);
             } else if (t.kind == Tok::RParen) {
                 closeGroup(i);
             } else if (t.kind == Tok::Comma) {
@@ -97,6 +145,21 @@ private:
     bool isOperatorWord(int i) const {
         const std::string_view w = tokenText(text_, tok(i));
         return w == "and" || w == "or" || w == "then";
+    }
+    // Whether token i can begin an operand (so a G, X or always before it is an operator).
+    bool startsOperand(int i) const {
+        const Token& t = tok(i);
+        switch (t.kind) {
+            case Tok::Word: {
+                const std::string_view w = tokenText(text_, t);
+                return !isOperatorWord(i) && w != "implies" && w != "iff";
+            }
+            case Tok::Not:
+            case Tok::LParen:
+            case Tok::Diamond:
+            case Tok::Box: return true;
+            default: return false;
+        }
     }
     int popOperand() {
         if (operands_.empty()) throw SyntaxError(1, "internal error: operand stack underflow");
@@ -122,8 +185,32 @@ private:
             ops_.push_back({FrameKind::Next, i});
             return false;
         }
-        throw SyntaxError(next.column, "expected a site name or '(' after " + describeToken(text_, tok(i)) +
-                                           ", found " + describeToken(text_, next));
+        std::string reason = "expected a site name or '(' after " + describeToken(text_, tok(i)) + ", found " +
+                             describeToken(text_, next);
+        if (next.kind == Tok::Not)
+            reason += ": 'eventually not' is not part of the mission language; to keep a site out of a task write "
+                      "'!A' in it, to keep it out of the whole mission use avoid (or 'G !A')";
+        else if (next.kind == Tok::Box || (next.kind == Tok::Word && tokenText(text_, next) == "G"))
+            reason += ": 'eventually always' is not part of the mission language (a plan is a finite order of "
+                      "visits); " + std::string(kInstead);
+        throw SyntaxError(next.column, reason);
+    }
+
+    // `a U b` and the other binary temporal operators: an error naming the
+    // operator and what to write instead (for `!a U b`, the task `b & !a`).
+    [[noreturn]] void temporalBinary(int i) {
+        const std::string_view w = tokenText(text_, tok(i));
+        std::string reason = "'" + std::string(w) + "' (" + temporalName(w) + ") is not part of the mission language; ";
+        const Token& next = tok(i + 1);
+        const bool negatedSiteBefore = i >= 2 && tok(i - 1).kind == Tok::Word && tok(i - 2).kind == Tok::Not;
+        if (w == "U" && negatedSiteBefore && next.kind == Tok::Word && !isOperatorWord(i + 1)) {
+            const std::string a(tokenText(text_, tok(i - 1))), b(tokenText(text_, next));
+            reason += "to reach " + b + " without visiting " + a + " on the way, write the task '" + b + " & !" + a +
+                      "'; to do things in order, separate the tasks with ';'";
+        } else {
+            reason += kInstead;
+        }
+        throw SyntaxError(tok(i).column, reason);
     }
 
     void pushAtom(int marker, int name) {
@@ -131,8 +218,16 @@ private:
         const int site = sites_.find(s);
         if (site < 0) {
             std::string reason = "unknown site " + quoted(s);
-            const std::string guess = sites_.suggest(s);
-            if (!guess.empty()) reason += "; did you mean " + quoted(guess) + "?";
+            if (const char* op = temporalName(s)) {
+                reason += ": '" + std::string(s) + "' (" + op + ") is not part of the mission language here";
+                reason += std::string(s) == "G" || s == "always"
+                              ? "; 'G' is accepted only before negated sites, as in 'G !WET' (avoid WET for the "
+                                "whole mission)"
+                              : "; " + std::string(kInstead);
+            } else {
+                const std::string guess = sites_.suggest(s);
+                if (!guess.empty()) reason += "; did you mean " + quoted(guess) + "?";
+            }
             throw SyntaxError(tok(name).column, reason);
         }
         Node n{NodeKind::Atom};
@@ -173,34 +268,75 @@ private:
     }
 
     void apply(const Frame& f) {
-        if (f.kind == FrameKind::Not || f.kind == FrameKind::Next) {
+        if (f.kind == FrameKind::Not || f.kind == FrameKind::Next || f.kind == FrameKind::Always) {
             const int c = popOperand();
-            Node n{f.kind == FrameKind::Not ? NodeKind::Not : NodeKind::Next};
+            Node n{f.kind == FrameKind::Not ? NodeKind::Not
+                   : f.kind == FrameKind::Next ? NodeKind::Next
+                                               : NodeKind::Always};
             n.token = f.token;
             n.children = {c};
             n.begin = n.innerBegin = tok(f.token).begin;
             n.end = n.innerEnd = node(c).end;
+            n.size = saturatingAdd(node(c).size, f.kind == FrameKind::Not ? 1 : 0);
             operands_.push_back(addNode(std::move(n)));
             return;
         }
-        const NodeKind kind = f.kind == FrameKind::And ? NodeKind::And : NodeKind::Or;
         const int r = popOperand(), l = popOperand();
+        if (f.kind == FrameKind::Implies || f.kind == FrameKind::Iff) {
+            operands_.push_back(f.kind == FrameKind::Implies ? implication(f.token, l, r) : equivalence(f.token, l, r));
+            return;
+        }
+        const NodeKind kind = f.kind == FrameKind::And ? NodeKind::And : NodeKind::Or;
         const std::size_t rEnd = node(r).end;
-        if (node(l).kind == kind && node(l).parens == 0) {  // extend the chain a & b & ...
+        if (node(l).kind == kind && node(l).parens == 0 && !node(l).derived) {  // extend the chain a & b & ...
             Node& ln = node(l);
             ln.children.push_back(r);
             ln.ops.push_back(f.token);
             ln.end = ln.innerEnd = rEnd;
+            ln.size = saturatingAdd(ln.size, saturatingAdd(node(r).size, 1));
             operands_.push_back(l);
             return;
         }
+        operands_.push_back(junction(kind, f.token, l, r, false));
+    }
+
+    int junction(NodeKind kind, int token, int l, int r, bool derived) {
         Node n{kind};
-        n.token = f.token;
+        n.token = token;
         n.children = {l, r};
-        n.ops = {f.token};
+        n.ops = {token};
         n.begin = n.innerBegin = node(l).begin;
-        n.end = n.innerEnd = rEnd;
-        operands_.push_back(addNode(std::move(n)));
+        n.end = n.innerEnd = node(r).end;
+        n.derived = derived;
+        n.size = saturatingAdd(saturatingAdd(node(l).size, node(r).size), 1);
+        return addNode(std::move(n));
+    }
+
+    int negation(int token, int c) {
+        Node n{NodeKind::Not};
+        n.token = token;
+        n.children = {c};
+        n.begin = n.innerBegin = node(c).begin;
+        n.end = n.innerEnd = node(c).end;
+        n.derived = true;
+        n.size = saturatingAdd(node(c).size, 1);
+        return addNode(std::move(n));
+    }
+
+    // `a -> b` is `!a | b`.
+    int implication(int token, int l, int r) { return junction(NodeKind::Or, token, negation(token, l), r, true); }
+
+    // `a <-> b` is `(a & b) | (!a & !b)`. The operands are shared, not copied,
+    // in the tree; the program repeats them, so the size is bounded here.
+    int equivalence(int token, int l, int r) {
+        const int both = junction(NodeKind::And, token, l, r, true);
+        const int neither = junction(NodeKind::And, token, negation(token, l), negation(token, r), true);
+        const int n = junction(NodeKind::Or, token, both, neither, true);
+        if (node(n).size > kMaxExpandedSize)
+            throw SyntaxError(tok(token).column, "the task is too large once '<->' is expanded (each '<->' repeats "
+                                                 "both sides; the limit is " + std::to_string(kMaxExpandedSize) +
+                                                 " operations): split it or write it without nesting '<->'");
+        return n;
     }
 
     // Applies the operators on top of the stack binding at least as tightly
@@ -215,8 +351,14 @@ private:
         }
     }
 
+    // '&' and '|' are left associative, '->' right associative, '<->' does not chain.
     void binary(FrameKind kind, int i) {
-        reduce(precedence(kind));
+        const bool left = kind == FrameKind::And || kind == FrameKind::Or;
+        reduce(precedence(kind) + (left ? 0 : 1));
+        if (kind == FrameKind::Iff && !ops_.empty() && ops_.back().kind == FrameKind::Iff)
+            throw SyntaxError(tok(i).column, "'<->' does not chain: add parentheses to say which is meant, as in "
+                                             "'(a <-> b) <-> c' (the first one is at column " +
+                                                 std::to_string(tok(ops_.back().token).column) + ")");
         ops_.push_back({kind, i});
     }
 
@@ -248,6 +390,7 @@ private:
         n.k = f.k;
         n.token = f.token;
         n.children.assign(operands_.begin() + static_cast<std::ptrdiff_t>(f.operandBase), operands_.end());
+        for (int c : n.children) n.size = saturatingAdd(n.size, node(c).size);
         operands_.resize(f.operandBase);
         n.begin = n.innerBegin = tok(f.token).begin;
         n.end = n.innerEnd = tok(i).end;
@@ -267,10 +410,14 @@ private:
     void endSegment(int i, int segStart) {
         reduce(1);
         if (!ops_.empty()) {
+            // At the '(' itself: in a scenario the task may go on for lines after it.
             const Frame& f = ops_.back();
-            throw SyntaxError(tok(i).column, "missing ')' for " +
-                                                 std::string(f.kind == FrameKind::AtLeast ? "'atleast('" : "'('") +
-                                                 " at column " + std::to_string(tok(f.token).column));
+            const Token& t = tok(i);
+            const std::string where = t.kind == Tok::End ? "the end of the text"
+                                                         : describeToken(text_, t) + " at column " + std::to_string(t.column);
+            throw SyntaxError(tok(f.token).column,
+                              "this " + std::string(f.kind == FrameKind::AtLeast ? "'atleast('" : "'('") +
+                                  " is never closed: missing ')' before " + where);
         }
         if (operands_.size() != 1) throw SyntaxError(tok(i).column, "internal error: malformed task");
         ast_.segments.push_back({operands_.back(), segStart, i});
@@ -307,8 +454,15 @@ private:
             what += ", ',' or ')'";
         else
             what += " or ')'";
-        throw SyntaxError(tok(i).column, "expected " + what + " after " + describeToken(text_, tok(i - 1)) +
-                                             ", found " + describeToken(text_, tok(i)));
+        std::string reason = "expected " + what + " after " + describeToken(text_, tok(i - 1)) + ", found " +
+                             describeToken(text_, tok(i));
+        const std::string_view w = tokenText(text_, tok(i));
+        if (tok(i).kind == Tok::Box || w == "G" || w == "always")
+            reason += " ('G !A', avoid A for the whole mission, stands as a task of its own, 'G !A ; ...', or is "
+                      "joined to the first task with '&')";
+        else if (w == "X")
+            reason += " ('X' (next) is not part of the mission language; " + std::string(kInstead) + ")";
+        throw SyntaxError(tok(i).column, reason);
     }
 
     const std::string& text_;

@@ -23,7 +23,14 @@ enum class NodeKind : std::uint8_t {
     Or,       // n-ary, likewise
     AtLeast,  // atleast(k, children...)
     Next,     // `<>(...)` on a parenthesised group: opens the next task (nested form)
+    Always,   // `G e`, `[] e`, `always e`: only `G !a` (avoid a) has a meaning; see AvoidClauses.h
 };
+
+/// What to write instead of a temporal operator the language lacks.
+extern const char* const kTemporalInstead;
+
+/// Most postfix instructions one task may expand to (`<->` copies its operands).
+constexpr std::uint64_t kMaxExpandedSize = 1u << 22;
 
 struct Node {
     explicit Node(NodeKind k) : kind(k) {}
@@ -34,6 +41,8 @@ struct Node {
     std::vector<int> children;
     std::vector<int> ops;  // And/Or: operator token between children[i] and children[i + 1]
     int parens = 0;        // parentheses directly around this node
+    bool derived = false;  // built from `->` or `<->` (no mixed-precedence warning; not a chain to extend)
+    std::uint64_t size = 1;  // postfix instructions the node expands to
     std::size_t begin = 0, end = 0;            // source bytes, with the node's own parentheses
     std::size_t innerBegin = 0, innerEnd = 0;  // without them
 };
@@ -50,7 +59,16 @@ struct Ast {
 };
 
 /// Parses the tokens of `text`; throws SyntaxError (column and what was
-/// expected, unknown sites with a suggestion, empty tasks, nesting too deep).
+/// expected, unknown sites with a suggestion, empty tasks, nesting too deep,
+/// temporal operators the language does not have, with what to write instead).
+///
+/// Spellings from temporal logic (spec): `a -> b` (`=>`, `implies`) is built
+/// as `!a | b` and `a <-> b` (`<=>`, `iff`) as `(a & b) | (!a & !b)`, both
+/// looser than `|`, `<->` looser than `->`; `->` is right associative and
+/// `<->` does not chain. `G`, `[]` and `always` give Always nodes (resolved by
+/// extractAvoidClauses). `G`, `X` and `always` are operators only directly
+/// before an operand, `U`, `R`, `W`, `M`, `implies` and `iff` only between two
+/// operands; elsewhere they are site names.
 Ast parse(const std::string& text, const std::vector<Token>& tokens, const SiteTable& sites);
 
 }  // namespace missionplan::language

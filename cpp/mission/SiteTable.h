@@ -18,10 +18,8 @@ public:
     int size() const noexcept { return static_cast<int>(names_.size()); }
     /// Site index of `name` (case sensitive), or -1.
     int find(std::string_view name) const;
-    /// The known name closest to `name`, or "" when none is reasonably close:
-    /// a case-insensitive match first, else the smallest case-insensitive edit
-    /// distance within max(1, length / 3); ties go to the longer common prefix,
-    /// then to the nearer character at the first difference (R3 -> R2, not R1).
+    /// The known name closest to `name`, or "" when none is reasonably close
+    /// (closestName in common/Suggest.h: case, transpositions, edit distance).
     std::string suggest(std::string_view name) const;
 
 private:

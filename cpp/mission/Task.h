@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace missionplan {
@@ -45,6 +46,15 @@ public:
     const std::vector<int>& atoms() const noexcept { return atoms_; }
     int numAtoms() const noexcept { return static_cast<int>(atoms_.size()); }
     const std::string& text() const noexcept { return text_; }
+    /// Where the task was written, for messages: the 1-based column of its
+    /// first character in the mission text and of each local atom's first
+    /// occurrence (set by the compiler; 0 and empty for tasks built by hand).
+    int column() const noexcept { return column_; }
+    const std::vector<int>& atomColumns() const noexcept { return atomColumns_; }
+    void setColumns(int column, std::vector<int> atomColumns) {
+        column_ = column;
+        atomColumns_ = std::move(atomColumns);
+    }
     bool trueOnEmpty() const noexcept { return trueOnEmpty_; }
 
     /// Truth of the task on a segment in which exactly the local atoms with
@@ -84,6 +94,8 @@ private:
     std::vector<Instr> program_;
     std::vector<int> atoms_;
     std::string text_;
+    int column_ = 0;
+    std::vector<int> atomColumns_;
     bool trueOnEmpty_ = false;
     std::vector<Gate> gates_;
     std::vector<int> atomGateStart_;

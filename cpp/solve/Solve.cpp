@@ -60,13 +60,19 @@ void checkSatisfiable(const Problem& problem) {
     const Mission& m = problem.mission();
     const int t = m.firstUnsatisfiableTask();
     if (t < 0) return;
+    const Task& task = m.task(t);
     std::string why = "no choice of sites to visit can make it true";
-    for (int site : m.task(t).atoms())
-        if (m.isAvoided(site)) {
-            why += " (avoided sites count as never visited)";
+    int column = task.column();  // at the first avoided site it names, else at the task
+    for (std::size_t i = 0; i < task.atoms().size(); ++i)
+        if (m.isAvoided(task.atoms()[i])) {
+            why += " (avoided sites count as never visited, and it names the avoided site " +
+                   m.siteNames()[static_cast<std::size_t>(task.atoms()[i])] + ")";
+            if (i < task.atomColumns().size()) column = task.atomColumns()[i];
             break;
         }
-    throw InputError("mission", "task " + std::to_string(t + 1) + " (" + m.task(t).text() + ") is unsatisfiable: " + why);
+    const std::string reason = "task " + std::to_string(t + 1) + " (" + task.text() + ") is unsatisfiable: " + why;
+    if (column > 0) throw SyntaxError(column, reason);
+    throw InputError("mission", reason);
 }
 
 namespace {

@@ -196,7 +196,7 @@ TEST(Compiler, AtLeastErrors) {
     EXPECT_SYNTAX_ERROR("atleast(2)", 10, "at least one operand");
     EXPECT_SYNTAX_ERROR("atleast(2 A1)", 11, "expected ',' after the count");
     EXPECT_SYNTAX_ERROR("atleast(1, A1,)", 15, "expected a site name, '(' or '!' after ','");
-    EXPECT_SYNTAX_ERROR("atleast(1, A1", 14, "missing ')' for 'atleast(' at column 1");
+    EXPECT_SYNTAX_ERROR("atleast(1, A1", 1, "this 'atleast(' is never closed: missing ')' before the end of the text");
     EXPECT_SYNTAX_ERROR("atleast(1, A1 A2)", 15, "expected '&', '|', ',' or ')' after 'A1'");
     EXPECT_SYNTAX_ERROR("(A1, A2)", 4, "commas only separate the operands of atleast");
     EXPECT_SYNTAX_ERROR("A1, A2", 3, "commas only separate");
@@ -293,13 +293,16 @@ TEST(Compiler, SyntaxErrorsNameTheColumn) {
     EXPECT_SYNTAX_ERROR("A1 A2", 4, "expected '&', '|', ';' or the end of the text after 'A1', found 'A2'");
     EXPECT_SYNTAX_ERROR("(A1 A2)", 5, "expected '&', '|' or ')' after 'A1'");
     EXPECT_SYNTAX_ERROR("A1 & A2)", 8, "unbalanced ')'");
-    EXPECT_SYNTAX_ERROR("(A1 & A2", 9, "missing ')' for '(' at column 1");
-    EXPECT_SYNTAX_ERROR("((A1) & (A2 ; R1)", 13, "missing ')' for '(' at column 9");
+    // An unclosed '(' is reported at the '(' (in a scenario the task may go on for lines).
+    EXPECT_SYNTAX_ERROR("(A1 & A2", 1, "this '(' is never closed: missing ')' before the end of the text");
+    EXPECT_SYNTAX_ERROR("((A1) & (A2 ; R1)", 9, "this '(' is never closed: missing ')' before ';' at column 13");
     EXPECT_SYNTAX_ERROR("A1 !", 4, "expected '&', '|'");
     EXPECT_SYNTAX_ERROR("A1 & 3", 6, "found '3'");
     EXPECT_SYNTAX_ERROR("A1 & 3x", 6, "site names start with a letter or '_'");
     EXPECT_SYNTAX_ERROR("A1 < A2", 4, "lone '<'");
-    EXPECT_SYNTAX_ERROR("A1 -> A2", 4, "unexpected character '-'");
+    EXPECT_SYNTAX_ERROR("A1 - A2", 4, "unexpected character '-' in the mission (implication is written '->'");
+    EXPECT_SYNTAX_ERROR("A1 = A2", 4, "unexpected character '='");
+    EXPECT_SYNTAX_ERROR("A1 [ A2", 4, "unexpected character '['");
     EXPECT_SYNTAX_ERROR("A1 \x01", 4, "control character U+0001");
 }
 
@@ -511,4 +514,186 @@ TEST(Paper, Mission9CafeteriaThenAvoidingIt) {
     EXPECT_EQ(m.avoid(), std::vector<int>{site("L")});
     // !<>C alone holds with nothing visited: done at once.
     EXPECT_TRUE(compile("!<>C").task(0).trueOnEmpty());
+}
+
+// ---------------------------------------------------------------------------
+// Spellings from temporal logic (spec) and messages that teach (issue 14)
+
+namespace {
+
+const std::vector<std::string> kOffice{"MAIL", "KITCHEN", "WET", "DOCK", "OFF_E"};
+
+Mission office(const std::string& text, const std::vector<int>& avoid = {}) {
+    return compileMission(text, kOffice, avoid);
+}
+
+std::string officeError(const std::string& text, int* column = nullptr, const std::vector<std::string>& sites = kOffice) {
+    try {
+        compileMission(text, sites);
+    } catch (const SyntaxError& e) {
+        if (column) *column = e.column();
+        return e.what();
+    }
+    return "";
+}
+
+#define EXPECT_OFFICE_ERROR(text, column, fragment)                                    \
+    do {                                                                               \
+        int col_ = 0;                                                                  \
+        const std::string msg_ = officeError(text, &col_);                             \
+        EXPECT_EQ(col_, column) << (text) << " -> " << msg_;                           \
+        EXPECT_NE(msg_.find(fragment), std::string::npos) << (text) << " -> " << msg_; \
+    } while (0)
+
+std::string officePostfix(const std::string& text, int task = 0) {
+    return office(text).task(task).postfixString(kOffice);
+}
+
+}  // namespace
+
+TEST(TemporalSpellings, ImplicationIsNotOr) {
+    EXPECT_EQ(officePostfix("MAIL -> KITCHEN"), officePostfix("!MAIL | KITCHEN"));
+    EXPECT_EQ(officePostfix("MAIL => KITCHEN"), officePostfix("!MAIL | KITCHEN"));
+    EXPECT_EQ(officePostfix("MAIL implies KITCHEN"), officePostfix("!MAIL | KITCHEN"));
+    const Mission m = office("MAIL -> KITCHEN");
+    ASSERT_EQ(m.numTasks(), 1);
+    EXPECT_EQ(m.task(0).text(), "MAIL -> KITCHEN");
+    EXPECT_TRUE(m.task(0).trueOnEmpty());  // nothing visited: MAIL was not, so the implication holds
+    // `->` is not a mix of '&' and '|' as written; but a user who meant "MAIL, then KITCHEN" is told.
+    ASSERT_EQ(m.warnings().size(), 1u);
+    EXPECT_EQ(m.warnings()[0], "column 6: 'MAIL -> KITCHEN' is an implication, true when MAIL is not visited, so this "
+                               "task is done at once, with nothing visited; to visit MAIL and then KITCHEN, write "
+                               "'MAIL ; KITCHEN'");
+    EXPECT_TRUE(office("DOCK ; (MAIL | WET) & (MAIL -> KITCHEN)").warnings().empty());  // not done at once
+    EXPECT_EQ(office("MAIL <-> KITCHEN").warnings().size(), 1u);
+}
+
+TEST(TemporalSpellings, EquivalenceIsBothOrNeither) {
+    const std::string expected = officePostfix("(MAIL & KITCHEN) | (!MAIL & !KITCHEN)");
+    EXPECT_EQ(officePostfix("MAIL <-> KITCHEN"), expected);
+    EXPECT_EQ(officePostfix("MAIL <=> KITCHEN"), expected);
+    EXPECT_EQ(officePostfix("MAIL iff KITCHEN"), expected);
+    const Task t = office("MAIL <-> KITCHEN").task(0);
+    auto truth = [&](bool mail, bool kitchen) { return t.evaluate(std::vector<std::uint8_t>{mail, kitchen}); };
+    EXPECT_TRUE(truth(false, false));
+    EXPECT_TRUE(truth(true, true));
+    EXPECT_FALSE(truth(true, false));
+    EXPECT_FALSE(truth(false, true));
+}
+
+TEST(TemporalSpellings, PrecedenceAndAssociativity) {
+    // Looser than '|': `a | b -> c` is `(a | b) -> c`.
+    EXPECT_EQ(officePostfix("MAIL | WET -> DOCK"), officePostfix("!(MAIL | WET) | DOCK"));
+    EXPECT_EQ(officePostfix("MAIL & WET -> DOCK"), officePostfix("!(MAIL & WET) | DOCK"));
+    // '->' associates to the right.
+    EXPECT_EQ(officePostfix("MAIL -> WET -> DOCK"), officePostfix("!MAIL | (!WET | DOCK)"));
+    // '<->' is looser than '->'.
+    EXPECT_EQ(officePostfix("MAIL <-> WET -> DOCK"), officePostfix("MAIL <-> (WET -> DOCK)"));
+    EXPECT_EQ(officePostfix("MAIL -> WET ; DOCK", 1), officePostfix("DOCK"));
+    // '<->' does not chain.
+    EXPECT_OFFICE_ERROR("MAIL <-> WET <-> DOCK", 14, "'<->' does not chain: add parentheses");
+    EXPECT_EQ(officePostfix("(MAIL <-> WET) <-> DOCK"), officePostfix("(MAIL <-> WET) <-> DOCK"));
+    EXPECT_OFFICE_ERROR("MAIL ->", 8, "after '->', found the end of the text");
+    EXPECT_OFFICE_ERROR("MAIL < KITCHEN", 6, "expected '<>' (eventually) or '<->'");
+}
+
+TEST(TemporalSpellings, AlwaysNotIsAvoid) {
+    // The issue's case: `G !WET & F MAIL` was "unknown site 'G'".
+    const Mission m = office("G !WET & F MAIL");
+    ASSERT_EQ(m.numTasks(), 1);
+    EXPECT_EQ(m.task(0).atoms(), std::vector<int>{0});
+    EXPECT_EQ(m.task(0).text(), "F MAIL");
+    EXPECT_EQ(m.avoid(), std::vector<int>{2});
+    for (const char* s : {"[] !WET ; MAIL", "always not WET ; MAIL", "G ~WET ; MAIL", "G \xC2\xACWET ; MAIL",
+                          "MAIL ; G !WET", "G(!WET) ; MAIL", "[]!WET & MAIL", "MAIL & G !WET", "(G !WET) & MAIL"}) {
+        const Mission a = office(s);
+        ASSERT_EQ(a.numTasks(), 1) << s;
+        EXPECT_EQ(a.task(0).atoms(), std::vector<int>{0}) << s;
+        EXPECT_EQ(a.avoid(), std::vector<int>{2}) << s;
+    }
+    // Several sites, with the avoid list given too (no duplicates), anywhere as an item of its own.
+    const Mission b = office("MAIL ; G (!WET & !DOCK) ; KITCHEN", {2});
+    ASSERT_EQ(b.numTasks(), 2);
+    EXPECT_EQ(b.avoid(), (std::vector<int>{2, 3}));
+    EXPECT_TRUE(b.isAvoided(3));
+    const Mission c = office("G !WET & G !DOCK & MAIL & KITCHEN ; DOCK | MAIL");
+    ASSERT_EQ(c.numTasks(), 2);
+    EXPECT_EQ(c.task(0).text(), "MAIL & KITCHEN");
+    EXPECT_EQ(c.avoid(), (std::vector<int>{2, 3}));
+    // In the nested form, a conjunct of the outermost group.
+    const Mission d = office("<>((G !WET & MAIL) & <>(KITCHEN))");
+    ASSERT_EQ(d.numTasks(), 2);
+    EXPECT_EQ(d.avoid(), std::vector<int>{2});
+    EXPECT_EQ(d.task(0).text(), "MAIL");
+    // An avoided site the mission needs makes its task unsatisfiable (reported by the solvers).
+    EXPECT_EQ(office("G !WET ; WET").firstUnsatisfiableTask(), 0);
+}
+
+TEST(TemporalSpellings, AlwaysElsewhereIsAnError) {
+    EXPECT_OFFICE_ERROR("MAIL | G !WET", 8, "'G !WET' avoids sites for the whole mission, so it cannot appear under '|'");
+    EXPECT_OFFICE_ERROR("!(G !WET) & MAIL", 3, "under '!'");
+    EXPECT_OFFICE_ERROR("MAIL -> G !WET", 9, "under '->'");
+    EXPECT_OFFICE_ERROR("MAIL ; KITCHEN & G !WET", 18, "inside task 2 would mean 'from here on'");
+    EXPECT_OFFICE_ERROR("G MAIL", 1, "'G' (always) is accepted only before negated sites: 'G !WET' avoids WET");
+    EXPECT_OFFICE_ERROR("[] (MAIL | !WET) ; KITCHEN", 1, "'[]' applied to '(MAIL | !WET)' is not part of");
+    EXPECT_OFFICE_ERROR("[]<>MAIL", 1, "'[]' (always) is accepted only before negated sites");
+    EXPECT_OFFICE_ERROR("G !WET", 1, "the mission has no task");
+    // The issue's case: `[]` gave "unexpected character '['".
+    EXPECT_OFFICE_ERROR("[]", 3, "expected a negated site after '[]' (always), as in '[] !WET'");
+    EXPECT_OFFICE_ERROR("MAIL & []", 10, "expected a negated site after '[]'");
+    EXPECT_OFFICE_ERROR("<>[] !WET", 3, "'eventually always' is not part of the mission language");
+}
+
+TEST(TemporalSpellings, OtherOperatorsAreNamedWithWhatToWrite) {
+    // The issue's case: `!KITCHEN U MAIL` was "expected '&', '|', ';' or the end of the text".
+    EXPECT_OFFICE_ERROR("!KITCHEN U MAIL", 10,
+                        "'U' (until) is not part of the mission language; to reach MAIL without visiting KITCHEN on "
+                        "the way, write the task 'MAIL & !KITCHEN'");
+    EXPECT_OFFICE_ERROR("MAIL U KITCHEN", 6, "'U' (until) is not part of the mission language; write the tasks in order with ';'");
+    EXPECT_OFFICE_ERROR("MAIL R KITCHEN", 6, "'R' (release) is not part of the mission language");
+    EXPECT_OFFICE_ERROR("MAIL W KITCHEN", 6, "'W' (weak until)");
+    EXPECT_OFFICE_ERROR("MAIL M KITCHEN", 6, "'M' (strong release)");
+    EXPECT_OFFICE_ERROR("X MAIL", 1, "'X' (next) is not part of the mission language");
+    EXPECT_OFFICE_ERROR("MAIL & X KITCHEN", 8, "'X' (next)");
+    EXPECT_OFFICE_ERROR("MAIL \xE2\x86\x92 KITCHEN", 6, "implication is written '->'");
+    EXPECT_OFFICE_ERROR("\xE2\x96\xA1 !WET", 1, "'always' is written '[]' or 'G'");
+}
+
+TEST(TemporalSpellings, OperatorLettersMayStillBeSites) {
+    const std::vector<std::string> sites{"G", "U", "X", "R", "W", "M", "A"};
+    EXPECT_EQ(compileMission("G & U ; X | R ; W ; M", sites).numTasks(), 4);
+    EXPECT_EQ(compileMission("G", sites).task(0).atoms(), std::vector<int>{0});
+    EXPECT_EQ(compileMission("A & X", sites).task(0).atoms(), (std::vector<int>{6, 2}));
+    // Before an operand, G is the operator; between two operands, U is.
+    const Mission m = compileMission("G !A ; U", sites);
+    EXPECT_EQ(m.avoid(), std::vector<int>{6});
+    int col = 0;
+    EXPECT_NE(officeError("A U G", &col, sites).find("'U' (until)"), std::string::npos);
+    EXPECT_EQ(col, 3);
+    // Unknown as a site where a site stands: says what the letter is in LTL.
+    EXPECT_OFFICE_ERROR("MAIL & G", 8, "unknown site 'G': 'G' (always) is not part of the mission language here");
+}
+
+TEST(MessagesThatTeach, DidYouMeanCaseTranspositionAndEditDistance) {
+    EXPECT_OFFICE_ERROR("MIAL", 1, "unknown site 'MIAL'; did you mean 'MAIL'?");          // transposition
+    EXPECT_OFFICE_ERROR("DOCK ; mail", 8, "unknown site 'mail'; did you mean 'MAIL'?");   // case
+    EXPECT_OFFICE_ERROR("KITCEHN", 1, "did you mean 'KITCHEN'?");
+    EXPECT_OFFICE_ERROR("KICHEN", 1, "did you mean 'KITCHEN'?");                         // deletion
+    EXPECT_OFFICE_ERROR("off_e", 1, "did you mean 'OFF_E'?");
+    EXPECT_EQ(officeError("GARDEN").find("did you mean"), std::string::npos);
+}
+
+TEST(MessagesThatTeach, TasksKnowTheirColumns) {
+    // So "task 2 needs the avoided site WET" can point at WET, not at column 1.
+    const Mission m = office("MAIL ; WET", {2});
+    EXPECT_EQ(m.firstUnsatisfiableTask(), 1);
+    EXPECT_EQ(m.task(0).column(), 1);
+    EXPECT_EQ(m.task(1).column(), 8);
+    EXPECT_EQ(m.task(1).atomColumns(), std::vector<int>{8});
+    const Mission n = office("  (MAIL | DOCK) & !WET ;\n KITCHEN & MAIL");
+    EXPECT_EQ(n.task(0).column(), 3);
+    EXPECT_EQ(n.task(0).atomColumns(), (std::vector<int>{4, 11, 20}));
+    EXPECT_EQ(n.task(1).column(), 27);
+    EXPECT_EQ(n.task(1).atomColumns(), (std::vector<int>{27, 37}));
+    EXPECT_EQ(office("G !WET & DOCK ; MAIL").task(0).column(), 10);
 }
