@@ -10,6 +10,7 @@
 #include "bindings/Bind.h"
 #include "bindings/Convert.h"
 #include "common/Error.h"
+#include "common/Suggest.h"
 #include "mission/Compiler.h"
 #include "mission/Mission.h"
 
@@ -41,6 +42,10 @@ void bindMission(py::module_& m) {
         .def_property_readonly("text", [](const TaskRef& t) { return t.task().text(); }, "The task's source text.")
         .def_property_readonly("atoms", &atomNames, "Distinct sites the task names, in order of first appearance.")
         .def_property_readonly("atom_indices", [](const TaskRef& t) { return t.task().atoms(); })
+        .def_property_readonly("column", [](const TaskRef& t) { return t.task().column(); },
+                               "1-based column of the task's first character in the mission text (0 if unknown).")
+        .def_property_readonly("atom_columns", [](const TaskRef& t) { return t.task().atomColumns(); },
+                               "1-based column of each atom's first occurrence in the mission text.")
         .def_property_readonly(
             "postfix", [](const TaskRef& t) { return t.task().postfixString(t.mission->siteNames()); },
             "The compiled postfix program, e.g. 'A1 A2 | R1 &'.")
@@ -88,6 +93,16 @@ void bindMission(py::module_& m) {
             return "<Mission with " + std::to_string(self.numTasks()) + " task(s) over " + std::to_string(self.numSites()) +
                    " site(s)>";
         });
+
+    m.def(
+        "closest_name",
+        [](const std::string& name, const std::vector<std::string>& candidates) -> py::object {
+            const std::string guess = closestName(name, candidates);
+            return guess.empty() ? py::none() : py::object(py::str(guess));
+        },
+        py::arg("name"), py::arg("candidates"),
+        "The candidate closest to name (case, transpositions, edit distance; the rule of the mission compiler's "
+        "'did you mean'), or None when none is reasonably close.");
 
     m.def(
         "compile_mission",

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -286,6 +287,34 @@ Problem problemFromJson(const json& j) {
     return Problem(std::move(sites), std::move(startCosts), std::move(costs), readMission(), std::move(avoid));
 }
 
+namespace {
+
+// A scenario (docs/scenarios.md) given where a problem JSON belongs: not
+// JSON (no '{' first) and named *.mission or with a 'mission' or 'site' line.
+bool looksLikeScenario(const std::string& path, const std::string& text) {
+    std::size_t i = 0;
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i < text.size() && (text[i] == '{' || text[i] == '[')) return false;
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext == ".mission") return true;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        std::size_t b = pos;
+        while (b < end && (text[b] == ' ' || text[b] == '\t')) ++b;
+        std::string word;
+        while (b < end && std::isalpha(static_cast<unsigned char>(text[b])))
+            word += static_cast<char>(std::tolower(static_cast<unsigned char>(text[b++])));
+        if ((word == "mission" || word == "site") && b < end && (text[b] == ' ' || text[b] == ':' || text[b] == '\t'))
+            return true;
+        pos = end + 1;
+    }
+    return false;
+}
+
+}  // namespace
+
 Problem readProblemFile(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a problem file");
@@ -294,6 +323,10 @@ Problem readProblemFile(const std::string& path) {
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (in.bad()) throw InputError(path, std::string("cannot read file: ") + std::strerror(errno));
 
+    if (looksLikeScenario(path, text))
+        throw InputError(path, "this is a scenario file (sites on a map and a mission), not a problem JSON: plan it "
+                               "with 'missionplan plan " + path + "' (solve reads missionplan.problem/1 JSON files; "
+                               "'missionplan export " + path + "' writes one from the scenario)");
     json j;
     LocatingParser parser(j);
     json::sax_parse(text, &parser);

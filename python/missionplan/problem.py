@@ -6,6 +6,7 @@ import difflib
 import json
 import math
 import os
+import re
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -103,6 +104,7 @@ class Problem:
         ``"PATH: costs[2][1]: reason"`` for a bad field. A missing or
         unreadable file raises OSError."""
         name = os.fspath(path)
+        _not_a_scenario(name)
         data = _json.read(name)
         try:
             return cls.from_dict(data)
@@ -400,3 +402,25 @@ def _build(d: Mapping[str, Any]) -> _core.Problem:
         costs.append([_cost(v, f"costs[{i}][{j}]") for j, v in enumerate(r)])
     return _core.Problem(sites, start_costs, costs, mission(), avoid)
 
+
+_SCENARIO_LINE = re.compile(r"(?im)^[ \t]*(mission|site)[ \t:]")
+
+
+def _not_a_scenario(name: str) -> None:
+    """A scenario given where a problem JSON belongs (the C++ reader's rule and
+    words): not JSON (no '{' first) and named *.mission or with a 'mission' or
+    'site' line. Unreadable files are left to the JSON reader."""
+    try:
+        with open(name, "rb") as f:
+            text = f.read().decode("utf-8", errors="replace")
+    except OSError:
+        return
+    if text.lstrip().startswith(("{", "[")):
+        return
+    if os.path.splitext(name)[1] == ".mission" or _SCENARIO_LINE.search(text):
+        reason = (
+            "this is a scenario file (sites on a map and a mission), not a problem JSON: plan it "
+            f"with 'missionplan plan {name}' (solve reads missionplan.problem/1 JSON files; "
+            f"'missionplan export {name}' writes one from the scenario)"
+        )
+        raise InputError(f"{name}: {reason}", "", reason, name)

@@ -44,7 +44,16 @@ if(TARGET missionplan-cli)
   missionplan_cli_test(cli_missing_file 2 "solve|${cli_data}/no_such_file.json"
     "-DEXPECT_STDERR=no_such_file.json: cannot open file")
   missionplan_cli_test(cli_unsatisfiable 2 "solve|${cli_data}/cli_unsatisfiable.json"
-    "-DEXPECT_STDERR=mission: task 2 ")
+    "-DEXPECT_STDERR=mission: column 8: task 2 \\(<>A1 & !<>A1\\) is unsatisfiable")
+  # Messages that teach (issue 14): at the avoided site's column; LTL spellings; a scenario given to solve.
+  missionplan_cli_test(cli_avoided_site 2 "solve|${cli_data}/cli_avoided_site.json"
+    "-DEXPECT_STDERR=mission: column 8: task 2 \\(WET\\) is unsatisfiable: [^\n]*it names the avoided site WET")
+  missionplan_cli_test(cli_temporal_spellings 0 "solve|${cli_data}/cli_temporal.json|--solver|exact|--json"
+    "-DEXPECT_STDOUT=\"plan\": \\[[ \n]*\"MAIL\",[ \n]*\"KITCHEN\"[ \n]*\\]")
+  missionplan_cli_test(cli_until 2 "solve|${cli_data}/cli_until.json"
+    "-DEXPECT_STDERR=mission: column 10: 'U' \\(until\\) is not part of the mission language; to reach MAIL without visiting KITCHEN on the way, write the task 'MAIL & !KITCHEN'")
+  missionplan_cli_test(cli_scenario_to_solve 2 "solve|${CMAKE_SOURCE_DIR}/examples/depot.mission"
+    "-DEXPECT_STDERR=depot.mission: this is a scenario file [^\n]*plan it with 'missionplan plan [^']*depot.mission'")
   missionplan_cli_test(cli_bad_solver 2 "solve|${cli_data}/cli_small.json|--solver|foo" "-DEXPECT_STDERR=--solver")
   missionplan_cli_test(cli_bad_seed 2 "solve|${cli_data}/cli_small.json|--seed|-1" "-DEXPECT_STDERR=--seed")
   missionplan_cli_test(cli_bad_time_limit 2 "solve|${cli_data}/cli_small.json|--time-limit|0"

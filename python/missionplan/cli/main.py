@@ -63,7 +63,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.run(args))
     except InputError as e:
-        error(str(e))
+        # Several errors of one scenario file: one "error:" line each.
+        for line in str(e).splitlines() if hasattr(e, "errors") else [str(e)]:
+            error(line)
         return EXIT_BAD_INPUT
     except IsADirectoryError as e:
         error(f"{e.filename}: is a directory, not a problem file")

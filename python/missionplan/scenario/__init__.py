@@ -7,10 +7,11 @@ obstacles), the robot, its start, the sites and the mission.
 Site(name='L1', x=4.0, y=12.0, heading=None)
 
 The syntax is in docs/scenarios.md. Errors are :class:`ScenarioError`,
-located ``FILE:LINE:COLUMN``.
+located ``FILE:LINE:COLUMN``; several in one file are one
+:class:`ScenarioErrors` (its ``errors``, in file order).
 """
 
-from .errors import Location, ScenarioError
+from .errors import Location, ScenarioError, ScenarioErrors
 from .model import Box, PlannerSettings, Polygon, Scenario, Site, TaskLine
 from .parser import load_scenario, parse_scenario
 
@@ -21,6 +22,7 @@ __all__ = [
     "Polygon",
     "Scenario",
     "ScenarioError",
+    "ScenarioErrors",
     "Site",
     "TaskLine",
     "load_scenario",

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 from ..errors import InputError
 
-__all__ = ["Location", "ScenarioError"]
+__all__ = ["Location", "ScenarioError", "ScenarioErrors"]
 
 
 @dataclass(frozen=True)
@@ -70,3 +70,24 @@ class ScenarioError(InputError):
             type(self),
             (str(self), self.field, self.reason, self.path, self.line, self.column),
         )
+
+
+class ScenarioErrors(ScenarioError):
+    """Several mistakes in one scenario file, found in one reading (up to a
+    limit). ``errors`` lists them in file order; the attributes (``line``,
+    ``column``, ``field``, ``reason``) are the first one's, and ``str(e)`` is
+    one ``FILE:LINE:COLUMN: reason`` line per error."""
+
+    def __init__(self, errors: list[ScenarioError], more: int = 0) -> None:
+        first = errors[0]
+        lines = [str(x) for x in errors]
+        if more:
+            lines.append(f"... and {more} more error{'s' if more > 1 else ''} (fix these first)")
+        super().__init__(
+            "\n".join(lines), first.field, first.reason, first.path, first.line, first.column
+        )
+        self.errors = list(errors)
+        self.more = more
+
+    def __reduce__(self):
+        return (type(self), (self.errors, self.more))

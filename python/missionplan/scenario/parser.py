@@ -14,7 +14,7 @@ import re
 
 from ..errors import InputError
 from ..maps import MapError, OccupancyMap, load_map
-from .errors import Location, ScenarioError
+from .errors import Location, ScenarioError, ScenarioErrors
 from .lexer import NAME_RE, Line, Token, split_lines, tokenize
 from .model import (
     DEFAULT_FRAME,
@@ -27,7 +27,10 @@ from .model import (
     TaskLine,
 )
 
-__all__ = ["load_scenario", "parse_scenario"]
+__all__ = ["MAX_ERRORS", "load_scenario", "parse_scenario"]
+
+# A file is read to the end and every error found is reported, up to this many.
+MAX_ERRORS = 20
 
 ENTRIES = (
     "name", "map", "map name", "frame", "keepout", "bounds", "box", "polygon", "robot radius",
@@ -48,7 +51,8 @@ _SAMPLERS = ("uniform", "bridge", "gaussian", "obstacle")
 _YES = ("yes", "on", "true")
 _NO = ("no", "off", "false")
 # A mission line ending in one of these goes on to the next line.
-_CONTINUES = ("&", "|", "&&", "||", "and", "or", "then", ";", ",", "!", "~", "not", "¬", "∧", "∨", "<>", "◇")  # fmt: skip
+_CONTINUES = ("&", "|", "&&", "||", "and", "or", "then", ";", ",", "!", "~", "not", "¬", "∧", "∨", "<>", "◇",
+              "->", "=>", "<->", "<=>", "implies", "iff", "[]")  # fmt: skip
 _COLUMN_RE = re.compile(r"\bcolumn (\d+)")
 # The mission language has no ':', so a line "ENTRY ...:" is never a task.
 _ENTRY_LINE_RE = re.compile(
@@ -72,6 +76,17 @@ def load_scenario(path: str | os.PathLike[str]) -> Scenario:
         raise ScenarioError.at(name, f"not a UTF-8 text file (byte {e.start})") from None
     except OSError as e:
         raise ScenarioError.at(name, f"cannot read the file: {e.strerror or e}") from None
+    if text.lstrip().startswith("{"):
+        what = (
+            "a problem file (missionplan.problem/1)"
+            if "missionplan.problem/" in text[:4096]
+            else "a JSON file"
+        )
+        raise ScenarioError.at(
+            name,
+            f"this is {what}, not a scenario: solve it with 'missionplan solve {name}' "
+            "(plan reads scenario files: sites on a map and a mission, see docs/scenarios.md)",
+        )
     return parse_scenario(text, name, base_dir=os.path.dirname(name))
 
 
@@ -199,29 +214,76 @@ class _Parser:
         self.planner_seen: dict[str, Location] = {}
         self.task_lines: list[TaskLine] = []
         self.mission_text = ""
+        self.errors: list[ScenarioError] = []
+        self.more = 0  # errors found beyond MAX_ERRORS
+        self.bad_site = False  # a site line had an error (so the mission is not checked)
 
     # -- the file ---------------------------------------------------------------
 
     def parse(self) -> Scenario:
         i = 0
         in_planner = False
-        while i < len(self.lines):
+        skipping = False  # the lines of a section whose header is wrong
+        while i < len(self.lines):  # to the end: errors beyond the limit are counted
             line = self.lines[i]
-            if line.text.startswith("["):
-                in_planner = self._section(line)
+            if skipping and not line.text.startswith("["):
                 i += 1
                 continue
-            if in_planner:
-                self._planner_entry(line)
-                i += 1
+            skipping = False
+            try:
+                if line.text.startswith("["):
+                    skipping = True
+                    in_planner = self._section(line)
+                    skipping = False
+                    i += 1
+                    continue
+                if in_planner:
+                    self._planner_entry(line)
+                    i += 1
+                    continue
+                entry, rest_col = self._entry(line)
+                if entry == "mission":
+                    i = self._mission(i, rest_col)
+                    continue
+                self._value(entry, line, rest_col)
+            except ScenarioError as e:
+                self._record(e)
+                if self.lines[i].text.lower().startswith("site"):
+                    self.bad_site = True
+                i = self._skip_indented(i)
                 continue
-            entry, rest_col = self._entry(line)
-            if entry == "mission":
-                i = self._mission(i, rest_col)
-                continue
-            self._value(entry, line, rest_col)
             i += 1
-        return self._finish()
+        scenario = None
+        try:
+            scenario = self._finish()
+        except ScenarioError as e:
+            self._record(e)
+        except _Incomplete:
+            pass
+        if self.errors:
+            self.errors.sort(key=lambda x: (x.line is not None, x.line or 0, x.column or 0))
+            if len(self.errors) == 1 and not self.more:
+                raise self.errors[0]
+            raise ScenarioErrors(self.errors, self.more)
+        assert scenario is not None
+        return scenario
+
+    def _full(self) -> bool:
+        return len(self.errors) >= MAX_ERRORS
+
+    def _record(self, e: ScenarioError) -> None:
+        if self._full():
+            self.more += 1
+        else:
+            self.errors.append(e)
+
+    def _skip_indented(self, i: int) -> int:
+        """After an error on line i: the next line that is not indented under it."""
+        head = self.lines[i]
+        j = i + 1
+        while j < len(self.lines) and self.lines[j].indent > head.indent:
+            j += 1
+        return j
 
     def _section(self, line: Line) -> bool:
         m = re.fullmatch(r"\[\s*([A-Za-z_]+)\s*\]", line.text)
@@ -516,20 +578,54 @@ class _Parser:
     # -- checks across lines ----------------------------------------------------
 
     def _finish(self) -> Scenario:
+        """The checks across lines. Every error it can find is recorded; it
+        raises (after recording) when the scenario cannot be built."""
         where = self.path or "<scenario>"
+        missing = False
         for entry, what in (
             ("robot radius", "'robot radius: R' (metres)"),
             ("start", "'start: X Y' (where the robot starts)"),
             ("mission", "'mission:' and the tasks"),
         ):
             if entry not in self.values:
-                raise ScenarioError.at(where, f"missing {what}", entry)
+                missing = True
+                if entry not in self.seen:  # else its line's error is reported
+                    self._record(ScenarioError.at(where, f"missing {what}", entry))
         if "map" not in self.values and "bounds" not in self.values:
-            raise ScenarioError.at(
-                where, "missing 'map: FILE.yaml' or 'bounds: XMIN YMIN XMAX YMAX'", "map"
+            missing = True
+            if "map" not in self.seen and "bounds" not in self.seen:
+                self._record(
+                    ScenarioError.at(
+                        where, "missing 'map: FILE.yaml' or 'bounds: XMIN YMIN XMAX YMAX'", "map"
+                    )
+                )
+        if not self.sites and not self.bad_site:
+            self._record(ScenarioError.at(where, "no sites: add lines 'site NAME: X Y'", "site"))
+
+        for name, loc in self.avoid:
+            if name not in self.site_lines and not self.bad_site:
+                self._record(
+                    ScenarioError.at(
+                        loc,
+                        f"unknown site '{name}' in avoid{_suggest(name, self.site_lines)}",
+                        "avoid",
+                    )
+                )
+        mission = None
+        if self.mission_text and self.sites and not self.bad_site:
+            source = _MissionSource(
+                self.mission_text,
+                [s.name for s in self.sites],
+                [n for n, _ in self.avoid if n in self.site_lines],
+                self.task_lines,
+                {"mission": self.values["mission"]},
             )
-        if not self.sites:
-            raise ScenarioError.at(where, "no sites: add lines 'site NAME: X Y'", "site")
+            try:
+                mission = compile_checked(source)
+            except ScenarioError as e:
+                self._record(e)
+        if self.errors or missing or mission is None:
+            raise _Incomplete  # the errors are recorded
 
         occ_map, map_path = self._load("map")
         keepout, keepout_path = self._load("keepout")
@@ -538,13 +634,8 @@ class _Parser:
         else:
             bounds = occ_map.bounds
 
-        for name, loc in self.avoid:
-            if name not in self.site_lines:
-                raise ScenarioError.at(
-                    loc, f"unknown site '{name}' in avoid{_suggest(name, self.site_lines)}", "avoid"
-                )
-
         (start, start_heading) = self.values["start"]
+        warnings, avoid = mission
         scenario = Scenario(
             path=self.path,
             robot_radius=self.values["robot radius"],
@@ -560,7 +651,7 @@ class _Parser:
             keepout=keepout,
             boxes=self.boxes,
             polygons=self.polygons,
-            avoid=[n for n, _ in self.avoid],
+            avoid=avoid,
             keepout_radius=self.values.get("keepout radius", DEFAULT_KEEPOUT_RADIUS),
             planner=self.planner,
             task_lines=self.task_lines,
@@ -573,7 +664,7 @@ class _Parser:
             scenario.locations[f"site {name}"] = loc
         for name, loc in self.avoid:
             scenario.locations[f"avoid {name}"] = loc
-        scenario.warnings = compile_checked(scenario)
+        scenario.warnings = warnings
         return scenario
 
     def _load(self, entry: str) -> tuple[OccupancyMap | None, str | None]:
@@ -610,18 +701,41 @@ def _word_ends(text: str, end: int) -> bool:
 
 def _ends_open(text: str) -> bool:
     last = text.split()[-1] if text.split() else ""
-    return last in _CONTINUES or last.endswith(("&", "|", ",", "(", ";"))
+    return last in _CONTINUES or last.endswith(("&", "|", ",", "(", ";", "->", "=>"))
 
 
 def _suggest(name: str, names) -> str:
-    guess = difflib.get_close_matches(name, list(names), n=1, cutoff=0.5)
-    return f"; did you mean '{guess[0]}'?" if guess else ""
+    """The mission compiler's "did you mean" (case, transpositions, edit distance)."""
+    from .._core import closest_name
+
+    guess = closest_name(name, list(names))
+    return f"; did you mean '{guess}'?" if guess else ""
 
 
-def compile_checked(scenario: Scenario) -> list[str]:
+class _Incomplete(Exception):
+    """The scenario cannot be built; the reasons are in the parser's errors."""
+
+
+class _MissionSource:
+    """What checking the mission needs of a scenario (also before the whole
+    scenario can be built, so its errors are reported with the others)."""
+
+    mission_location = Scenario.mission_location
+
+    def __init__(self, mission, site_names, avoid, task_lines, locations) -> None:
+        self.mission = mission
+        self.site_names = site_names
+        self.avoid = avoid
+        self.task_lines = task_lines
+        self.locations = locations
+
+
+def compile_checked(scenario) -> tuple[list[str], list[str]]:
     """Compiles the scenario's mission with the core and returns its
-    warnings (located); raises ScenarioError at the mission's line and column
-    for an error, or for a task that can never be true."""
+    warnings (located) and the avoided sites (the ``avoid`` lines', then the
+    mission's ``G !a``); raises ScenarioError at the mission's line and
+    column for an error, or for a task that can never be true (at the
+    avoided site it names, if any)."""
     from ..errors import MissionSyntaxError
     from ..mission import compile_mission
 
@@ -631,20 +745,22 @@ def compile_checked(scenario: Scenario) -> list[str]:
         raise _located(scenario, e.reason, e.column) from None
     except InputError as e:
         raise ScenarioError.at(scenario.locations.get("mission"), e.reason, "mission") from None
+    avoid = list(mission.avoid)
     bad = mission.first_unsatisfiable_task
     if bad is not None:
         task = mission.tasks[bad]
-        needs = [a for a in task.atoms if a in scenario.avoid]
+        needs = [a for a in task.atoms if a in avoid]
         why = (
             f"it needs the avoided site{'s' if len(needs) > 1 else ''} {', '.join(needs)}"
             if needs
             else "no choice of visits makes it true"
         )
-        loc = _task_location(scenario, bad, mission.num_tasks)
+        column = task.atom_columns[task.atoms.index(needs[0])] if needs else task.column
+        loc = scenario.mission_location(column) if column else scenario.locations.get("mission")
         raise ScenarioError.at(
             loc, f"task {bad + 1} ({task.text}) can never be done: {why}", "mission"
         )
-    return [str(_located(scenario, w, None)) for w in mission.warnings]
+    return [str(_located(scenario, w, None)) for w in mission.warnings], avoid
 
 
 def _located(scenario: Scenario, reason: str, column: int | None) -> ScenarioError:
@@ -663,15 +779,3 @@ def _located(scenario: Scenario, reason: str, column: int | None) -> ScenarioErr
         return f"line {other.line} column {other.column}"
 
     return ScenarioError.at(loc, _COLUMN_RE.sub(relocate, reason), "mission")
-
-
-def _task_location(scenario: Scenario, index: int, num_tasks: int) -> Location | None:
-    # One piece per task when no line holds a ';' or 'then' of its own.
-    starts = [
-        p
-        for p in scenario.task_lines
-        if p.offset == 0 or scenario.mission[p.offset - 3 : p.offset] == " ; "
-    ]
-    if len(starts) == num_tasks:
-        return starts[index].location
-    return scenario.locations.get("mission")
