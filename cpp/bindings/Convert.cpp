@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/Error.h"
+#include "common/Suggest.h"
 
 namespace py = pybind11;
 
@@ -10,31 +11,9 @@ namespace missionplan::bindings {
 
 namespace {
 
-std::size_t editDistance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
-
+// The compiler's rule (common/Suggest.h), so every front end suggests alike.
 std::string unknownSite(const std::string& name, const std::vector<std::string>& siteNames) {
-    std::string msg = "unknown site '" + name + "'";
-    const std::string* best = nullptr;
-    std::size_t bestD = 0;
-    for (const auto& s : siteNames) {
-        const std::size_t d = editDistance(name, s);
-        if (!best || d < bestD) best = &s, bestD = d;
-    }
-    if (best && bestD <= std::max<std::size_t>(1, name.size() / 3)) msg += " (did you mean '" + *best + "'?)";
-    return msg;
+    return "unknown site '" + name + "'" + didYouMean(name, siteNames);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "cli/Output.h"
 #include "common/Error.h"
+#include "common/Suggest.h"
 #include "mission/Verifier.h"
 #include "problem/ProblemIO.h"
 
@@ -23,7 +24,8 @@ int VerifyCommand::run() {
         const int s = problem.siteIndex(plan_[i]);
         if (s < 0)
             throw InputError("SITE " + std::to_string(i + 1),
-                             "unknown site '" + plan_[i] + "' (not in " + path_ + "'s \"sites\")");
+                             "unknown site '" + plan_[i] + "' (not in " + path_ + "'s \"sites\")" +
+                                 didYouMean(plan_[i], problem.sites()));
         plan.push_back(s);
     }
 

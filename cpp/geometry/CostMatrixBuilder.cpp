@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "common/Error.h"
+#include "common/Suggest.h"
 
 namespace missionplan::geometry {
 
@@ -192,7 +193,7 @@ CostMatrixResult CostMatrixBuilder::compute(Point2 start, const std::vector<Name
     res.avoided.assign(un, false);
     for (const std::string& a : options_.avoid) {
         auto it = index.find(a);
-        if (it == index.end()) throw InputError("avoid", "unknown site '" + a + "'");
+        if (it == index.end()) throw InputError("avoid", "unknown site '" + a + "'" + didYouMean(a, res.names));
         res.avoided[static_cast<std::size_t>(it->second)] = true;
     }
 

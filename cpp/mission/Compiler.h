@@ -33,6 +33,16 @@ namespace missionplan {
 /// Task text is the segment as written, or, for a task from the nested form,
 /// its formula without the group's parentheses and without the cut-out part.
 ///
+/// Spellings from temporal logic (spec): `->` `=>` `implies` and `<->` `<=>`
+/// `iff` inside a task (looser than `|`; `->` right associative, `<->` not
+/// chaining); `G !a`, `[] !a`, `always not a`, `G (!a & !b)` add the sites to
+/// the mission's avoid list (after `avoid`, without duplicates) when they are
+/// an item of their own or a conjunct of the first task, else an error; `U`,
+/// `R`, `W`, `M`, `X` and `G` on anything else are errors that name the
+/// operator and say what to write. A task of `->` or `<->` that is true with
+/// nothing visited draws a warning (`MAIL -> KITCHEN` is not "then").
+/// Each task records its column and its atoms' columns (Task::column).
+///
 /// Limits: 1 MiB of text, nesting (parentheses and atleast) 1000 deep, 10000
 /// tasks, 20 warnings (plus a count of the rest). Parsing is iterative.
 ///

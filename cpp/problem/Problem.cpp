@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "common/Error.h"
+#include "common/Suggest.h"
 #include "mission/Compiler.h"
 
 namespace missionplan {
@@ -118,7 +119,8 @@ void Problem::init(std::vector<std::string> sites, std::vector<double> startCost
     std::vector<int> avoidIdx;
     for (std::size_t i = 0; i < avoid.size(); ++i) {
         auto it = seen.find(avoid[i]);
-        if (it == seen.end()) throw InputError("avoid[" + std::to_string(i) + "]", "unknown site '" + avoid[i] + "'");
+        if (it == seen.end()) throw InputError("avoid[" + std::to_string(i) + "]",
+                                                  "unknown site '" + avoid[i] + "'" + didYouMean(avoid[i], sites));
         avoidIdx.push_back(static_cast<int>(it->second));
     }
     mission_ = compileMission(mission, sites, avoidIdx);

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/Error.h"
+#include "common/Suggest.h"
 
 namespace missionplan {
 
@@ -424,7 +425,7 @@ Result resultFromJson(const json& j, const Problem& p) {
     }
     for (const std::string& name : names(required(j, "plan"), "plan")) {
         const int s = p.siteIndex(name);
-        if (s < 0) throw InputError(idx("plan", r.plan.size()), "unknown site " + inQuotes(name));
+        if (s < 0) throw InputError(idx("plan", r.plan.size()), "unknown site " + inQuotes(name) + didYouMean(name, p.sites()));
         r.plan.push_back(s);
     }
     const json& solver = required(j, "solver");

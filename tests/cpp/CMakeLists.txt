@@ -62,4 +62,6 @@ if(TARGET missionplan-cli)
   missionplan_cli_test(cli_no_subcommand 2 "" "-DEXPECT_STDERR=subcommand")
   missionplan_cli_test(cli_verify_unknown_site 2 "verify|${cli_data}/cli_small.json|A1|Nowhere"
     "-DEXPECT_STDERR=unknown site 'Nowhere'")
+  missionplan_cli_test(cli_verify_did_you_mean 2 "verify|${cli_data}/cli_small.json|A1|a2"
+    "-DEXPECT_STDERR=unknown site 'a2' [^\n]*; did you mean 'A2'\\?")
 endif()

@@ -297,6 +297,8 @@ TEST(ProblemIO, MissionAndAvoidErrors) {
     EXPECT_FIELD_ERROR(j, "avoid[0]", "got null");
     j["avoid"] = {"A1", "Z"};
     EXPECT_FIELD_ERROR(j, "avoid[1]", "unknown site 'Z'");
+    j["avoid"] = {"a1"};  // "did you mean", by the mission compiler's rule
+    EXPECT_FIELD_ERROR(j, "avoid[0]", "unknown site 'a1'; did you mean 'A1'?");
 }
 
 // ---------------------------------------------------------------------------

@@ -222,3 +222,17 @@ def test_both_command_lines_plan_the_temporal_spellings():
         plans.append(json.loads(r.stdout)["plan"])
         assert "is an implication" in r.stderr  # the warning, on stderr
     assert plans == [["MAIL", "KITCHEN"], ["MAIL", "KITCHEN"]]
+
+
+@pytest.mark.parametrize("cli", CLIS)
+def test_did_you_mean_in_a_problems_avoid_and_in_verify(cli, tmp_path):
+    problem = json.loads((DATA / "cli_avoided_site.json").read_text())
+    problem["avoid"] = ["WTE"]  # a transposition
+    path = tmp_path / "typo.json"
+    path.write_text(json.dumps(problem))
+    r = run_cli(cli, "solve", path)
+    assert r.returncode == 2, r.stderr
+    assert "avoid[0]: unknown site 'WTE'; did you mean 'WET'?" in r.stderr, r.stderr
+    r = run_cli(cli, "verify", DATA / "cli_small.json", "A1", "a2")
+    assert r.returncode == 2, r.stderr
+    assert "unknown site 'a2'" in r.stderr and "did you mean 'A2'?" in r.stderr, r.stderr

@@ -7,6 +7,7 @@ import argparse
 import json
 import sys
 
+from .._core import closest_name
 from ..errors import InputError
 from ..verify import verify
 from .common import EXIT_OK, load_problem
@@ -32,8 +33,11 @@ def run(args: argparse.Namespace) -> int:
     problem = load_problem(args.problem)
     for i, name in enumerate(args.sites):
         if problem.site_index(name) is None:
+            guess = closest_name(name, problem.sites)
+            hint = f"; did you mean '{guess}'?" if guess else ""
             raise InputError.of(
-                f"SITE {i + 1}", f"unknown site '{name}' (not in {args.problem}'s \"sites\")"
+                f"SITE {i + 1}",
+                f"unknown site '{name}' (not in {args.problem}'s \"sites\"){hint}",
             )
     v = verify(problem, args.sites)
     plan = list(args.sites[: v.length]) if v.valid else list(args.sites)
