@@ -236,3 +236,17 @@ def test_did_you_mean_in_a_problems_avoid_and_in_verify(cli, tmp_path):
     r = run_cli(cli, "verify", DATA / "cli_small.json", "A1", "a2")
     assert r.returncode == 2, r.stderr
     assert "unknown site 'a2'" in r.stderr and "did you mean 'A2'?" in r.stderr, r.stderr
+
+
+def test_every_error_of_the_mission_is_reported_piece_by_piece():
+    # The compiler stops at its first error; the other pieces (tasks complete
+    # on their lines) are checked alone, at their own lines and columns.
+    text = OFFICE + "mission:\n    MIAL\n    KITCHEN & & MAIL\n    G !WET\n    (KITCHEN ; DOCK\n"
+    with pytest.raises(ScenarioErrors) as e:
+        parse(text)
+    got = [(x.line, x.column, x.reason) for x in e.value.errors]
+    assert got == [
+        (9, 5, "unknown site 'MIAL'; did you mean 'MAIL'?"),
+        (10, 15, "expected a site name, '(' or '!' after '&', found '&'"),
+        (12, 5, "this '(' is never closed: missing ')' before ';' at column 14"),
+    ], str(e.value)

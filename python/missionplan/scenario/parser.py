@@ -272,6 +272,11 @@ class _Parser:
         return len(self.errors) >= MAX_ERRORS
 
     def _record(self, e: ScenarioError) -> None:
+        if isinstance(e, ScenarioErrors):
+            for x in e.errors:
+                self._record(x)
+            self.more += e.more
+            return
         if self._full():
             self.more += 1
         else:
@@ -742,7 +747,11 @@ def compile_checked(scenario) -> tuple[list[str], list[str]]:
     try:
         mission = compile_mission(scenario.mission, scenario.site_names, scenario.avoid)
     except MissionSyntaxError as e:
-        raise _located(scenario, e.reason, e.column) from None
+        first = _located(scenario, e.reason, e.column)
+        others = _errors_in_other_pieces(scenario, e.column)
+        if others:
+            raise ScenarioErrors([first, *others]) from None
+        raise first from None
     except InputError as e:
         raise ScenarioError.at(scenario.locations.get("mission"), e.reason, "mission") from None
     avoid = list(mission.avoid)
@@ -761,6 +770,38 @@ def compile_checked(scenario) -> tuple[list[str], list[str]]:
             loc, f"task {bad + 1} ({task.text}) can never be done: {why}", "mission"
         )
     return [str(_located(scenario, w, None)) for w in mission.warnings], avoid
+
+
+def _errors_in_other_pieces(scenario, column: int | None) -> list[ScenarioError]:
+    """The compiler stops at its first error; to report more, each of the
+    mission's other pieces (a task, or tasks, complete on its lines) is
+    compiled alone, and its syntax and name errors are kept."""
+    from ..errors import MissionSyntaxError
+    from ..mission import compile_mission
+
+    text = scenario.mission
+    starts = [
+        p.offset
+        for p in scenario.task_lines
+        if p.offset == 0 or text[p.offset - 3 : p.offset] == " ; "
+    ]
+    if len(starts) < 2 or column is None:
+        return []
+    ends = [s - 3 for s in starts[1:]] + [len(text)]
+    out = []
+    for begin, end in zip(starts, ends):
+        if begin <= column - 1 < end + 3:  # the first error's piece (or its ';')
+            continue
+        try:
+            compile_mission(text[begin:end], scenario.site_names, scenario.avoid)
+        except MissionSyntaxError as e:
+            if "the mission has no task" in e.reason:
+                continue  # a piece of only 'G !a' is fine in the whole mission
+            reason = _COLUMN_RE.sub(lambda m: f"column {int(m.group(1)) + begin}", e.reason)
+            out.append(_located(scenario, reason, None))
+        except InputError:
+            continue
+    return out
 
 
 def _located(scenario: Scenario, reason: str, column: int | None) -> ScenarioError:
