@@ -6,6 +6,7 @@
 
 #include "common/Error.h"
 #include "common/Limits.h"
+#include "common/Suggest.h"
 #include "mission/Compiler.h"
 
 namespace missionplan {
@@ -128,7 +129,8 @@ void Problem::init(std::vector<std::string> sites, std::vector<double> startCost
     std::vector<int> avoidIdx;
     for (std::size_t i = 0; i < avoid.size(); ++i) {
         auto it = seen.find(avoid[i]);
-        if (it == seen.end()) throw InputError("avoid[" + std::to_string(i) + "]", "unknown site '" + avoid[i] + "'");
+        if (it == seen.end()) throw InputError("avoid[" + std::to_string(i) + "]",
+                                                  "unknown site '" + avoid[i] + "'" + didYouMean(avoid[i], sites));
         avoidIdx.push_back(static_cast<int>(it->second));
     }
     mission_ = compileMission(mission, sites, avoidIdx);
