@@ -1,4 +1,5 @@
-"""Small consistency fixes of issue 15: errors name the file they come from
+"""Small consistency fixes of issue 15 (with issue 14's columns in the
+messages): errors name the file they come from
 and the flag the user gave, list flags do not fall back to defaults
 silently, and numbers are read as YAML 1.2 and scenarios write them."""
 
@@ -14,8 +15,8 @@ from missionplan.scenario import parse_scenario
 @pytest.mark.parametrize(
     ("change", "task"),
     [
-        ({"mission": "A1 & !A1 ; R1"}, "task 1 (A1 & !A1)"),
-        ({"mission": "A1 ; R1", "avoid": ["A1"]}, "task 1 (A1)"),
+        ({"mission": "A1 & !A1 ; R1"}, "column 1: task 1 (A1 & !A1)"),
+        ({"mission": "A1 ; R1", "avoid": ["A1"]}, "column 1: task 1 (A1)"),
     ],
     ids=["contradiction", "avoided-but-required"],
 )

@@ -48,6 +48,13 @@ from .world import StaticMap
 
 __all__ = ["Command", "Leg", "Navigator", "resample"]
 
+# Someone is on a collision course when their straight walk relative to the
+# robot passes within ONCOMING_MISS of its edge and they would meet within
+# ONCOMING_TTC seconds; the robot then keeps ONCOMING_MARGIN of braking room.
+ONCOMING_MISS = 0.2
+ONCOMING_TTC = 1.5
+ONCOMING_MARGIN = 0.15
+
 
 @dataclass
 class Leg:
@@ -493,10 +500,12 @@ class Navigator:
         vv = (vrel * vrel).sum(axis=1)
         t_star = np.where(vv > 1e-9, -(rel * vrel).sum(axis=1) / np.maximum(vv, 1e-9), 0.0)
         miss = np.hypot(*(rel + np.maximum(t_star, 0.0)[:, None] * vrel).T)
-        course = (closing > 0.1) & (t_star > 0) & (miss < radii + r.radius + 0.2) & (dist < 4.0)
+        gap_now = dist - radii - r.radius
+        course = ((closing > 0.1) & (t_star > 0) & (miss < radii + r.radius + ONCOMING_MISS)
+                  & (gap_now < ONCOMING_TTC * (closing + max(r.v, 0.0))))  # fmt: skip
         if not course.any():
             return math.inf
-        gap = np.maximum(dist[course] - radii[course] - r.radius - 0.3, 0.0)
+        gap = np.maximum(gap_now[course] - ONCOMING_MARGIN, 0.0)
         c = closing[course]
         return float(np.min(-c + np.sqrt(c * c + 2 * a * gap)))
 
