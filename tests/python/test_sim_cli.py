@@ -171,3 +171,24 @@ def test_ctrl_c_prints_the_metrics_so_far_and_exits_130(scenario_file, tmp_path)
     assert proc.returncode == 130, (out, err)
     assert "Result: FAILED (interrupted (Ctrl-C))" in out
     assert "Traceback" not in err
+
+
+def test_long_runs_show_progress(tmp_path):
+    """simulate(progress=...) reports the simulated time as the run goes;
+    the command line draws it on a terminal's stderr."""
+    import io
+
+    from missionplan.cli.simulate import SimProgressLine
+
+    seen = []
+    cache = RoadmapCache(tmp_path / "c")
+    simulate(two_rooms(), SimConfig(people=1), cache=cache, baseline=False,
+             progress=lambda t, limit, done, planned: seen.append((t, limit, done, planned)))  # fmt: skip
+    assert len(seen) >= 2 and [s[0] for s in seen] == sorted(s[0] for s in seen)
+    assert all(s[3] == 2 and 0 <= s[2] <= 2 for s in seen)
+    out = io.StringIO()
+    line = SimProgressLine(out, force=True)
+    line.start -= 5.0  # as if the run had taken 5 s
+    line(120.0, 546.0, 2, 5)
+    line.clear()
+    assert "simulating: 120 of at most 546 s, 2/5 sites done" in out.getvalue()

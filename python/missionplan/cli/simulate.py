@@ -9,6 +9,10 @@ limit, stuck, a keep-out entered, replanning impossible), 2 on bad input,
 from __future__ import annotations
 
 import argparse
+import math
+import sys
+import time
+from typing import TextIO
 
 from ..errors import InputError
 from ..planning import RoadmapCache
@@ -32,6 +36,38 @@ _FLAGS = {
     "people_model": "--people-model",
     "inattentive": "--inattentive",
 }
+
+
+class SimProgressLine:
+    """How far a run is, on one updating line of a terminal's stderr (at
+    most every 0.2 s, and only once the run has taken a second)."""
+
+    def __init__(self, stream: TextIO | None = None, force: bool = False) -> None:
+        self.stream = stream if stream is not None else sys.stderr
+        try:
+            tty = self.stream.isatty()
+        except (AttributeError, ValueError):
+            tty = False
+        self.enabled = force or tty
+        self.start = time.monotonic()
+        self.last = -math.inf
+        self.drawn = False
+
+    def __call__(self, t: float, max_time: float, done: int, planned: int) -> None:
+        now = time.monotonic()
+        if not self.enabled or now - self.start < 1.0 or now - self.last < 0.2:
+            return
+        self.last = now
+        self.drawn = True
+        self.stream.write(f"\rsimulating: {t:.0f} of at most {max_time:.0f} s, "
+                          f"{done}/{planned} sites done\033[K")  # fmt: skip
+        self.stream.flush()
+
+    def clear(self) -> None:
+        if self.drawn:
+            self.stream.write("\r\033[K")
+            self.stream.flush()
+            self.drawn = False
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -170,10 +206,15 @@ def run(args: argparse.Namespace) -> int:
         check_writable(args.bag, "--bag")
     cache = RoadmapCache(args.cache_dir, enabled=not args.no_cache)
     try:
-        result = simulate(
-            scenario, config, solver=args.solver, plan_seed=args.plan_seed, cache=cache,
-            roadmap_seed=args.roadmap_seed, animate=args.animate, plot=args.plot, log=args.log,
-        )  # fmt: skip
+        line = SimProgressLine()
+        try:
+            result = simulate(
+                scenario, config, solver=args.solver, plan_seed=args.plan_seed, cache=cache,
+                roadmap_seed=args.roadmap_seed, animate=args.animate, plot=args.plot,
+                log=args.log, progress=line,
+            )  # fmt: skip
+        finally:
+            line.clear()
     except InputError as e:
         if e.field in _FLAGS and not e.path:
             raise e.with_field(_FLAGS[e.field]) from None

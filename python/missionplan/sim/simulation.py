@@ -169,7 +169,11 @@ class Simulation:
                                          for s in scenario.sites}  # fmt: skip
         self.start = (x, y)
 
-    def run(self, max_time: float | None = None) -> SimResult:
+    def run(self, max_time: float | None = None,
+            progress: Any = None) -> SimResult:  # fmt: skip
+        """Runs to the end of the mission or the time limit. ``progress``,
+        when given, is called every 100 steps as ``progress(t, max_time,
+        sites_done, sites_planned)`` (a long run shows how far it is)."""
         cfg = self.config
         robot, nav, agents, static = self.robot, self.navigator, self.agents, self.static
         plan_cost = sum(_length(leg.path) for leg in self.legs)
@@ -332,6 +336,9 @@ class Simulation:
                 if k % cfg.record_every == 0 or event:
                     depth = max((e.depth for e in inside_now.values()), default=0.0)
                     self._log_row(log, t, cmd, event, cw, ca, k, len(intruding), depth)
+                if progress is not None and k % 100 == 0:
+                    progress(t, max_time, len(nav.visits),
+                             len(nav.visits) + len(nav.legs) - nav.leg)  # fmt: skip
         except KeyboardInterrupt:
             interrupted = True
             stop_reason = "interrupted (Ctrl-C)"
@@ -436,7 +443,7 @@ def simulate(
     robots: int | None = None, seed: int | None = None, solver: str = "auto", plan_seed: int = 1,
     cache: Any = None, roadmap_seed: int | None = None, animate: str | os.PathLike[str] | None = None,
     plot: str | os.PathLike[str] | None = None, log: str | os.PathLike[str] | None = None,
-    planned: Any = None, baseline: bool = True, **solve_kwargs: Any,
+    planned: Any = None, baseline: bool = True, progress: Any = None, **solve_kwargs: Any,
 ) -> SimResult:  # fmt: skip
     """Plans a scenario (a file name or a :class:`~missionplan.scenario.Scenario`)
     and simulates the robot carrying the plan out.
@@ -448,7 +455,8 @@ def simulate(
     ``animate`` (.gif), ``plot`` (.png) and ``log`` (.csv) are written when
     given. ``planned`` reuses a :class:`~missionplan.planning.PlannedMission`.
     ``baseline``: with people or robots about, also run the same plan with
-    nobody about, for ``metrics.time_ratio``.
+    nobody about, for ``metrics.time_ratio``. ``progress`` as for
+    :meth:`Simulation.run` (the main run only).
     """
     from ..planning import ScenarioPlanner
     from ..scenario import Scenario, load_scenario
@@ -498,7 +506,7 @@ def simulate(
     config.check_sites(sc.site_names)
     avoid_discs = {name: (*sc.site(name).point, sc.keepout_radius) for name in sc.avoid}
 
-    def run(cfg: SimConfig) -> SimResult:
+    def run(cfg: SimConfig, progress: Any = None) -> SimResult:
         replanner = Replanner(planner, planned.problem, solver=solver, seed=cfg.seed,
                               **solve_kwargs)  # fmt: skip
         sim = Simulation(
@@ -506,9 +514,9 @@ def simulate(
             robot_radius=sc.robot_radius, problem=planned.problem, replanner=replanner,
             roadmap=planner.roadmap, scenario=sc, avoid_discs=avoid_discs,
         )  # fmt: skip
-        return sim.run()
+        return sim.run(progress=progress)
 
-    result = run(config)
+    result = run(config, progress)
     interrupted = result.metrics.stop_reason.startswith("interrupted")
     if baseline and not interrupted and (config.people or config.robots or config.routes):
         # The same run with nobody about, for the time ratio.
