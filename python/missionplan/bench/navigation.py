@@ -73,9 +73,7 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
     from ..sim import SimConfig, simulate
 
     os.environ.setdefault("SKBUILD_EDITABLE_VERBOSE", "0")
-    path = job["scenario"]
-    if not os.path.isabs(path):
-        path = str(ROOT / path)
+    path = scenario_path(job["scenario"])
     planned = _planned(path)
     empty = _empty_time(path)
     cfg = SimConfig(people=job["people"], seed=job["seed"], people_model=job["model"],
@@ -103,6 +101,23 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
         "keepout_entries": len(m.keepout_entries), "replans": len(m.replans),
         "wall_s": round(wall, 3), "speedup": round(m.time / wall, 1) if wall > 0 else None,
     }  # fmt: skip
+
+
+def scenario_path(path: str) -> str:
+    """A bundled scenario's file: relative to the current folder (a
+    checkout), else to the source tree this module is in (an editable
+    install)."""
+    if os.path.isabs(path):
+        return path
+    for base in (Path.cwd(), ROOT):
+        if (base / path).is_file():
+            return str(base / path)
+    from ..errors import InputError
+
+    raise InputError.of(
+        "--scenarios", f"{path} not found: run the benchmark from the repository's folder, "
+        "where examples/ is",
+    )  # fmt: skip
 
 
 def jobs(scenarios: Sequence[str], people: Sequence[int], seeds: Sequence[int],
@@ -257,6 +272,8 @@ def run(opts: Options, *, scenarios: Sequence[str] = (), people: Sequence[int] =
     models = tuple(models) or MODELS
     n_seeds = opts.seeds or (2 if opts.quick else 13)
     seeds = tuple(range(1, n_seeds + 1))
+    for name in scenarios:
+        scenario_path(SCENARIOS[name])  # all there before the first run
     job_list = jobs(scenarios, people, seeds, models, config)
     say(opts, f"navigation: {len(job_list)} runs ({len(scenarios)} scenarios x people "
               f"{', '.join(map(str, people))} x {n_seeds} seeds x {len(models)} models)")  # fmt: skip
