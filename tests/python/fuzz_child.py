@@ -316,9 +316,113 @@ def json_text(n: int) -> None:
     case()
 
 
+def _two_rooms_text() -> str:
+    base = (ROOT / "tests" / "python" / "sim_worlds.py").read_text()
+    return base.split('TWO_ROOMS = """\\\n', 1)[1].split('"""', 1)[0]
+
+
+def sim_toml(n: int) -> None:
+    """Simulation settings files: every field with hostile TOML values."""
+    from dataclasses import fields
+
+    from missionplan.sim import SimConfig
+
+    names = [f.name for f in fields(SimConfig)] + ["nosuch"]
+    values = st.sampled_from([
+        "0", "1", "-1", "0.5", "1e9", "1e300", "-1e300", "nan", "inf", "true", "false", '"no"',
+        '"yes"', '""', '"walkers"', '"social-force"', "[]", "[1, 2]", "[0.5, 1.5]", '["wait"]',
+        '["wait", "dance"]', "{}", "{ A = 0 }", "{ ZZ = 0 }", '[{ points = [[1, 1]] }]', '"x"',
+        "100000000", "2147483648", "18446744073709551616",
+    ])  # fmt: skip
+
+    @settings(
+        max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+    )
+    @given(st.dictionaries(st.sampled_from(names), values, max_size=4), st.booleans())
+    def case(entries: dict, table: bool) -> None:
+        path = TMP / "sim.toml"
+        body = "".join(f"{k} = {v}\n" for k, v in entries.items())
+        path.write_text(("[simulation]\n" if table else "") + body)
+        try:
+            SimConfig.from_toml(path)
+        except InputError:
+            pass
+
+    case()
+
+
+SIM_FLAGS = ["--people", "--robots", "--seed", "--dt", "--max-time", "--dwell", "--max-speed",
+             "--robot-radius", "--people-model", "--inattentive", "--unavailable",
+             "--plan-seed", "--solver", "--roadmap-seed"]  # fmt: skip
+
+
+def simulate_flags(n: int) -> None:
+    """simulate's flags on a small scenario: exit 0 (carried out), 1 (not
+    carried out: a legal outcome of a run) or 2 (refused); never a traceback.
+    Runs are capped at 60 simulated seconds so that each case is short."""
+    path = TMP / "two.mission"
+    path.write_text(_two_rooms_text())
+    values = st.one_of(flag_values, st.sampled_from(["walkers", "social-force", "A@3", "Z@1",
+                                                       "A", "@", "ga", "exact"]))  # fmt: skip
+
+    @settings(
+        max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+    )
+    @given(st.dictionaries(st.sampled_from(SIM_FLAGS), values, max_size=3))
+    def case(flags: dict) -> None:
+        with contextlib.suppress(ValueError):
+            if float(flags.get("--max-time", "x")) > 60:
+                flags["--max-time"] = "60"
+            if float(flags.get("--people", "x")) > 30:
+                flags["--people"] = "30"
+            if float(flags.get("--robots", "x")) > 5:
+                flags["--robots"] = "5"
+            if 0 < float(flags.get("--dt", "x")) < 0.05:
+                flags["--dt"] = "0.05"
+        argv = [x for k, v in flags.items() for x in (k, v)]
+        if "--max-time" not in flags:
+            argv += ["--max-time", "60"]
+        status, _, err = run_main("simulate", path, *argv)
+        if status not in (0, 1, 2) or "Traceback" in err or "internal error" in err:
+            raise Failure(f"simulate {' '.join(argv)}: exit status {status}\n{err[-2000:]}")
+
+    case()
+
+
+def map_image(n: int) -> None:
+    """Map images: PGM headers and bytes, truncated or hostile (sizes that
+    would not fit in memory among them): loaded or refused with InputError."""
+    from missionplan.maps import load_map
+
+    headers = st.sampled_from([
+        b"P5\n4 4\n255\n", b"P5\n100000 100000\n255\n", b"P5\n0 0\n255\n", b"P5\n4 4\n0\n",
+        b"P5\n4 4\n65535\n", b"P2\n4 4\n255\n", b"P5 4 4 255 ", b"P6\n4 4\n255\n", b"",
+        b"\x89PNG\r\n\x1a\n", b"P5\n# comment\n4 4\n255\n", b"P5\n-4 4\n255\n",
+        b"P5\n4294967296 1\n255\n",
+    ])  # fmt: skip
+
+    @settings(
+        max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+    )
+    @given(headers, st.binary(max_size=64), st.sampled_from(["m.pgm", "m.png"]))
+    def case(header: bytes, body: bytes, name: str) -> None:
+        (TMP / name).write_bytes(header + body)
+        (TMP / "img.yaml").write_text(
+            f"image: {name}\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\n"
+        )
+        try:
+            load_map(TMP / "img.yaml")
+        except InputError:
+            pass
+
+    case()
+
+
 SURFACES = {
     f.__name__: f
-    for f in (problem_json, solve_flags, api_kwargs, map_yaml, scenario_text, json_text)
+    for f in (problem_json, solve_flags, api_kwargs, map_yaml, scenario_text, json_text,
+              sim_toml, simulate_flags, map_image)
 }
 
 if __name__ == "__main__":

@@ -267,7 +267,7 @@ class SimConfig:
                 "people_model",
                 f"expected one of {', '.join(PEOPLE_MODELS)} (got {self.people_model!r})",
             )
-        if isinstance(self.recoveries, str) or not all(
+        if not isinstance(self.recoveries, list | tuple) or not all(
             isinstance(r, str) for r in self.recoveries
         ):
             raise InputError.of("recoveries", f"expected a list of {', '.join(RECOVERIES)}")
