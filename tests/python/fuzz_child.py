@@ -419,10 +419,79 @@ def map_image(n: int) -> None:
     case()
 
 
+# Flags whose legal values would only make a case long, and the cap used.
+_CAPS = {"--time-limit": 1.0, "--max-time": 30.0, "--people": 20, "--robots": 3,
+         "--generations": 200, "--population": 300, "--sites": 60, "--max-states": 100000,
+         "--no-improvement": 200, "--genome-length": 200, "--threads": 2}  # fmt: skip
+
+
+def every_flag(n: int) -> None:
+    """Every flag of plan, export, simulate, generate and verify (read from
+    the command line's own parser), with hostile values and hostile output
+    paths: exit 0 or 2 (simulate also 1: a run that did not carry the
+    mission out), never a traceback. (solve's flags: solve_flags.)"""
+    import argparse
+
+    from missionplan.cli.main import build_parser
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    scenario = TMP / "two.mission"
+    scenario.write_text(_two_rooms_text())
+    problem = TMP / "spec.json"
+    problem.write_text(json.dumps(SPEC))
+    (TMP / "adir").mkdir(exist_ok=True)
+    positional = {"plan": [scenario], "export": [scenario], "simulate": [scenario],
+                  "generate": [], "verify": [problem, "A1", "R1"]}  # fmt: skip
+    flags = {}
+    for name in positional:
+        parser = sub.choices[name]
+        flags[name] = [(o, a.nargs == 0, a.choices) for a in parser._actions
+                       for o in a.option_strings[-1:] if o.startswith("--") and o != "--help"]  # fmt: skip
+    paths = st.sampled_from([str(TMP / f) for f in ("o.png", "o.gif", "o.json", "o.csv", "o.yaml",
+                                                     "o.mcap", "o.xyz", "adir", "no/such/o.png",
+                                                     "two.mission", "spec.json")]
+                            + ["/dev/full", ""])  # fmt: skip
+
+    @settings(
+        max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+    )
+    @given(st.sampled_from(sorted(positional)), st.data())
+    def case(command: str, data) -> None:
+        chosen = data.draw(st.lists(st.sampled_from(flags[command]), max_size=3, unique_by=lambda f: f[0]))
+        argv: list[str] = [command, *map(str, positional[command])]
+        for flag, bare, choices in chosen:
+            argv.append(flag)
+            if bare:
+                continue
+            if choices:
+                value = data.draw(st.one_of(st.sampled_from(list(choices)), flag_values))
+            elif flag in ("--plot", "--animate", "--log", "--bag", "--output", "--out", "--config",
+                          "--map"):
+                value = data.draw(paths)
+            elif flag == "--cache-dir":
+                value = data.draw(st.sampled_from([str(TMP / "cache"), "", str(TMP / "two.mission")]))
+            else:
+                value = data.draw(flag_values)
+            with contextlib.suppress(ValueError):
+                if flag in _CAPS and float(value) > _CAPS[flag]:
+                    value = str(_CAPS[flag])
+            argv.append(str(value))
+        if command in ("plan", "export") and "--time-limit" not in argv:
+            argv += ["--time-limit", "1"]
+        if command == "simulate" and "--max-time" not in argv:
+            argv += ["--max-time", "30"]
+        status, _, err = run_main(*argv)
+        legal = (0, 1, 2) if command == "simulate" else (0, 2)
+        if status not in legal or "Traceback" in err or "internal error" in err:
+            raise Failure(f"{' '.join(argv)}: exit status {status}\n{err[-2000:]}")
+
+    case()
+
+
 SURFACES = {
     f.__name__: f
     for f in (problem_json, solve_flags, api_kwargs, map_yaml, scenario_text, json_text,
-              sim_toml, simulate_flags, map_image)
+              sim_toml, simulate_flags, map_image, every_flag)
 }
 
 if __name__ == "__main__":

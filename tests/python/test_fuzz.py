@@ -1,7 +1,8 @@
 """Every input surface under hostile values (issue 15): problem JSON and its
 raw text, the solve flags of both command lines, the Python API's keyword
-arguments, map YAML and images, scenario files, simulation settings files and
-simulate's flags. Each surface runs as hypothesis
+arguments, map YAML and images, scenario files, simulation settings files,
+and every flag of plan, export, simulate, generate and verify (read from the
+command line's own parser, with hostile output paths too). Each surface runs as hypothesis
 property tests in a child process with a 2 GB address-space limit and a
 time limit (fuzz_child.py): every case works or is refused with exit
 status 2 / InputError, never exit 1, a traceback or unbounded memory."""
@@ -37,6 +38,7 @@ def _cap() -> None:
         ("sim_toml", 80),
         ("simulate_flags", 40),
         ("map_image", 60),
+        ("every_flag", 60),
     ],  # fmt: skip
 )
 def test_surface(surface, examples):
