@@ -188,7 +188,8 @@ class Simulation:
         n_steps = math.ceil(max_time / dt - 1e-9)
         if n_steps > LIMITS["steps"]:
             raise InputError.of(
-                "max_time", f"{max_time:g} s at a time step of {dt:g} s is {n_steps:,} steps "
+                "max_time" if cfg.max_time is not None else "dt",
+                f"{max_time:g} s at a time step of {dt:g} s is {n_steps:,} steps "
                 f"(at most {LIMITS['steps']:,})",
             )  # fmt: skip
         # What is kept per step grows with the run (doubling), so a long
