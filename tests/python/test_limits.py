@@ -254,8 +254,15 @@ def test_scenario_milestones_over_the_limit_names_the_line(cli, tmp_path):
 
 def test_docs_table_lists_every_limit_with_its_value():
     table = (ROOT / "docs" / "limits.md").read_text(encoding="utf-8")
+    from missionplan.sim.config import LIMITS as SIM_LIMITS
+
     rows = dict(re.findall(r"^\| `(\w+)` \| ([0-9,^ -]+?) \|", table, re.MULTILINE))
-    assert set(rows) == set(LIMITS), set(rows) ^ set(LIMITS)
+    # The simulation's own table (the integer ones; the others carry units).
+    sim = {k: v for k, v in SIM_LIMITS.items() if k in ("num_rays", "people", "robots", "routes")}
+    assert set(rows) == set(LIMITS) | set(sim), set(rows) ^ (set(LIMITS) | set(sim))
+    for key, value in sim.items():
+        assert rows.pop(key).replace(",", "").strip() == str(value), key
+    assert f"| steps | {SIM_LIMITS['steps']:,} |" in table
     for key, value in LIMITS.items():
         shown = rows[key].replace(",", "").strip()
         expected = "2^64 - 1" if key == "seed" else str(value)
