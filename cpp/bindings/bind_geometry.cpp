@@ -68,6 +68,20 @@ py::array_t<double> pointsArray(const std::vector<Point2>& pts) {
     return a;
 }
 
+// Rectangles as an (N, 4) array: xmin, ymin, xmax, ymax.
+py::array_t<double> rectArray(const std::vector<Rect>& rects) {
+    py::array_t<double> a({static_cast<py::ssize_t>(rects.size()), static_cast<py::ssize_t>(4)});
+    auto r = a.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+        const auto k = static_cast<py::ssize_t>(i);
+        r(k, 0) = rects[i].xmin;
+        r(k, 1) = rects[i].ymin;
+        r(k, 2) = rects[i].xmax;
+        r(k, 3) = rects[i].ymax;
+    }
+    return a;
+}
+
 py::array_t<double> vectorArray(const std::vector<double>& v) {
     return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
 }
@@ -214,21 +228,9 @@ void bindGeometry(py::module_& m) {
                                    const Rect& b = ws.bounds();
                                    return py::make_tuple(b.xmin, b.ymin, b.xmax, b.ymax);
                                })
-        .def_property_readonly("keepout_rects",
-                               [](const Workspace& ws) {
-                                   const auto& rects = ws.keepout().rects();
-                                   py::array_t<double> a({static_cast<py::ssize_t>(rects.size()), static_cast<py::ssize_t>(4)});
-                                   auto r = a.mutable_unchecked<2>();
-                                   for (std::size_t i = 0; i < rects.size(); ++i) {
-                                       const auto k = static_cast<py::ssize_t>(i);
-                                       r(k, 0) = rects[i].xmin;
-                                       r(k, 1) = rects[i].ymin;
-                                       r(k, 2) = rects[i].xmax;
-                                       r(k, 3) = rects[i].ymax;
-                                   }
-                                   return a;
-                               },
-                               "The keep-out regions' rectangles (K, 4: xmin, ymin, xmax, ymax), the mask's cells merged.")
+        .def_property_readonly(
+            "keepout_rects", [](const Workspace& ws) { return rectArray(ws.keepout().rects()); },
+            "The keep-out regions' rectangles (K, 4: xmin, ymin, xmax, ymax), the mask's cells merged.")
         .def_property_readonly("keepout_discs",
                                [](const Workspace& ws) {
                                    const auto& discs = ws.keepout().discs();
@@ -245,19 +247,8 @@ void bindGeometry(py::module_& m) {
                                "The keep-out discs added with add_keepout_disc (K, 3: x, y, radius).")
         .def_property_readonly("robot_radius", &Workspace::robotRadius)
         .def_property_readonly("num_obstacle_shapes", &Workspace::numObstacleShapes)
-        .def_property_readonly("obstacle_boxes", [](const Workspace& ws) {
-            const auto& boxes = ws.obstacleBoxes();
-            py::array_t<double> a({static_cast<py::ssize_t>(boxes.size()), static_cast<py::ssize_t>(4)});
-            auto r = a.mutable_unchecked<2>();
-            for (std::size_t i = 0; i < boxes.size(); ++i) {
-                const auto k = static_cast<py::ssize_t>(i);
-                r(k, 0) = boxes[i].xmin;
-                r(k, 1) = boxes[i].ymin;
-                r(k, 2) = boxes[i].xmax;
-                r(k, 3) = boxes[i].ymax;
-            }
-            return a;
-        });
+        .def_property_readonly("obstacle_boxes",
+                               [](const Workspace& ws) { return rectArray(ws.obstacleBoxes()); });
 
     py::class_<RoadmapParams>(m, "RoadmapParams", "Settings of the roadmap build (OMPL PRM, mixture sampler).")
         .def(py::init([](int milestones, int kNeighbors, bool star, double uniformWeight, double bridgeWeight,
