@@ -302,74 +302,33 @@ class Agents:
         self.target[i] = path[1]
 
     def _new_goal(self, i: int) -> None:
-        """A random walker's next trip: a destination some metres away, along
-        the core's shortened roadmap path (from the destination it stands at:
-        precomputed; from elsewhere: searched now)."""
+        """A random walker's next trip: a destination some metres away (3 m,
+        or 60 % of the farthest in a small arena), along the core's shortened
+        roadmap path (from the destination it stands at: precomputed; from
+        elsewhere: searched now). Without destinations, any roadmap vertex."""
         here = tuple(self.pos[i])
-        if len(self.dest):
-            dist = np.hypot(*(self.dest - self.pos[i]).T)
-            ok = dist >= min(3.0, 0.6 * float(dist.max()))
-            a = int(self.at_dest[i])
-            if a >= 0:
-                ok &= np.isfinite(self.dest_cost[a]) & (np.arange(len(self.dest)) != a)
-                cand = np.flatnonzero(ok)
-                if len(cand):
-                    j = int(cand[self.rng.integers(len(cand))])
-                    path = np.asarray(self.dest_paths[a][j], dtype=float)
-                    if len(path) >= 2:
-                        self.at_dest[i], self.to_dest[i] = -1, j
-                        self._walk_to(i, path)
-                        return
+        have_dest = len(self.dest) > 0
+        pts = self.dest if have_dest else self.vertices
+        dist = np.hypot(*(pts - self.pos[i]).T)
+        ok = dist >= min(3.0, 0.6 * float(dist.max()))
+        a = int(self.at_dest[i])
+        if have_dest and a >= 0:
+            ok &= np.isfinite(self.dest_cost[a]) & (np.arange(len(self.dest)) != a)
             cand = np.flatnonzero(ok)
-            for _ in range(4 if len(cand) else 0):
+            if len(cand):
                 j = int(cand[self.rng.integers(len(cand))])
-                path = self._search(i, here, tuple(self.dest[j]))
-                if path is not None:
+                path = np.asarray(self.dest_paths[a][j], dtype=float)
+                if len(path) >= 2:
                     self.at_dest[i], self.to_dest[i] = -1, j
                     self._walk_to(i, path)
                     return
-            self.paths[i] = self.pos[i][None, :].copy()  # stay (try again after a pause)
-            self.index[i] = 0
-            self.target[i] = self.pos[i]
-            return
-        v = self.vertices
-        # Goals some metres away (3 m, or 60 % of the farthest vertex in a
-        # small arena).
-        dist = np.hypot(*(v - self.pos[i]).T)
-        far = np.flatnonzero(dist >= min(3.0, 0.6 * float(dist.max())))
-        for _ in range(8):
-            goal = v[far[self.rng.integers(len(far))]]
-            self.path_requests += 1
-            try:
-                c = _core.compute_costs(
-                    self.static.workspace, self.roadmap, here, [("goal", tuple(goal))],
-                    k_attach=4, threads=1,
-                )  # fmt: skip
-            except InputError:
-                # Standing where the robot's disc would not fit (a person is
-                # smaller): walk from the nearest roadmap vertex instead.
-                near = v[np.hypot(*(v - self.pos[i]).T).argmin()]
-                try:
-                    c = _core.compute_costs(
-                        self.static.workspace, self.roadmap, tuple(near), [("goal", tuple(goal))],
-                        k_attach=4, threads=1,
-                    )  # fmt: skip
-                except InputError:
-                    continue
-                if np.isfinite(c.start_costs[0]):
-                    path = np.vstack([self.pos[i], np.asarray(c.start_paths[0], dtype=float)])
-                    self.paths[i] = path
-                    self.index[i] = 1
-                    self.target[i] = path[1]
-                    return
-                continue
-            if not np.isfinite(c.start_costs[0]):
-                continue
-            path = np.asarray(c.start_paths[0], dtype=float)
-            if len(path) >= 2:
-                self.paths[i] = path
-                self.index[i] = 1
-                self.target[i] = path[1]
+        cand = np.flatnonzero(ok)
+        for _ in range((4 if have_dest else 8) if len(cand) else 0):
+            j = int(cand[self.rng.integers(len(cand))])
+            path = self._search(i, here, tuple(pts[j]))
+            if path is not None:
+                self.at_dest[i], self.to_dest[i] = -1, (j if have_dest else -1)
+                self._walk_to(i, path)
                 return
         self.paths[i] = self.pos[i][None, :].copy()  # stay (try again after a pause)
         self.index[i] = 0
