@@ -30,18 +30,13 @@ import missionplan as mp  # noqa: E402
 from missionplan import InputError  # noqa: E402
 from missionplan.cli.main import main  # noqa: E402
 
+from conftest import SPEC_EXAMPLE  # noqa: E402  (this folder is on sys.path: the script's own)
+
 ROOT = Path(__file__).resolve().parents[2]
 TMP = Path(tempfile.mkdtemp(prefix="mp-fuzz-"))
 CLI = os.environ.get("MISSIONPLAN_CLI") or str(Path(sys.executable).parent / "missionplan-cli")
 
-SPEC = {
-    "schema": "missionplan.problem/1",
-    "sites": ["A1", "A2", "R1"],
-    "start_costs": [4.0, 2.5, 7.0],
-    "costs": [[0, 1.5, 3], [1.5, 0, 2], [3, 2, 0]],
-    "mission": "(<>A1 | <>A2) ; <>R1",
-    "avoid": [],
-}
+SPEC = SPEC_EXAMPLE  # the spec's example problem (conftest.py)
 
 # Values a hostile user would try: wrong types, huge and tiny numbers, long
 # and odd strings, deep structures.
