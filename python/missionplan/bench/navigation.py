@@ -233,8 +233,9 @@ def plot(rows: list[dict[str, Any]], path: Path) -> Path | None:
     except ImportError:
         return None
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    names = sorted({r["scenario"] for r in rows})
     for model, style in zip(MODELS, ("-o", "--s"), strict=True):
-        for name in sorted({r["scenario"] for r in rows}):
+        for k, name in enumerate(names):
             g = [r for r in rows if r["model"] == model and r["scenario"] == name]
             if not g:
                 continue
@@ -244,19 +245,22 @@ def plot(rows: list[dict[str, Any]], path: Path) -> Path | None:
             ratio = [_median([r["time_ratio"] for r in g if r["people"] == n]) for n in ns]
             intr = [sum(r["intrusions"] for r in g if r["people"] == n)
                     / max(1, sum(1 for r in g if r["people"] == n)) for n in ns]  # fmt: skip
-            label = f"{name} ({model})"
-            axes[0].plot(ns, succ, style, label=label, markersize=4)
-            axes[1].plot(ns, ratio, style, label=label, markersize=4)
-            axes[2].plot(ns, intr, style, label=label, markersize=4)
+            # One colour per scenario; solid for the social force, dashed for walkers.
+            kw = dict(label=f"{name} ({model})", markersize=4, color=f"C{k}")
+            axes[0].plot(ns, succ, style, **kw)
+            axes[1].plot(ns, ratio, style, **kw)
+            axes[2].plot(ns, intr, style, **kw)
     axes[0].set_ylabel("success (%)")
     axes[1].set_ylabel("time / time with nobody (median)")
     axes[2].set_ylabel("personal-space intrusions per run")
     for ax in axes:
         ax.set_xlabel("people")
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=6, ncol=2)
-    fig.suptitle("missionplan bench navigation", fontsize=10)
-    fig.tight_layout()
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=6, fontsize=7,
+               frameon=False)  # fmt: skip
+    fig.suptitle("missionplan bench navigation (solid: social force; dashed: walkers)",
+                 fontsize=10)  # fmt: skip
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     plt.close(fig)
