@@ -101,6 +101,66 @@ def test_people_avoid_the_robot_and_never_enter_it():
     assert gap.min() > -1e-6
 
 
+def test_a_walker_who_bumps_into_the_robot_walks_round_it():
+    """Walkers ignore the robot until they touch it; then they go round it
+    (exactly head-on: by their right) and walk on, instead of pressing on
+    its body."""
+    static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
+    robot = (10.0, 3.0)
+    cfg = SimConfig(routes=[Route([(2.0, 3.0), (18.0, 3.0)], speed=1.0)], people_model="walkers")
+    agents, pos = walk(static, cfg, 20.0, robot=robot)
+    gap = np.hypot(*(pos[:, 0] - robot).T) - 0.25 - 0.3
+    assert gap.min() > -1e-6
+    assert pos[-1, 0, 0] == pytest.approx(18.0, abs=0.05)
+    # Round it by the right of a walker heading +x: below the robot.
+    beside = np.abs(pos[:, 0, 0] - robot[0]) < 0.1
+    assert (pos[beside, 0, 1] < robot[1]).all()
+    # Slowed by at most the way round (16 m at 1 m/s, plus half the disc).
+    arrived = int(np.flatnonzero(np.abs(pos[:, 0, 0] - 18.0) < 0.05)[0])
+    assert arrived * cfg.dt < 16.0 + np.pi * 0.55
+
+
+def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back():
+    """In a corridor the robot fills, a random walker who walked into it
+    turns back after about 2 s (not the 8 s a walker waits when pressed by
+    others)."""
+    from missionplan.planning import RoadmapCache, ScenarioPlanner
+
+    planner = ScenarioPlanner(two_rooms(), cache=RoadmapCache(enabled=False))
+    static = StaticMap.from_workspace(planner.workspace)
+    cfg = SimConfig(people=1, seed=4, people_model="walkers", person_pause=0.0)
+    agents = Agents(static, cfg, np.random.default_rng(4), planner.roadmap, (1.5, 4.0))
+    robot = (7.0, 3.6)  # standing in the 1.2 m door: nobody gets past
+    pressed = 0.0
+    longest = 0.0
+    for k in range(3000):
+        agents.step(k * cfg.dt, cfg.dt, robot, 0.3)
+        gap = float(np.hypot(*(agents.pos[0] - robot)) - 0.25 - 0.3)
+        pressed = pressed + cfg.dt if gap < 1e-3 else 0.0
+        longest = max(longest, pressed)
+    assert longest > 0.5  # it did walk into the robot
+    assert longest <= 2.0 + 2 * cfg.dt
+
+
+def test_random_walkers_stop_in_open_places():
+    """Random walkers' destinations keep destination_clearance from the
+    walls (not in the door), as long as enough vertices are that open."""
+    from missionplan.planning import RoadmapCache, ScenarioPlanner
+
+    planner = ScenarioPlanner(two_rooms(), cache=RoadmapCache(enabled=False))
+    static = StaticMap.from_workspace(planner.workspace)
+    for clearance in (0.5, 1.0):
+        cfg = SimConfig(people=5, seed=2, destination_clearance=clearance)
+        agents = Agents(static, cfg, np.random.default_rng(2), planner.roadmap, (1.5, 4.0))
+        assert len(agents.dest) >= 24
+        assert (static.clearance_many(agents.dest) >= clearance).all()
+    # Asking for more room than the map has: the most open vertices.
+    cfg = SimConfig(people=5, seed=2, destination_clearance=50.0)
+    agents = Agents(static, cfg, np.random.default_rng(2), planner.roadmap, (1.5, 4.0))
+    clear = static.clearance_many(np.asarray(planner.roadmap.vertices))
+    assert static.clearance_many(agents.dest).min() >= np.sort(clear)[-len(agents.dest)] - 1e-12
+
+
 def test_inattentive_people_do_not_see_the_robot():
     static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
     routes = [Route([(2.0, 3.1), (18.0, 3.1)], speed=1.2)]

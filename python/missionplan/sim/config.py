@@ -133,7 +133,9 @@ class SimConfig:
       ``other_robot_speed`` 0.5 m/s; ``robots_react`` True; ``routes`` given
       walks (:class:`Route`), in addition to the random walkers;
       ``min_start_distance`` 2 m (random walkers start this far from the
-      robot).
+      robot); ``destination_clearance`` 0.5 m (random walkers stop only at
+      roadmap vertices this far from the walls: not in doorways or gaps;
+      the most open vertices when too few are).
     People model (see :mod:`missionplan.sim.people`):
       ``people_model`` "social-force" (Helbing and Molnár 1995 with the
       interaction of Moussaïd et al. 2009: people avoid walls, each other and
@@ -204,6 +206,7 @@ class SimConfig:
     robots_react: bool = True
     routes: list[Route] = field(default_factory=list)
     min_start_distance: float = 2.0
+    destination_clearance: float = 0.5
     people_model: str = "social-force"
     inattentive: float = 0.0
     sf_tau: float = 0.5
@@ -242,7 +245,7 @@ class SimConfig:
         ):  # fmt: skip
             _check(name, getattr(self, name), positive=True)
         for name in ("safety_margin", "stop_distance", "dwell_time", "person_pause",
-                     "min_start_distance", "predict_time"):  # fmt: skip
+                     "min_start_distance", "predict_time", "destination_clearance"):  # fmt: skip
             _check(name, getattr(self, name), minimum=0.0)
         _check("dt", self.dt, maximum=1.0)
         _check("cone_angle", self.cone_angle, positive=True, maximum=2 * math.pi)

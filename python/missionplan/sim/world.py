@@ -281,8 +281,15 @@ class Agents:
         v = self.vertices
         if not n_random or len(v) < 2:
             return
+        # People stop in open places, not in doorways or the gaps between
+        # pillars: vertices at least destination_clearance from the walls
+        # (the most open ones when too few are).
+        clear = self.static.clearance_many(v)
+        open_ = np.flatnonzero(clear >= self.config.destination_clearance)
         k = min(len(v), max(24, min(48, 2 * n_random)))
-        pick = self.rng.choice(len(v), k, replace=False)
+        if len(open_) < k:
+            open_ = np.argsort(-clear, kind="stable")[:k]
+        pick = open_[self.rng.choice(len(open_), k, replace=False)]
         self.dest = v[pick]
         self.path_requests += 1
         try:
@@ -353,6 +360,7 @@ class Agents:
                                np.asarray(robot_vel, dtype=float))  # fmt: skip
         self.intent_vel = (self.pos - before) / dt
         self._solid(np.asarray(robot_xy, dtype=float), robot_radius)
+        self._robot_xy, self._robot_radius = np.asarray(robot_xy, dtype=float), robot_radius
         self.vel = (self.pos - before) / dt
         self._unstick(t, moving)
 
@@ -377,11 +385,44 @@ class Agents:
         arrive = moving & (dist <= stride)
         go = moving & ~arrive & (dist > 0)
         if go.any():
-            self.pos[go] += delta[go] / dist[go, None] * stride[go, None]
-            self.heading[go] = np.arctan2(delta[go, 1], delta[go, 0])
+            step = delta[go] / dist[go, None] * stride[go, None]
+            step = self._slide(np.flatnonzero(go), step, np.asarray(robot_xy, dtype=float),
+                               robot_radius)  # fmt: skip
+            self.pos[go] += step
+            self.heading[go] = np.arctan2(step[:, 1], step[:, 0])
         for i in np.flatnonzero(arrive):
             self.pos[i] = self.target[i]
             self._arrived(int(i), t)
+
+    def _slide(self, idx: np.ndarray, step: np.ndarray, robot_xy: np.ndarray,
+               robot_radius: float) -> np.ndarray:  # fmt: skip
+        """Walkers do not see the robot or each other, but one who bumps
+        into a body (touching it, the step going into it) walks around it:
+        the step along the body's edge at the same speed, on the side of
+        the way on (exactly head-on: to the right), instead of pressing on
+        until the 8 s unstick."""
+        centers = np.vstack([robot_xy[None, :], self.pos])
+        radii = np.concatenate([[robot_radius], self.radius])
+        rel = centers[None, :, :] - self.pos[idx][:, None, :]  # walker -> body
+        d = np.hypot(rel[..., 0], rel[..., 1])
+        gap = d - radii[None, :] - self.radius[idx][:, None]
+        gap[np.arange(len(idx)), idx + 1] = np.inf  # not oneself
+        nearest = gap.argmin(axis=1)
+        out = step.copy()
+        for row in np.flatnonzero(gap[np.arange(len(idx)), nearest] <= 1e-3):
+            j = int(nearest[row])
+            n = rel[row, j] / max(d[row, j], 1e-9)  # towards the body
+            s = step[row]
+            into = float(s @ n)
+            if into <= 0:
+                continue
+            tang = s - into * n
+            norm = float(np.hypot(*tang))
+            if norm < 0.2 * float(np.hypot(*s)):
+                tang = np.array([n[1], -n[0]])  # to the right of the way into it
+                norm = 1.0
+            out[row] = tang / norm * float(np.hypot(*s))
+        return out
 
     def _social_force(self, t: float, dt: float, moving: np.ndarray, robot_xy: np.ndarray,
                       robot_radius: float, robot_vel: np.ndarray) -> None:  # fmt: skip
@@ -482,7 +523,12 @@ class Agents:
         self.best_dist[better] = dist[better]
         self.progress_t[better | ~moving] = t
         self.best_dist[~moving] = dist[~moving]
-        for i in np.flatnonzero(moving & (t - self.progress_t > 8.0)):
+        # Pressed against the robot (someone who bumped into it in a gap it
+        # fills): they turn back after 2 s, as people do.
+        rel = self.pos - self._robot_xy
+        at_robot = np.hypot(rel[:, 0], rel[:, 1]) - self.radius - self._robot_radius < 1e-3
+        patience = np.where(at_robot, 2.0, 8.0)
+        for i in np.flatnonzero(moving & (t - self.progress_t > patience)):
             self.progress_t[i] = t
             self.best_dist[i] = np.inf
             if self.routes[i] is None:
