@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from missionplan.sim import Agents, Route, SimConfig, StaticMap
 from missionplan.sim.people import WallIndex
+from missionplan.sim.world import ROBOT_PATIENCE
 from sim_worlds import DOOR_WALL, door_world, two_rooms
 
 FAR = (100.0, 100.0)  # the robot, out of everyone's way
@@ -122,7 +123,7 @@ def test_a_walker_who_bumps_into_the_robot_walks_round_it():
 
 def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back():
     """In a corridor the robot fills, a random walker who walked into it
-    turns back after about 2 s (not the 8 s a walker waits when pressed by
+    turns back after ROBOT_PATIENCE (3 s; not the 8 s a walker waits when pressed by
     others)."""
     from missionplan.planning import RoadmapCache, ScenarioPlanner
 
@@ -131,15 +132,21 @@ def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back():
     cfg = SimConfig(people=1, seed=4, people_model="walkers", person_pause=0.0)
     agents = Agents(static, cfg, np.random.default_rng(4), planner.roadmap, (1.5, 4.0))
     robot = (7.0, 3.6)  # standing in the 1.2 m door: nobody gets past
-    pressed = 0.0
+    pressed = 0.0  # touching the robot on the way to the same waypoint
     longest = 0.0
+    turns = 0
+    target = agents.target[0].copy()
     for k in range(3000):
         agents.step(k * cfg.dt, cfg.dt, robot, 0.3)
         gap = float(np.hypot(*(agents.pos[0] - robot)) - 0.25 - 0.3)
+        if not np.array_equal(agents.target[0], target):
+            turns += pressed > 0
+            pressed = 0.0
+            target = agents.target[0].copy()
         pressed = pressed + cfg.dt if gap < 1e-3 else 0.0
         longest = max(longest, pressed)
-    assert longest > 0.5  # it did walk into the robot
-    assert longest <= 2.0 + 2 * cfg.dt
+    assert longest > 0.5 and turns >= 3  # it did walk into the robot, more than once
+    assert longest <= ROBOT_PATIENCE + 3 * cfg.dt  # the steps of detecting it
 
 
 def test_random_walkers_stop_in_open_places():

@@ -24,6 +24,9 @@ from .people import WallIndex, social_forces
 
 __all__ = ["Agents", "StaticMap"]
 
+# Seconds on end that someone stays touching the robot before turning back.
+ROBOT_PATIENCE = 3.0
+
 
 def _point_box_distance(p: np.ndarray, boxes: np.ndarray) -> np.ndarray:
     """(P, B) distances from points to boxes (0 inside)."""
@@ -44,6 +47,13 @@ def _point_segment_distance(p: np.ndarray, seg: np.ndarray) -> np.ndarray:
     u = np.clip((ap * e).sum(-1) / ee, 0.0, 1.0)
     d = ap - u[..., None] * e
     return np.hypot(d[..., 0], d[..., 1])
+
+
+def _clear_of(path: np.ndarray, disc: tuple[float, float, float]) -> bool:
+    """The polyline keeps out of the disc (x, y, radius)."""
+    seg = np.hstack([path[:-1], path[1:]])
+    centre = np.asarray(disc[:2], dtype=float)[None, :]
+    return bool(_point_segment_distance(centre, seg).min() >= disc[2])
 
 
 @dataclass
@@ -214,6 +224,7 @@ class Agents:
         self.intent_vel = np.zeros((n, 2))  # before the bodies were made solid
         self.best_dist = np.full(n, np.inf)  # to the current waypoint
         self.progress_t = np.zeros(n)
+        self.touch_since = np.full(n, np.nan)  # touching the robot since
         self.walls = WallIndex(static) if n else None
         self._walls_cache: tuple[np.ndarray, np.ndarray] | None = None
         self._destinations(n_random)
@@ -250,12 +261,16 @@ class Agents:
         self.index[i] = nxt
         self.target[i] = r.points[nxt]
 
-    def _search(self, i: int, here: tuple[float, float], goal: tuple[float, float]) -> np.ndarray | None:
+    def _search(self, i: int, here: tuple[float, float], goal: tuple[float, float],
+                away_from: tuple[float, float, float] | None = None) -> np.ndarray | None:  # fmt: skip
         """The core's roadmap path from where walker i stands to goal (from
-        the nearest vertex when the robot's disc would not fit here)."""
+        the nearest vertex, outside ``away_from`` if given, when the robot's
+        disc would not fit here)."""
         v = self.vertices
-        for start, prefix in ((here, None), (tuple(v[np.hypot(*(v - self.pos[i]).T).argmin()]),
-                                             self.pos[i])):  # fmt: skip
+        d = np.hypot(*(v - self.pos[i]).T)
+        if away_from is not None:
+            d = np.where(np.hypot(*(v - away_from[:2]).T) < away_from[2], np.inf, d)
+        for start, prefix in ((here, None), (tuple(v[d.argmin()]), self.pos[i])):
             self.path_requests += 1
             try:
                 c = _core.compute_costs(self.static.workspace, self.roadmap, start,
@@ -308,11 +323,13 @@ class Agents:
         self.index[i] = 1
         self.target[i] = path[1]
 
-    def _new_goal(self, i: int) -> None:
+    def _new_goal(self, i: int, away_from: tuple[float, float, float] | None = None) -> None:
         """A random walker's next trip: a destination some metres away (3 m,
         or 60 % of the farthest in a small arena), along the core's shortened
         roadmap path (from the destination it stands at: precomputed; from
-        elsewhere: searched now). Without destinations, any roadmap vertex."""
+        elsewhere: searched now). Without destinations, any roadmap vertex.
+        ``away_from`` (x, y, radius): a disc the way should not go through
+        (the robot someone turns back from), if another way can be found."""
         here = tuple(self.pos[i])
         have_dest = len(self.dest) > 0
         pts = self.dest if have_dest else self.vertices
@@ -330,13 +347,24 @@ class Agents:
                     self._walk_to(i, path)
                     return
         cand = np.flatnonzero(ok)
-        for _ in range((4 if have_dest else 8) if len(cand) else 0):
+        fallback = None
+        tries = (4 if have_dest else 8) * (2 if away_from is not None else 1)
+        for _ in range(tries if len(cand) else 0):
             j = int(cand[self.rng.integers(len(cand))])
-            path = self._search(i, here, tuple(pts[j]))
-            if path is not None:
-                self.at_dest[i], self.to_dest[i] = -1, (j if have_dest else -1)
-                self._walk_to(i, path)
-                return
+            path = self._search(i, here, tuple(pts[j]), away_from)
+            if path is None:
+                continue
+            if away_from is not None and not _clear_of(path, away_from):
+                fallback = fallback or (j, path)
+                continue
+            self.at_dest[i], self.to_dest[i] = -1, (j if have_dest else -1)
+            self._walk_to(i, path)
+            return
+        if fallback is not None:
+            j, path = fallback
+            self.at_dest[i], self.to_dest[i] = -1, (j if have_dest else -1)
+            self._walk_to(i, path)
+            return
         self.paths[i] = self.pos[i][None, :].copy()  # stay (try again after a pause)
         self.index[i] = 0
         self.target[i] = self.pos[i]
@@ -398,7 +426,7 @@ class Agents:
                robot_radius: float) -> np.ndarray:  # fmt: skip
         """Walkers do not see the robot or each other, but one who bumps
         into a body (touching it, the step going into it) walks around it:
-        the step along the body's edge at the same speed, on the side of
+        the step round the body's edge at the same speed, on the side of
         the way on (exactly head-on: to the right), instead of pressing on
         until the 8 s unstick."""
         centers = np.vstack([robot_xy[None, :], self.pos])
@@ -421,7 +449,13 @@ class Agents:
             if norm < 0.2 * float(np.hypot(*s)):
                 tang = np.array([n[1], -n[0]])  # to the right of the way into it
                 norm = 1.0
-            out[row] = tang / norm * float(np.hypot(*s))
+            # Along the edge: the stride round the body, staying in touch
+            # (a straight tangent step would leave it and touch again at the
+            # next step, one contact counted as many).
+            i = int(idx[row])
+            moved = self.pos[i] + tang / norm * float(np.hypot(*s)) - centers[j]
+            reach = radii[j] + self.radius[i]
+            out[row] = centers[j] + moved / max(float(np.hypot(*moved)), 1e-9) * reach - self.pos[i]
         return out
 
     def _social_force(self, t: float, dt: float, moving: np.ndarray, robot_xy: np.ndarray,
@@ -516,24 +550,31 @@ class Agents:
 
     def _unstick(self, t: float, moving: np.ndarray) -> None:
         """A random walker who has not come 0.3 m nearer its waypoint for
-        8 s (pressed against others in a doorway, or pushed off its way)
-        picks a new goal from where it stands."""
+        8 s (pressed against others in a doorway, or pushed off its way), or
+        has touched the robot for ROBOT_PATIENCE s on end, picks a new goal
+        from where it stands."""
         dist = np.hypot(*(self.target - self.pos).T)
         better = dist < self.best_dist - 0.3
         self.best_dist[better] = dist[better]
         self.progress_t[better | ~moving] = t
         self.best_dist[~moving] = dist[~moving]
-        # Pressed against the robot (someone who bumped into it in a gap it
-        # fills): they turn back after 2 s, as people do.
+        # Someone touching the robot for 3 s on end (who bumped into it where
+        # it fills a door or a gap, and could not get round it) turns back,
+        # as people do.
         rel = self.pos - self._robot_xy
-        at_robot = np.hypot(rel[:, 0], rel[:, 1]) - self.radius - self._robot_radius < 1e-3
-        patience = np.where(at_robot, 2.0, 8.0)
-        for i in np.flatnonzero(moving & (t - self.progress_t > patience)):
+        touching = np.hypot(rel[:, 0], rel[:, 1]) - self.radius - self._robot_radius < 1e-3
+        self.touch_since[~touching] = np.nan
+        self.touch_since[touching & np.isnan(self.touch_since)] = t
+        pressed = touching & (t - self.touch_since > ROBOT_PATIENCE)
+        for i in np.flatnonzero(moving & ((t - self.progress_t > 8.0) | pressed)):
             self.progress_t[i] = t
+            self.touch_since[i] = np.nan
             self.best_dist[i] = np.inf
             if self.routes[i] is None:
                 self.at_dest[i] = self.to_dest[i] = -1
-                self._new_goal(int(i))
+                away = ((*self._robot_xy, self._robot_radius + self.radius[i] - 0.02)
+                        if pressed[i] else None)  # fmt: skip
+                self._new_goal(int(i), away)
 
     def _arrived(self, i: int, t: float) -> None:
         r = self.routes[i]
