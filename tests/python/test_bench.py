@@ -202,6 +202,11 @@ def test_bench_navigation_rows_and_summary(tmp_path, capsys):
         assert key in rows[0]
     empty = [r for r in rows if r["people"] == "0"]
     assert all(r["success"] == "True" and float(r["time_ratio"]) == 1.0 for r in empty)
+    # The crowd's density over the free floor of the office map (921 m^2 of
+    # free cells in examples/maps/office.pgm).
+    three = [r for r in rows if r["people"] == "3"]
+    assert float(three[0]["density"]) == pytest.approx(3 / 921.3, rel=0.01)
+    assert float(empty[0]["density"]) == 0.0
     # Rows do not depend on where they ran (but for the wall clock).
     job = navigation.jobs(["office8"], [3], [1], ["social-force"])[0]
     a, b = navigation.run_job(job), navigation.run_job(job)

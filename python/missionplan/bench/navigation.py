@@ -43,6 +43,9 @@ SCENARIOS = {
 PEOPLE = (0, 10, 20, 40)
 MODELS = ("social-force", "walkers")
 WALL_KEYS = ("wall_s", "speedup")
+# People per m^2 of free floor up to which a crowd counts as sparse in the
+# summary (the office, depot and warehouse maps at 40 people: 0.03-0.09).
+SPARSE = 0.1
 
 _PLANS: dict[str, Any] = {}
 _EMPTY: dict[str, float | None] = {}
@@ -68,6 +71,28 @@ def _empty_time(path: str) -> float | None:
     return _EMPTY[path]
 
 
+_AREA: dict[str, float] = {}
+
+
+def free_area(path: str, cell: float = 0.1) -> float:
+    """The scenario's free floor in m^2: the points of a ``cell`` grid over
+    the map that are outside every wall (the density of a crowd is its
+    people over this)."""
+    if path not in _AREA:
+        import numpy as np
+
+        from ..sim import StaticMap
+
+        planned = _planned(path)
+        static = StaticMap.from_workspace(planned.workspace,
+                                          [p.points for p in planned.scenario.polygons])  # fmt: skip
+        x0, y0, x1, y1 = static.bounds
+        xs, ys = np.meshgrid(np.arange(x0 + cell / 2, x1, cell), np.arange(y0 + cell / 2, y1, cell))
+        clear = static.clearance_many(np.column_stack([xs.ravel(), ys.ravel()]))
+        _AREA[path] = float((clear > 0).sum()) * cell * cell
+    return _AREA[path]
+
+
 def run_job(job: dict[str, Any]) -> dict[str, Any]:
     """Simulates one job and returns its row."""
     from ..sim import SimConfig, simulate
@@ -86,7 +111,9 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
     stuck = (not m.success) and "stuck" in m.stop_reason
     return {
         "scenario": job.get("name", Path(path).stem), "model": job["model"],
-        "people": job["people"], "seed": job["seed"], "success": m.success,
+        "people": job["people"], "free_area": round(free_area(path), 1),
+        "density": round(job["people"] / free_area(path), 5),
+        "seed": job["seed"], "success": m.success,
         "stop_reason": m.stop_reason, "stuck": stuck, "time": round(m.time, 3),
         "time_empty": empty,
         "time_ratio": (m.time / empty) if (m.success and empty) else math.nan,
@@ -174,7 +201,7 @@ def _median(xs: list[float]) -> float:
 def summarise(rows: list[dict[str, Any]]) -> str:
     """The tables (by model, scenario and density; and overall) and the
     targets of issue 10, as Markdown."""
-    headers = ["model", "scenario", "people", "runs", "success %", "robot at fault",
+    headers = ["model", "scenario", "people", "per m^2", "runs", "success %", "robot at fault",
                "other at fault", "stuck", "time ratio (median)", "path / plan",
                "min gap (m)", "intrusions (mean)", "stalls", "recoveries", "keep-out entries",
                "x real time (median)"]  # fmt: skip
@@ -187,7 +214,8 @@ def summarise(rows: list[dict[str, Any]]) -> str:
         g = groups[key]
         gaps = [r["min_gap_people"] for r in g if r["min_gap_people"] is not None]
         lines.append([
-            key[0], key[1], key[2], len(g), 100.0 * sum(r["success"] for r in g) / len(g),
+            key[0], key[1], key[2], g[0].get("density", math.nan), len(g),
+            100.0 * sum(r["success"] for r in g) / len(g),
             sum(r["robot_at_fault"] for r in g), sum(r["other_at_fault"] for r in g),
             sum(r["stuck"] for r in g), _median([r["time_ratio"] for r in g]),
             _median([r["distance_ratio"] for r in g]), min(gaps) if gaps else None,
@@ -206,6 +234,10 @@ def summarise(rows: list[dict[str, Any]]) -> str:
         ok = sum(r["success"] for r in g)
         return f"{100.0 * ok / len(g):.1f} % of {len(g)} runs"
 
+    def sparse(g: list[dict[str, Any]]) -> str:
+        """The same runs where the crowd is at most SPARSE people per m^2."""
+        return rate([r for r in g if float(r.get("density", 0.0)) <= SPARSE])
+
     sf20, sf40 = pick("social-force", 0, 20), pick("social-force", 40, 40)
     wk20 = pick("walkers", 0, 20)
     at20 = [r for r in rows if r["model"] == "social-force" and r["people"] == 20]
@@ -221,6 +253,11 @@ def summarise(rows: list[dict[str, Any]]) -> str:
         f"{_median([r['time_ratio'] for r in at20]):.3f} (target <= 1.5)",
         f"- median speed at 20 people (social force): {speed20:.0f}x real time "
         "(target >= 50x; one process per core, see the machine line)",
+        "",
+        f"The same success rates where the crowd is at most {SPARSE:g} people per m^2 of free "
+        "floor (every bundled map but the TurtleBot3 sandbox, whose 20 m^2 hold 0.5 people "
+        f"per m^2 at 10 people and 2 at 40): social force up to 20 people {sparse(sf20)}, "
+        f"at 40 {sparse(sf40)}; walkers up to 20 people {sparse(wk20)}.",
     ]
     return "\n".join(out) + "\n"
 
