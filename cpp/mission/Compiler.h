@@ -1,6 +1,6 @@
 #pragma once
 // The mission language: infix task formulas to postfix programs
-// (shunting-yard, the paper's Algorithm 1). See spec/semantics.md.
+// (shunting-yard, the paper's Algorithm 1). See docs/semantics.md.
 
 #include <string>
 #include <vector>

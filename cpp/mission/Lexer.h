@@ -1,5 +1,5 @@
 #pragma once
-// Tokens of the mission language (see Compiler.h and spec/semantics.md).
+// Tokens of the mission language (see Compiler.h and docs/semantics.md).
 // Internal to the compiler; not part of the public API.
 
 #include <cstddef>

@@ -1,6 +1,6 @@
 #pragma once
 // Reading and writing the problem JSON (`missionplan.problem/1`) and the
-// result JSON (`missionplan.result/1`) exactly as spec/semantics.md gives them.
+// result JSON (`missionplan.result/1`) exactly as docs/semantics.md gives them.
 //
 // Writers return nlohmann::ordered_json so the keys come out in the spec's
 // order (nlohmann::json would sort them). An ordered_json converts implicitly

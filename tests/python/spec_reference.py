@@ -1,4 +1,4 @@
-"""An independent, deliberately naive reading of spec/semantics.md.
+"""An independent, deliberately naive reading of docs/semantics.md.
 
 Nothing here parses mission text: a task is a formula tree built in Python
 (``Atom``, ``Not``, ``And``, ``Or``, ``AtLeast``) or any predicate over the set
