@@ -9,7 +9,7 @@ import math
 from pathlib import Path
 
 from ..errors import InputError
-from .common import EXIT_OK
+from .common import EXIT_OK, add_config_flags
 from .outputs import write_stdout
 
 NAMES = ("convergence", "runtime", "deviation", "exact", "public", "deap", "navigation")
@@ -70,6 +70,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError.of(
             "--shape", f"unknown shape {args.shape!r} (expected one of {', '.join(SHAPES)})"
         )
+    settings = _settings(args)
     peers = _names("--peers", args.peers)
     if peers:
         from ..bench.peers import PEERS
@@ -133,9 +134,10 @@ def run(args: argparse.Namespace) -> int:
                 raise InputError.of("--set", f"unknown or fixed simulation setting {key!r} "
                                     "(people, seed and people_model are the sweep's)")  # fmt: skip
         try:
-            SimConfig(**config)
+            SimConfig(**{**settings, **config})
         except InputError as e:
             raise e.with_field(f"--set {e.field}") from None
+        config = {**settings, **config}
         write_stdout(navigation.run(opts, scenarios=scen, people=people, models=models,
                                     config=config))  # fmt: skip
         return EXIT_OK
@@ -154,6 +156,31 @@ def run(args: argparse.Namespace) -> int:
         text = run_experiment(args.name, opts)
     write_stdout(text)
     return EXIT_OK
+
+
+def _settings(args: argparse.Namespace) -> dict[str, object]:
+    """The simulation settings of ``--config FILE`` (its [robot] and
+    [simulation]) for every run of ``bench navigation``; the other
+    experiments fix their own settings."""
+    if args.config is None:
+        return {}
+    from ..config import ROBOT_FIELDS, load_config
+
+    if args.name != "navigation":
+        raise InputError.of("--config", f"only 'bench navigation' takes a settings file (the "
+                            f"{args.name} experiment fixes its own settings)")  # fmt: skip
+    cfg = load_config(args.config)
+    for section in ("planner", "solver"):
+        if getattr(cfg, section):
+            key = next(iter(getattr(cfg, section)))
+            raise cfg.error(section, key, "bench navigation takes only [robot] and [simulation] "
+                            "settings (the scenarios keep their own planner and solver)")  # fmt: skip
+    for key in ("people", "seed", "people_model"):
+        if key in cfg.simulation:
+            raise cfg.sim_error(key, "fixed by the sweep (--people, the seeds, --models)")
+    values = dict(cfg.simulation)
+    values.update({ROBOT_FIELDS[k]: v for k, v in cfg.robot.items()})
+    return values
 
 
 def _names(flag: str, value: str | None) -> tuple[str, ...]:

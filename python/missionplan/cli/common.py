@@ -51,3 +51,131 @@ def load_problem(path: str) -> Problem:
     for w in problem.warnings:
         warn(w)
     return problem
+
+
+# -- the parser: "did you mean" for flags, commands and choices ---------------------
+
+
+def closest(name: str, candidates: list[str]) -> str | None:
+    """The core's "did you mean" rule (cpp/common/Suggest.h: case-insensitive
+    edit distance with transpositions), so every front end suggests alike."""
+    from .._core import closest_name
+
+    return closest_name(name, candidates) if candidates else None
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse, but errors read ``missionplan: error: ...`` (exit status 2),
+    flags are never abbreviated, and an unknown flag, command or choice gets
+    a "did you mean" (``unknown option '--time-limt'; did you mean
+    '--time-limit'?``). Every command's parser is one of these."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
+
+    def error(self, message: str):  # type: ignore[override]
+        self.print_usage(sys.stderr)
+        error(message)
+        sys.exit(EXIT_BAD_INPUT)
+
+    def parse_args(self, args=None, namespace=None):  # type: ignore[override]
+        ns, extras = self.parse_known_args(args, namespace)
+        if extras:
+            self._command_parser(ns).unknown_arguments(extras)
+        return ns
+
+    def _command_parser(self, ns: argparse.Namespace) -> Parser:
+        """The parser of the command that was given (its flags are the candidates)."""
+        for action in self._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                chosen = action.choices.get(getattr(ns, action.dest, None) or "")
+                if isinstance(chosen, Parser):
+                    return chosen._command_parser(ns)
+        return self
+
+    def unknown_arguments(self, extras: list[str]) -> None:
+        flags = [a for a in extras if a.startswith("-") and len(a) > 1 and not _NUMBER.fullmatch(a)]
+        if not flags:
+            self.error(f"unrecognized arguments: {' '.join(extras)}")
+        name = flags[0].split("=", 1)[0]
+        self.error(f"unknown option '{name}'{self.suggest_option(name)}")
+
+    def suggest_option(self, name: str) -> str:
+        options = [o for o in self._option_string_actions if o.startswith("--") or not name.startswith("--")]
+        bare = {o.lstrip("-"): o for o in options}
+        guess = closest(name.lstrip("-"), list(bare))
+        if guess is None:  # a unique prefix (flags are not abbreviated: say which one)
+            prefixed = [o for o in options if o.startswith(name) and name.startswith("--")]
+            guess = prefixed[0].lstrip("-") if len(prefixed) == 1 else None
+        if guess is None:
+            return f" (see {self.prog} --help)"
+        return f"; did you mean '{bare[guess]}'?"
+
+    def _check_value(self, action: argparse.Action, value) -> None:
+        if action.choices is None or value in action.choices:
+            return
+        choices = [str(c) for c in action.choices]
+        guess = closest(value, choices) if isinstance(value, str) else None
+        hint = f"; did you mean '{guess}'?" if guess else ""
+        if isinstance(action, argparse._SubParsersAction):
+            raise argparse.ArgumentError(
+                None, f"unknown command '{value}'{hint} (commands: {', '.join(choices)})"
+            )
+        listed = ", ".join(map(repr, action.choices))
+        raise argparse.ArgumentError(action, f"invalid choice: {value!r} (choose from {listed}){hint}")
+
+
+# -- the configuration file (missionplan.toml) -----------------------------------------
+
+
+def add_config_flags(p: argparse.ArgumentParser, discover: bool = True) -> None:
+    """``--config FILE`` (and ``--no-config`` where a file is looked for
+    beside the input): see docs/configuration.md."""
+    where = ("default: missionplan.toml beside the input file, if there is one"
+             if discover else "only [robot] and [simulation] apply")  # fmt: skip
+    p.add_argument("--config", metavar="FILE",
+                   help=f"settings file ([robot], [planner], [solver], [simulation]; {where}; "
+                   "see docs/configuration.md)")  # fmt: skip
+    if discover:
+        p.add_argument("--no-config", action="store_true",
+                       help="read no missionplan.toml beside the input file")  # fmt: skip
+
+
+def read_config(args: argparse.Namespace, input_path: str | None):
+    """The command's settings file (``--config``, else the one beside the
+    input unless ``--no-config``), kept as ``args.settings``."""
+    from ..config import load_config
+
+    config = load_config(
+        args.config, input_path, discover=not getattr(args, "no_config", True)
+    )
+    args.settings = config
+    return config
+
+
+def resolve_solver(args: argparse.Namespace, config, flags: dict[str, str]) -> dict:
+    """solve()'s keyword arguments: the solver flags given (``flags``: keyword
+    argument -> attribute of args), then ``[solver]``, then the defaults.
+    The resolved values are written back into ``args``."""
+    given = {k: getattr(args, attr, None) for k, attr in flags.items()}
+    kwargs = config.solve_kwargs(given)
+    args.solver_from_file = {k for k in config.solver if given.get(k) is None}
+    for k, attr in flags.items():
+        setattr(args, attr, kwargs[k])
+    return kwargs
+
+
+def solver_input_error(e, args: argparse.Namespace, flag_names: dict[str, str]):
+    """An InputError about a solver option, named after where the value came
+    from: its flag, or the settings file's [solver] key."""
+    from ..errors import InputError
+
+    if not isinstance(e, InputError) or e.path:
+        return e
+    settings = getattr(args, "settings", None)
+    if settings is not None and e.field in getattr(args, "solver_from_file", ()):
+        return settings.error("solver", e.field, e.reason)
+    if e.field in flag_names:
+        return e.with_field(flag_names[e.field])
+    return e

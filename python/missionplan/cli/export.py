@@ -12,7 +12,7 @@ from ..errors import InputError
 from ..export import FORMATS, NAV2_LAYOUTS, export, export_text
 from ..export.files import check_writable, write_text
 from ..export.vda5050 import DEFAULT_VERSION, VERSIONS
-from .common import EXIT_OK
+from .common import EXIT_OK, add_config_flags
 from .outputs import Output, check_outputs, write_stdout
 from .plan import add_roadmap_flags, add_solver_flags, make_planner, solve_planner
 
@@ -56,6 +56,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--timestamp", help="vda5050: the header's time, ISO 8601 (default: now)")
     add_roadmap_flags(p)
     add_solver_flags(p)
+    add_config_flags(p)
     p.set_defaults(run=run)
 
 

@@ -18,36 +18,28 @@ from collections.abc import Sequence
 
 from ..errors import InputError
 from . import bench as bench_command
+from . import config as config_command
 from . import export as export_command
 from . import generate as generate_command
 from . import plan as plan_command
 from . import simulate as simulate_command
 from . import solve as solve_command
 from . import verify as verify_command
-from .common import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, PROG, error
+from .common import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, PROG, Parser, error
 
 __all__ = ["main"]
-
-
-class _Parser(argparse.ArgumentParser):
-    """argparse, but errors read ``missionplan: error: ...`` (exit status 2)."""
-
-    def error(self, message: str):  # type: ignore[override]
-        self.print_usage(sys.stderr)
-        error(message)
-        sys.exit(EXIT_BAD_INPUT)
 
 
 def build_parser() -> argparse.ArgumentParser:
     from .. import __version__
 
-    parser = _Parser(
+    parser = Parser(
         prog=PROG,
         description="Mission planning for service robots: solve and verify matrix-level "
         "mission problems (missionplan.problem/1 files).",
     )
     parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
     sub.required = True
     solve_command.add_parser(sub)
     verify_command.add_parser(sub)
@@ -56,6 +48,7 @@ def build_parser() -> argparse.ArgumentParser:
     plan_command.add_parser(sub)
     export_command.add_parser(sub)
     simulate_command.add_parser(sub)
+    config_command.add_parser(sub)
     return parser
 
 

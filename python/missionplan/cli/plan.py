@@ -13,7 +13,17 @@ from typing import TextIO
 from ..errors import InputError
 from ..planning import PlannedMission, RoadmapCache, ScenarioPlanner
 from ..scenario import load_scenario
-from .common import EXIT_INTERRUPTED, EXIT_OK, integer, number, warn
+from .common import (
+    EXIT_INTERRUPTED,
+    EXIT_OK,
+    add_config_flags,
+    integer,
+    number,
+    read_config,
+    resolve_solver,
+    solver_input_error,
+    warn,
+)
 from .interrupt import InterruptGuard
 from .outputs import Output, check_outputs, replace_atomically, write_stdout
 from .progress import ProgressLine
@@ -33,17 +43,22 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_solver_flags(p)
     p.add_argument("--plot", metavar="FILE", help="draw the plan into FILE (.png, .svg, .pdf)")
     p.add_argument("--json", action="store_true", help="print the result JSON alone on stdout")
+    add_config_flags(p)
     p.set_defaults(run=run)
+
+
+# The solver flags of plan and export: solve()'s keyword argument -> attribute.
+SOLVER_FLAGS = {k: k for k in ("solver", "seed", "time_limit", "generations", "population",
+                                "preset", "no_improvement", "max_states")}  # fmt: skip
 
 
 def add_solver_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--solver",
         choices=["auto", "ga", "exact", "ucs"],
-        default="auto",
         help="solver (default: auto: exact when it fits the time, else the GA)",
     )
-    p.add_argument("--seed", type=integer, default=1, help="the solver's random seed (default: 1)")
+    p.add_argument("--seed", type=integer, help="the solver's random seed (default: 1)")
     p.add_argument("--time-limit", type=number, metavar="S", help="solver time limit in seconds")
     p.add_argument("--generations", type=integer, metavar="N", help="generations (ga)")
     p.add_argument(
@@ -52,7 +67,7 @@ def add_solver_flags(p: argparse.ArgumentParser) -> None:
         metavar="N",
         help="population size (ga; 1 = local search alone)",
     )
-    p.add_argument("--preset", choices=["default", "paper"], default="default", help="GA preset")
+    p.add_argument("--preset", choices=["default", "paper"], help="GA preset (default: default)")
     p.add_argument("--no-improvement", type=integer, metavar="N",
                    help="stop after N generations without improvement (ga)")  # fmt: skip
     p.add_argument(
@@ -73,7 +88,8 @@ def add_roadmap_flags(p: argparse.ArgumentParser) -> None:
 
 def scenario_inputs(args: argparse.Namespace, scenario) -> list[str]:
     """The files a scenario command reads (none may be an output)."""
-    files = [args.scenario, getattr(args, "config", None)]
+    settings = getattr(args, "settings", None)
+    files = [args.scenario, getattr(args, "config", None), settings.path if settings else None]
     for m in (scenario.map, scenario.keepout):
         if m is not None:
             files += [m.yaml_path, m.image_path]
@@ -90,9 +106,11 @@ def make_planner(args: argparse.Namespace, outputs: list[Output] | None = None) 
         )
     if args.cache_dir is not None and not args.cache_dir.strip():
         raise InputError.of("--cache-dir", "is empty (give a directory, or --no-cache)")
+    config = read_config(args, args.scenario)
     scenario = load_scenario(args.scenario)
     for w in scenario.warnings:
         warn(w)
+    scenario = config.apply_to_scenario(scenario)
     check_outputs(outputs or [], scenario_inputs(args, scenario))
     cache = RoadmapCache(args.cache_dir, enabled=not args.no_cache)
     planner = ScenarioPlanner(scenario, cache=cache, roadmap_seed=args.roadmap_seed)
@@ -143,22 +161,13 @@ def run(args: argparse.Namespace) -> int:
 def solve_planner(planner: ScenarioPlanner, args: argparse.Namespace) -> PlannedMission:
     """Solves with the solver flags (see :func:`add_solver_flags`), showing
     progress on a terminal; warns when interrupted."""
+    kwargs = resolve_solver(args, args.settings, SOLVER_FLAGS)
     display = ProgressLine(args.solver)
     try:
-        planned = planner.plan(
-            solver=args.solver,
-            seed=args.seed,
-            time_limit=args.time_limit,
-            generations=args.generations,
-            population=args.population,
-            preset=args.preset,
-            no_improvement=args.no_improvement,
-            max_states=args.max_states,
-            progress=display if display.enabled else None,
-        )
+        planned = planner.plan(**kwargs, progress=display if display.enabled else None)
     except InputError as e:
         if e.field in _ARG_TO_FLAG:
-            raise e.with_field(_ARG_TO_FLAG[e.field]) from None
+            raise solver_input_error(e, args, _ARG_TO_FLAG) from None
         raise
     finally:
         display.clear()

@@ -9,6 +9,7 @@ limit, stuck, a keep-out entered, replanning impossible), 2 on bad input,
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import sys
 import time
@@ -16,7 +17,15 @@ from typing import TextIO
 
 from ..errors import InputError
 from ..planning import RoadmapCache
-from .common import EXIT_INTERRUPTED, EXIT_OK, warn
+from .common import (
+    EXIT_INTERRUPTED,
+    EXIT_OK,
+    add_config_flags,
+    read_config,
+    resolve_solver,
+    solver_input_error,
+    warn,
+)
 from .outputs import Output, check_outputs, write_stdout
 from .plan import add_roadmap_flags, scenario_inputs
 
@@ -88,8 +97,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--robots", type=int, metavar="N", help="other robots (default 0)")
     p.add_argument("--seed", type=int, metavar="N",
                    help="the world's seed: people, robots, replanning (default 1)")  # fmt: skip
-    p.add_argument("--config", metavar="FILE",
-                   help="simulation settings (TOML; see docs/simulation.md)")  # fmt: skip
+    add_config_flags(p)
     p.add_argument("--dt", type=float, metavar="S", help="time step (default 0.1 s)")
     p.add_argument("--max-time", type=float, metavar="S", help="give up after S simulated seconds")
     p.add_argument("--dwell", type=float, metavar="S", help="time spent at each site (default 0)")
@@ -106,9 +114,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--unavailable", action="append", default=[], metavar="SITE@T",
                    help="mark SITE unavailable from time T (s); repeatable")  # fmt: skip
     p.add_argument("--no-replan", action="store_true", help="stop when a site stays blocked")
-    p.add_argument("--solver", choices=["auto", "ga", "exact", "ucs"], default="auto",
+    p.add_argument("--solver", choices=["auto", "ga", "exact", "ucs"],
                    help="solver for the plan and replans (default: auto)")  # fmt: skip
-    p.add_argument("--plan-seed", type=int, default=1, metavar="N",
+    p.add_argument("--plan-seed", type=int, metavar="N",
                    help="the solver's seed (default: 1)")  # fmt: skip
     add_roadmap_flags(p)
     p.add_argument("--animate", metavar="FILE", help="write an animation (GIF)")
@@ -122,8 +130,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def _config(args: argparse.Namespace):
-    from ..sim import SimConfig
-
+    """The SimConfig: the flags, then the settings file's [simulation] and
+    [robot], then the defaults."""
+    settings = read_config(args, args.scenario)
     values = {
         "people": args.people, "robots": args.robots, "seed": args.seed, "dt": args.dt,
         "max_time": args.max_time, "dwell_time": args.dwell, "max_speed": args.max_speed,
@@ -145,9 +154,7 @@ def _config(args: argparse.Namespace):
                 ) from None
         values["unavailable"] = marks
     try:
-        if args.config:
-            return SimConfig.from_toml(args.config, **values)
-        return SimConfig(**values)
+        return settings.sim_config(values)
     except InputError as e:
         if e.field in _FLAGS and not e.path:
             raise e.with_field(_FLAGS[e.field]) from None
@@ -179,10 +186,13 @@ def run(args: argparse.Namespace) -> int:
     ]
     check_outputs(outputs, [args.scenario, args.config])
     config = _config(args)
+    settings = args.settings
     _check_pictures(args)
     scenario = load_scenario(args.scenario)
     for w in scenario.warnings:
         warn(w)
+    if settings.planner:
+        scenario = dataclasses.replace(scenario, planner=settings.planner_settings(scenario.planner))
     check_outputs(outputs, scenario_inputs(args, scenario))
     for item in args.unavailable:
         site = item.partition("@")[0]
@@ -191,9 +201,11 @@ def run(args: argparse.Namespace) -> int:
     try:
         config.check_sites(scenario.site_names)
     except InputError as e:
-        raise (e.with_path(args.config) if args.config else e) from None
-    if args.plan_seed < 0:
-        raise InputError.of("--plan-seed", f"must be >= 0 (got {args.plan_seed})")
+        raise (settings.sim_error(e.field, e.reason) if settings.path else e) from None
+    kwargs = resolve_solver(args, settings, {"solver": "solver", "seed": "plan_seed"})
+    solver, plan_seed = kwargs.pop("solver"), kwargs.pop("seed")
+    if not 0 <= plan_seed <= 2**64 - 1:
+        raise InputError.of("--plan-seed", f"must be between 0 and 2^64 - 1 (got {plan_seed})")
     if args.bag:
         # Fail before the run, not after it.
         from ..export.files import check_writable
@@ -209,13 +221,17 @@ def run(args: argparse.Namespace) -> int:
         line = SimProgressLine()
         try:
             result = simulate(
-                scenario, config, solver=args.solver, plan_seed=args.plan_seed, cache=cache,
+                scenario, config, solver=solver, plan_seed=plan_seed, cache=cache,
                 roadmap_seed=args.roadmap_seed, animate=args.animate, plot=args.plot,
-                log=args.log, progress=line,
+                log=args.log, progress=line, **kwargs,
             )  # fmt: skip
         finally:
             line.clear()
     except InputError as e:
+        if e.field == "robot_radius" and args.robot_radius is None and "radius" in settings.robot:
+            raise settings.robot_error("radius", e.reason) from None
+        if e.field in args.solver_from_file:
+            raise solver_input_error(e, args, {}) from None
         if e.field in _FLAGS and not e.path:
             raise e.with_field(_FLAGS[e.field]) from None
         raise

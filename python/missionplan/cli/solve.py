@@ -7,7 +7,18 @@ import argparse
 
 from ..errors import InputError
 from ..solve import solve
-from .common import EXIT_INTERRUPTED, EXIT_OK, integer, load_problem, number, warn
+from .common import (
+    EXIT_INTERRUPTED,
+    EXIT_OK,
+    add_config_flags,
+    integer,
+    load_problem,
+    number,
+    read_config,
+    resolve_solver,
+    solver_input_error,
+    warn,
+)
 from .interrupt import InterruptGuard
 from .outputs import write_stdout
 from .progress import ProgressLine
@@ -40,11 +51,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--solver",
         choices=["auto", "ga", "exact", "ucs"],
-        default="auto",
         help="solver (default: auto, the exact solver when its state space fits the time limit "
         "or a default budget, else ga)",
     )
-    p.add_argument("--seed", type=integer, default=1, help="random seed, an integer >= 0 (default: 1)")
+    p.add_argument("--seed", type=integer, help="random seed, an integer >= 0 (default: 1)")
     p.add_argument(
         "--time-limit", type=number, metavar="S", help="time limit in seconds (default: none)"
     )
@@ -55,7 +65,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--population", type=integer, metavar="N",
         help="population size (ga; default: the preset's; 1 = local search alone)",
     )  # fmt: skip
-    p.add_argument("--preset", choices=["default", "paper"], default="default", help="GA preset")
+    p.add_argument("--preset", choices=["default", "paper"], help="GA preset (default: default)")
     p.add_argument(
         "--genome-length", type=integer, metavar="N",
         help="genome length (ga; 0 or default: the number of distinct sites the mission names)",
@@ -74,6 +84,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="parallel islands of the default GA (same seed and thread count: same plan)",
     )
     p.add_argument("--json", action="store_true", help="print the result JSON alone on stdout")
+    add_config_flags(p)
     p.set_defaults(run=run)
 
 
@@ -83,26 +94,15 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace, guard: InterruptGuard) -> int:
+    config = read_config(args, args.problem)
+    kwargs = resolve_solver(args, config, {k: k for k in _ARG_TO_FLAG})
     problem = load_problem(args.problem)
     display = ProgressLine(args.solver)
     try:
-        result = solve(
-            problem,
-            solver=args.solver,
-            seed=args.seed,
-            time_limit=args.time_limit,
-            generations=args.generations,
-            population=args.population,
-            preset=args.preset,
-            genome_length=args.genome_length,
-            no_improvement=args.no_improvement,
-            max_states=args.max_states,
-            threads=args.threads,
-            progress=display if display.enabled else None,
-        )
+        result = solve(problem, **kwargs, progress=display if display.enabled else None)
     except InputError as e:
         if e.field in _ARG_TO_FLAG:
-            raise e.with_field(_ARG_TO_FLAG[e.field]) from None
+            raise solver_input_error(e, args, _ARG_TO_FLAG) from None
         if e.field == "mission" and not e.path:  # an unsatisfiable task: the file's fault
             raise e.with_path(args.problem) from None
         raise

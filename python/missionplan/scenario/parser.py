@@ -682,6 +682,8 @@ class _Parser:
             scenario.locations[f"site {name}"] = loc
         for name, loc in self.avoid:
             scenario.locations[f"avoid {name}"] = loc
+        for word, loc in self.planner_seen.items():
+            scenario.locations[f"[planner] {word}"] = loc
         scenario.warnings = warnings
         return scenario
 

@@ -354,39 +354,11 @@ class SimConfig:
 
     @classmethod
     def from_toml(cls, path: str | os.PathLike[str], **overrides: Any) -> SimConfig:
-        """Reads the fields from a TOML file (a ``[simulation]`` table or the
-        top level); ``overrides`` win. Angles in the file are in degrees for
-        ``cone_angle``."""
-        try:
-            with open(path, "rb") as f:
-                data = tomllib.load(f)
-        except tomllib.TOMLDecodeError as e:
-            raise InputError.of("config", str(e), os.fspath(path)) from None
-        except UnicodeDecodeError:
-            raise InputError.of("config", "not a TOML file (not UTF-8 text)", os.fspath(path)) from None
-        except OSError as e:
-            raise InputError.of("config", f"cannot read it: {e.strerror}", os.fspath(path)) from None
-        data = data.get("simulation", data)
-        if not isinstance(data, dict):
-            raise InputError.of("simulation", "expected a table of settings", os.fspath(path))
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(data) - known)
-        if unknown:
-            raise InputError.of(
-                unknown[0], f"unknown simulation setting (known: {', '.join(sorted(known))})",
-                os.fspath(path),
-            )  # fmt: skip
-        if "cone_angle" in data:
-            v = data["cone_angle"]
-            if isinstance(v, bool) or not isinstance(v, int | float):
-                raise InputError.of("cone_angle", f"expected degrees (got {v!r})", os.fspath(path))
-            data["cone_angle"] = math.radians(v)
-        if "person_speed" in data and isinstance(data["person_speed"], list):
-            data["person_speed"] = tuple(data["person_speed"])
-        if "recoveries" in data and isinstance(data["recoveries"], list):
-            data["recoveries"] = tuple(data["recoveries"])
-        data.update(overrides)
-        try:
-            return cls(**data)
-        except InputError as e:
-            raise e.with_path(os.fspath(path)) from None
+        """Reads the fields from a settings file: a ``missionplan.toml``
+        (its ``[simulation]`` and ``[robot]`` sections, see
+        docs/configuration.md) or the older file of simulation settings at
+        the top level; ``overrides`` win. Angles in the file are in degrees
+        for ``cone_angle``."""
+        from ..config import Config
+
+        return Config.load(path).sim_config(overrides)
