@@ -266,6 +266,24 @@ def test_show_says_where_each_setting_came_from(cli, tmp_path, scenario_file):
     assert data["solver"]["seed"] == 4 and data["planner"]["seed"] == 1
 
 
+def test_bench_navigation_takes_robot_and_simulation_settings(cli, tmp_path):
+    from missionplan.cli.bench import _settings
+
+    cfg = tmp_path / "nav.toml"
+    cfg.write_text("[robot]\nmax_speed = 0.6\n[simulation]\npredict_time = 0\ncone_angle = 90\n")
+    values = _settings(_args("bench", "navigation", "--config", cfg))
+    assert values["max_speed"] == 0.6 and values["predict_time"] == 0
+    assert values["cone_angle"] == pytest.approx(SimConfig(cone_angle=1.5707963267948966).cone_angle)
+    status, _, err = cli("bench", "exact", "--config", cfg)
+    assert status == 2 and "only 'bench navigation' takes a settings file" in err
+    cfg.write_text('[solver]\nsolver = "ga"\n')
+    status, _, err = cli("bench", "navigation", "--config", cfg)
+    assert status == 2 and "[solver] solver: bench navigation takes only [robot] and" in err
+    cfg.write_text("[simulation]\npeople = 3\n")
+    status, _, err = cli("bench", "navigation", "--config", cfg)
+    assert status == 2 and "[simulation] people: fixed by the sweep" in err
+
+
 # -- the simulation TOML of before ---------------------------------------------------------
 
 

@@ -54,6 +54,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    "TOML value), e.g. --set predict_time=0; repeatable")  # fmt: skip
     p.add_argument("--models", default="", metavar="LIST",
                    help="navigation: people models (default social-force,walkers)")  # fmt: skip
+    add_config_flags(p, discover=False)
     p.set_defaults(run=run)
 
 
