@@ -306,7 +306,8 @@ class Config:
                     "planner", f"sampler.{kind}", f"unknown sampler{_did_you_mean(kind, SAMPLERS)} "
                     f"(samplers: {', '.join(SAMPLERS)})",
                 )  # fmt: skip
-            if isinstance(w, bool) or not isinstance(w, int | float) or not math.isfinite(w) or w < 0:
+            number = isinstance(w, int | float) and not isinstance(w, bool)
+            if not number or not math.isfinite(w) or w < 0:
                 raise self._error("planner", f"sampler.{kind}",
                                   f"expected a weight >= 0 (got {_show(w)})")  # fmt: skip
             weights[kind] = float(w)

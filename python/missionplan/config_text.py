@@ -154,7 +154,8 @@ def toml_value(v: Any) -> str:
     if isinstance(v, str):
         return json.dumps(v, ensure_ascii=False)
     if dataclasses.is_dataclass(v) and not isinstance(v, type):
-        v = {f.name: getattr(v, f.name) for f in dataclasses.fields(v) if getattr(v, f.name) is not None}
+        v = {f.name: getattr(v, f.name) for f in dataclasses.fields(v)
+             if getattr(v, f.name) is not None}  # fmt: skip
     if isinstance(v, dict):
         if not v:
             return "{}"
@@ -217,8 +218,9 @@ def render_settings(sources: dict[str, dict[str, tuple[Any, str]]]) -> str:
     return "\n".join(out)
 
 
-def effective_settings(config: Config, scenario: Any = None,
-                       flags: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:  # fmt: skip
+def effective_settings(
+    config: Config, scenario: Any = None, flags: dict[str, dict[str, Any]] | None = None
+) -> dict[str, Any]:
     """``{section: {key: (value, where)}}``: flags, then the file, then the
     scenario, then the defaults."""
     flags = flags or {}
@@ -232,6 +234,7 @@ def effective_settings(config: Config, scenario: Any = None,
                        for k, v in config.simulation.items()},  # fmt: skip
     }
     scenario_values: dict[str, dict[str, Any]] = {"robot": {}, "planner": {}}
+    scenario_name = f"scenario {scenario.path}" if getattr(scenario, "path", None) else "scenario"
     if scenario is not None:
         scenario_values["robot"]["radius"] = scenario.robot_radius
         p = scenario.planner
@@ -249,7 +252,7 @@ def effective_settings(config: Config, scenario: Any = None,
             elif key in file_values[section]:
                 result[section][key] = (file_values[section][key], file_name)
             elif key in scenario_values.get(section, {}):
-                result[section][key] = (scenario_values[section][key], "scenario")
+                result[section][key] = (scenario_values[section][key], scenario_name)
             else:
                 result[section][key] = (default, "default")
     return result

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import tomllib
 
 import pytest
@@ -273,7 +274,7 @@ def test_bench_navigation_takes_robot_and_simulation_settings(cli, tmp_path):
     cfg.write_text("[robot]\nmax_speed = 0.6\n[simulation]\npredict_time = 0\ncone_angle = 90\n")
     values = _settings(_args("bench", "navigation", "--config", cfg))
     assert values["max_speed"] == 0.6 and values["predict_time"] == 0
-    assert values["cone_angle"] == pytest.approx(SimConfig(cone_angle=1.5707963267948966).cone_angle)
+    assert values["cone_angle"] == pytest.approx(math.radians(90))
     status, _, err = cli("bench", "exact", "--config", cfg)
     assert status == 2 and "only 'bench navigation' takes a settings file" in err
     cfg.write_text('[solver]\nsolver = "ga"\n')
@@ -293,7 +294,7 @@ def test_old_simulation_toml_still_works(cli, tmp_path, scenario_file):
                    "[unavailable]\nB = 0\n")  # fmt: skip
     c = _sim_config(scenario_file, "--config", old)
     assert (c.max_speed, c.dt, c.robot_radius, c.unavailable) == (0.5, 0.2, 0.25, {"B": 0})
-    assert c.cone_angle == pytest.approx(SimConfig(cone_angle=2.0943951023931953).cone_angle)
+    assert c.cone_angle == pytest.approx(math.radians(120))
     assert SimConfig.from_toml(old) == c
     status, out, err = cli("simulate", scenario_file, "--config", old, "--json", "--no-cache")
     assert status == 0, err

@@ -102,11 +102,12 @@ class Parser(argparse.ArgumentParser):
         self.error(f"unknown option '{name}'{self.suggest_option(name)}")
 
     def suggest_option(self, name: str) -> str:
-        options = [o for o in self._option_string_actions if o.startswith("--") or not name.startswith("--")]
+        long = name.startswith("--")
+        options = [o for o in self._option_string_actions if o.startswith("--") or not long]
         bare = {o.lstrip("-"): o for o in options}
         guess = closest(name.lstrip("-"), list(bare))
         if guess is None:  # a unique prefix (flags are not abbreviated: say which one)
-            prefixed = [o for o in options if o.startswith(name) and name.startswith("--")]
+            prefixed = [o for o in options if o.startswith(name) and long]
             guess = prefixed[0].lstrip("-") if len(prefixed) == 1 else None
         if guess is None:
             return f" (see {self.prog} --help)"
@@ -123,7 +124,9 @@ class Parser(argparse.ArgumentParser):
                 None, f"unknown command '{value}'{hint} (commands: {', '.join(choices)})"
             )
         listed = ", ".join(map(repr, action.choices))
-        raise argparse.ArgumentError(action, f"invalid choice: {value!r} (choose from {listed}){hint}")
+        raise argparse.ArgumentError(
+            action, f"invalid choice: {value!r} (choose from {listed}){hint}"
+        )
 
 
 # -- the configuration file (missionplan.toml) -----------------------------------------
