@@ -165,7 +165,8 @@ class Config:
             home = [s for s in SECTIONS if k in _keys(s) or (s == "simulation" and k in sim_fields)]
             names = [f"[{h}]" for h in home]
             names = ", ".join(names[:-1]) + " or " + names[-1] if len(names) > 1 else "".join(names)
-            where = f"; put it in {names}" if home else _did_you_mean(k, SECTIONS)
+            every = sorted({key for s in SECTIONS for key in _keys(s)})
+            where = f"; put it in {names}" if home else _did_you_mean(k, every)
             raise cfg._error(None, k, f"a setting outside any section{where}")
         for k in data:
             if k not in SECTIONS:
@@ -211,9 +212,13 @@ class Config:
         for n, line in enumerate(self.text_lines, 1):
             m = header.match(line)
             if m:
-                current = m.group(1).strip("\"' ").split(".")[0]
-                if key is None and current == section:
+                parts = [p.strip("\"' ") for p in m.group(1).split(".")]
+                if key is None and parts == [section]:
                     return n
+                inner = parts if section is None else parts[1:] if parts[0] == section else []
+                if key is not None and inner and inner[0] == key:  # [simulation.unavailable]
+                    return n
+                current = parts[0]
                 continue
             if key is not None and current == section and re.match(
                 rf"\s*[\"']?{re.escape(key)}[\"']?\s*[=.]", line

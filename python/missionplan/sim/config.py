@@ -3,17 +3,18 @@
 The scenario language has no section for simulation settings (its parser
 rejects unknown sections), so they live here: a dataclass validated in
 ``__post_init__`` (a bad value raises :class:`~missionplan.InputError`
-naming the parameter), loadable from a TOML file (``SimConfig.from_toml``,
-``missionplan simulate --config sim.toml``) whose keys are the field names.
-The robot's radius comes from the scenario unless ``robot_radius`` is set.
+naming the parameter), loadable from the settings file
+(``SimConfig.from_toml``: the ``[simulation]`` and ``[robot]`` sections of a
+``missionplan.toml``, or the older file of fields at the top level; read by
+:mod:`missionplan.config`). The robot's radius comes from the scenario
+unless ``robot_radius`` is set.
 """
 
 from __future__ import annotations
 
 import math
 import os
-import tomllib
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
