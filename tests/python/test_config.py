@@ -219,10 +219,46 @@ def test_not_toml_exits_2_naming_the_file(cli, spec_file, tmp_path):
     assert "Traceback" not in err
 
 
+def test_route_waits_that_are_not_numbers_are_bad_input(cli, spec_file, tmp_path):
+    """Found by fuzzing the settings file: a route's waits were converted
+    with float() unchecked (ValueError, an internal error, exit 1)."""
+    cfg = tmp_path / "bad.toml"
+    for waits in ('["a"]', "1"):
+        cfg.write_text(f"[[simulation.routes]]\npoints = [[0, 0]]\nwaits = {waits}\n")
+        status, _, err = cli("solve", spec_file, "--config", cfg)
+        assert status == 2 and "route.waits: expected a list of seconds" in err, err
+
+
 def test_lines_are_found_in_the_right_section():
     cfg = "[simulation]\nseed = 2\n\n[solver]\n# a comment\nseed = -3\n"
     with pytest.raises(InputError, match=r"\[solver\] seed: must be >= 0 \(got -3\) \(line 6\)"):
         Config.from_text(cfg, "m.toml")
+    cfg = "[simulation]\ndt = 0.1\n\n[simulation.unavailable]\nA = -1\n"
+    with pytest.raises(InputError, match=r"unavailable\[A\]: must be >= 0 \(got -1\) \(line 4\)"):
+        Config.from_text(cfg, "m.toml")
+    with pytest.raises(InputError, match=r"^m.toml: dt: must be <= 1 \(got 3\) \(line 2\)$"):
+        Config.from_text("people = 1\ndt = 3\n", "m.toml")  # the old format: no section
+
+
+def test_random_settings_files_raise_only_input_errors():
+    """Any value under any key: InputError, never another exception."""
+    import random
+
+    from missionplan.config import SECTIONS, _keys
+
+    values = ["1", "-1", "0", "1.5", "true", '"x"', "[1, 2]", "[]", "{}", "{ a = 1 }", "inf", "nan",
+              "99999999999999999999999", "[[0, 0]]", '[{ points = [[0, 0]], waits = ["a"] }]',
+              "[{ points = 1 }]", '{ uniform = "a" }', "{ A = 1 }", '[0.5, "a"]', '["wait", 1]']  # fmt: skip
+    rng = random.Random(1)
+    for _ in range(3000):
+        section = rng.choice([*SECTIONS, None])
+        keys = _keys(section or "simulation")
+        body = "".join(f"{rng.choice(keys)} = {rng.choice(values)}\n" for _ in range(rng.randint(1, 3)))
+        text = (f"[{section}]\n" if section else "") + body
+        try:
+            Config.from_text(text, "f.toml").sim_config()
+        except InputError:
+            pass
 
 
 # -- config --defaults and --show --------------------------------------------------------

@@ -63,7 +63,10 @@ class Route:
             raise InputError.of("route.points", "a route needs at least one point")
         if self.waits is None:
             self.waits = [0.0] * len(self.points)
-        self.waits = [float(w) for w in self.waits]
+        try:
+            self.waits = [float(w) for w in self.waits]
+        except (TypeError, ValueError):
+            raise InputError.of("route.waits", "expected a list of seconds, one per point") from None
         if len(self.waits) != len(self.points):
             raise InputError.of("route.waits", "expected one wait per point")
         if any(not math.isfinite(w) or w < 0 for w in self.waits):
