@@ -114,6 +114,30 @@ def test_solver_section_reaches_plan_and_simulate(cli, tmp_path, scenario_file):
     assert status == 0 and json.loads(out)["seed"] == 1
 
 
+def test_solver_and_planner_sections_reach_simulate(cli, tmp_path, scenario_file, monkeypatch):
+    """simulate: [solver] seed is the plan's seed (--plan-seed wins), the
+    other [solver] keys go to the solver, [planner] to the roadmap."""
+    import missionplan.sim
+
+    seen = {}
+
+    def fake_simulate(scenario, config, **kwargs):
+        seen.update(kwargs, milestones=scenario.planner.milestones, people=config.people)
+        raise InputError.of("mission", "stop here")
+
+    monkeypatch.setattr(missionplan.sim, "simulate", fake_simulate)
+    (tmp_path / "missionplan.toml").write_text(
+        '[solver]\nsolver = "ga"\nseed = 4\ngenerations = 7\n[planner]\nmilestones = 250\n'
+        "[simulation]\npeople = 2\n"
+    )
+    cli("simulate", scenario_file, "--no-cache")
+    assert (seen["solver"], seen["plan_seed"], seen["generations"]) == ("ga", 4, 7)
+    assert seen["milestones"] == 250 and seen["people"] == 2
+    cli("simulate", scenario_file, "--no-cache", "--plan-seed", "9", "--solver", "exact",
+        "--people", "0")  # fmt: skip
+    assert (seen["solver"], seen["plan_seed"], seen["people"]) == ("exact", 9, 0)
+
+
 # -- finding the file ------------------------------------------------------------------
 
 
