@@ -12,6 +12,7 @@ core compiles missions, verifies plans and runs the memetic genetic algorithm
 """
 
 from ._core import Progress, SolveOptions, SolverResult
+from .config import Config, load_config
 from .errors import InputError, LimitReached, MissionSyntaxError
 from .mission import Mission, Task, compile_mission
 from .planning import PlannedMission, RoadmapCache, ScenarioPlanner, plan_scenario
@@ -38,6 +39,7 @@ except ImportError:  # pragma: no cover
 
 __all__ = [
     "AnyOf",
+    "Config",
     "HistoryEntry",
     "InputError",
     "LimitReached",
@@ -65,6 +67,7 @@ __all__ = [
     "Visit",
     "__version__",
     "compile_mission",
+    "load_config",
     "load_scenario",
     "plan_scenario",
     "solve",
