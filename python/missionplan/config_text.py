@@ -77,6 +77,7 @@ MEANINGS: dict[str, dict[str, str]] = {
         "routes": "given walks: [[simulation.routes]] tables with points, waits, start_time, "
         "loop, speed, kind",
         "min_start_distance": "random walkers start this far from the robot (m)",
+        "destination_clearance": "random walkers stop only where the walls are this far (m)",
         "people_model": "how people walk: social-force or walkers",
         "inattentive": "share of people (0-1) who do not see the robot",
         "sf_tau": "social force: relaxation time towards the preferred velocity (s)",
@@ -182,13 +183,12 @@ def render_defaults() -> str:
         "# Lines starting with '# key =' are not set: uncomment one to set it.",
         "",
     ]
-    for section, meanings in MEANINGS.items():
+    for section, defaults in values.items():
         out.append(f"[{section}]")
         if section == "planner":
             out.append("# Set here, these replace the scenario's own [planner] entries.")
-        for key, meaning in meanings.items():
-            out.append(f"# {meaning}")
-            default = values[section][key]
+        for key, default in defaults.items():
+            out.append(f"# {MEANINGS[section].get(key, 'see docs/configuration.md')}")
             if (section, key) in _UNSET:
                 example = _UNSET[(section, key)]
                 if isinstance(example, str):

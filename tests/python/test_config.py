@@ -299,10 +299,11 @@ def test_defaults_round_trip(cli):
     assert cfg.planner_settings() == PlannerSettings()
     assert cfg.planner == {} and "radius" not in cfg.robot  # the scenario's stay in force
     # Every setting is there, with its meaning, set or commented out.
-    from missionplan.config_text import MEANINGS
+    from missionplan.config_text import MEANINGS, default_values
 
-    for section, keys in MEANINGS.items():
+    for section, keys in default_values().items():
         for key in keys:
+            assert key in MEANINGS[section], f"no meaning for [{section}] {key}"
             assert f"\n{key} = " in out or f"\n# {key} = " in out, (section, key)
 
 
