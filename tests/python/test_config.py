@@ -62,6 +62,22 @@ def test_solver_precedence_flag_then_file_then_default(cli, spec_file, tmp_path)
     assert status == 0 and d["seed"] == 9 and d["solver"] == "ga"
 
 
+def test_a_setting_in_the_file_gives_the_plan_its_flag_gives(cli, write_json, tmp_path):
+    """Reproducibility: [solver] seed = 5 is --seed 5 (same plan, same cost,
+    same evaluations)."""
+    from conftest import grid_problem
+
+    path = write_json(grid_problem(10))
+    flags = ["--solver", "ga", "--generations", "20"]
+    status, out, _ = cli("solve", path, "--json", *flags, "--seed", "5")
+    by_flag = json.loads(out)
+    (tmp_path / "missionplan.toml").write_text("[solver]\nseed = 5\n")
+    status, out, _ = cli("solve", path, "--json", *flags)
+    by_file = json.loads(out)
+    for key in ("plan", "cost", "seed", "evaluations"):
+        assert by_file[key] == by_flag[key], key
+
+
 def test_planner_precedence(tmp_path):
     """[planner]: --roadmap-seed beats the file, which beats the scenario's
     [planner], which beats the default."""

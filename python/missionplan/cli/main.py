@@ -6,7 +6,9 @@ unknown site, an unsatisfiable task) or output that could not be written, 1
 an internal error, 130 stopped by Ctrl-C: ``solve`` and ``plan`` first print
 the best plan so far (``"interrupted": true``), as ``missionplan-cli`` does
 (cli/interrupt.py). Bad input never prints a traceback: one line
-``missionplan: error: <where>: <reason>`` on stderr.
+``missionplan: error: <where>: <reason>`` on stderr; an unknown flag or
+command gets a "did you mean" (cli/common.py). Settings not given as flags
+come from missionplan.toml (docs/configuration.md).
 """
 
 from __future__ import annotations
