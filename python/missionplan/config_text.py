@@ -42,7 +42,7 @@ MEANINGS: dict[str, dict[str, str]] = {
         "preset": "GA preset: default, or paper (the paper's GA exactly)",
         "genome_length": "GA genome length (default: the sites the mission names)",
         "no_improvement": "stop the GA after this many generations without improvement",
-        "max_states": "the exact solvers give up after storing this many states",
+        "max_states": "the exact solvers give up after storing this many states (default 20,000,000)",
         "threads": "parallel islands of the default GA (same seed and threads: same plan)",
     },
     "simulation": {
@@ -107,17 +107,18 @@ MEANINGS: dict[str, dict[str, str]] = {
         "record_every": "log every n-th step (events are always logged)",
     },
 }
-# Settings with no default value, shown commented out, with what "unset" means.
-_UNSET = {
-    ("robot", "radius"): "the scenario's",
-    ("solver", "time_limit"): 10.0,
-    ("solver", "generations"): 150,
-    ("solver", "population"): 50,
-    ("solver", "genome_length"): 0,
-    ("solver", "no_improvement"): 50,
-    ("solver", "max_states"): 1000000,
-    ("solver", "threads"): 1,
-    ("simulation", "max_time"): 600.0,
+# Settings with no default value, shown commented out: an example value and
+# what "not set" means.
+_UNSET: dict[tuple[str, str], tuple[Any, str]] = {
+    ("robot", "radius"): (0.3, "the scenario's 'robot radius'"),
+    ("solver", "time_limit"): (10.0, "no limit"),
+    ("solver", "generations"): (150, "the preset's"),
+    ("solver", "population"): (50, "the preset's"),
+    ("solver", "genome_length"): (0, "the distinct sites the mission names"),
+    ("solver", "no_improvement"): (50, "off"),
+    ("solver", "max_states"): (1000000, "20,000,000, the exact solvers' default"),
+    ("solver", "threads"): (1, "1"),
+    ("simulation", "max_time"): (600.0, "3 x the plan's cost / max_speed + 120 s"),
 }
 _BARE_KEY = re.compile(r"[A-Za-z0-9_-]+")
 
@@ -190,11 +191,8 @@ def render_defaults() -> str:
         for key, default in defaults.items():
             out.append(f"# {MEANINGS[section].get(key, 'see docs/configuration.md')}")
             if (section, key) in _UNSET:
-                example = _UNSET[(section, key)]
-                if isinstance(example, str):
-                    out.append(f"# {key} =   (not set: {example})")
-                else:
-                    out.append(f"# {key} = {toml_value(example)}   (not set by default)")
+                example, unset = _UNSET[(section, key)]
+                out.append(f"# {key} = {toml_value(example)}   (not set: {unset})")
             elif section == "planner":
                 out.append(f"# {key} = {toml_value(default)}")
             else:
@@ -211,7 +209,8 @@ def render_settings(sources: dict[str, dict[str, tuple[Any, str]]]) -> str:
         out.append(f"[{section}]")
         for key, (value, where) in keys.items():
             if value is None:
-                out.append(f"# {key} is not set ({where})")
+                unset = _UNSET.get((section, key), (None, "none"))[1]
+                out.append(f"# {key} is not set ({where}: {unset})")
             else:
                 out.append(f"{key} = {toml_value(value)}  # {where}")
         out.append("")
