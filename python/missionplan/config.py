@@ -195,11 +195,10 @@ class Config:
         candidates = _keys(what)
         if what == "simulation":  # the robot's keys too, as the old format had them
             candidates += tuple(ROBOT_FIELDS.values())
-        hint = _did_you_mean(key, candidates)
-        if not hint:
-            home = [s for s in SECTIONS if s != section and key in _keys(s)]
-            hint = (f"; it belongs in [{home[0]}]" if home
-                    else " (every setting: missionplan config --defaults)")  # fmt: skip
+        # A key of another section first, then a near one of this section.
+        home = [s for s in SECTIONS if s != what and key in _keys(s)]
+        hint = f"; it belongs in [{home[0]}]" if home else _did_you_mean(key, candidates)
+        hint = hint or " (every setting: missionplan config --defaults)"
         return self._error(section, key, f"unknown {what} setting{hint}")
 
     # -- messages ---------------------------------------------------------------

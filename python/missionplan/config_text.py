@@ -42,7 +42,7 @@ MEANINGS: dict[str, dict[str, str]] = {
         "preset": "GA preset: default, or paper (the paper's GA exactly)",
         "genome_length": "GA genome length (default: the sites the mission names)",
         "no_improvement": "stop the GA after this many generations without improvement",
-        "max_states": "the exact solvers give up after storing this many states (default 20,000,000)",
+        "max_states": "exact solvers give up after storing this many states (default 20,000,000)",
         "threads": "parallel islands of the default GA (same seed and threads: same plan)",
     },
     "simulation": {
