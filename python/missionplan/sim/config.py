@@ -3,17 +3,18 @@
 The scenario language has no section for simulation settings (its parser
 rejects unknown sections), so they live here: a dataclass validated in
 ``__post_init__`` (a bad value raises :class:`~missionplan.InputError`
-naming the parameter), loadable from a TOML file (``SimConfig.from_toml``,
-``missionplan simulate --config sim.toml``) whose keys are the field names.
-The robot's radius comes from the scenario unless ``robot_radius`` is set.
+naming the parameter), loadable from the settings file
+(``SimConfig.from_toml``: the ``[simulation]`` and ``[robot]`` sections of a
+``missionplan.toml``, or the older file of fields at the top level; read by
+:mod:`missionplan.config`). The robot's radius comes from the scenario
+unless ``robot_radius`` is set.
 """
 
 from __future__ import annotations
 
 import math
 import os
-import tomllib
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -62,7 +63,10 @@ class Route:
             raise InputError.of("route.points", "a route needs at least one point")
         if self.waits is None:
             self.waits = [0.0] * len(self.points)
-        self.waits = [float(w) for w in self.waits]
+        try:
+            self.waits = [float(w) for w in self.waits]
+        except (TypeError, ValueError):
+            raise InputError.of("route.waits", "expected a list of seconds, one per point") from None
         if len(self.waits) != len(self.points):
             raise InputError.of("route.waits", "expected one wait per point")
         if any(not math.isfinite(w) or w < 0 for w in self.waits):
@@ -357,39 +361,11 @@ class SimConfig:
 
     @classmethod
     def from_toml(cls, path: str | os.PathLike[str], **overrides: Any) -> SimConfig:
-        """Reads the fields from a TOML file (a ``[simulation]`` table or the
-        top level); ``overrides`` win. Angles in the file are in degrees for
-        ``cone_angle``."""
-        try:
-            with open(path, "rb") as f:
-                data = tomllib.load(f)
-        except tomllib.TOMLDecodeError as e:
-            raise InputError.of("config", str(e), os.fspath(path)) from None
-        except UnicodeDecodeError:
-            raise InputError.of("config", "not a TOML file (not UTF-8 text)", os.fspath(path)) from None
-        except OSError as e:
-            raise InputError.of("config", f"cannot read it: {e.strerror}", os.fspath(path)) from None
-        data = data.get("simulation", data)
-        if not isinstance(data, dict):
-            raise InputError.of("simulation", "expected a table of settings", os.fspath(path))
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(data) - known)
-        if unknown:
-            raise InputError.of(
-                unknown[0], f"unknown simulation setting (known: {', '.join(sorted(known))})",
-                os.fspath(path),
-            )  # fmt: skip
-        if "cone_angle" in data:
-            v = data["cone_angle"]
-            if isinstance(v, bool) or not isinstance(v, int | float):
-                raise InputError.of("cone_angle", f"expected degrees (got {v!r})", os.fspath(path))
-            data["cone_angle"] = math.radians(v)
-        if "person_speed" in data and isinstance(data["person_speed"], list):
-            data["person_speed"] = tuple(data["person_speed"])
-        if "recoveries" in data and isinstance(data["recoveries"], list):
-            data["recoveries"] = tuple(data["recoveries"])
-        data.update(overrides)
-        try:
-            return cls(**data)
-        except InputError as e:
-            raise e.with_path(os.fspath(path)) from None
+        """Reads the fields from a settings file: a ``missionplan.toml``
+        (its ``[simulation]`` and ``[robot]`` sections, see
+        docs/configuration.md) or the older file of simulation settings at
+        the top level; ``overrides`` win. Angles in the file are in degrees
+        for ``cone_angle``."""
+        from ..config import Config
+
+        return Config.load(path).sim_config(overrides)
