@@ -15,7 +15,7 @@ APT_PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev
 )
-PY_PACKAGES=(scikit-build-core pybind11 numpy pytest hypothesis cmake ninja pillow pyyaml matplotlib jsonschema rosbags)
+PY_PACKAGES=(scikit-build-core pybind11 numpy pytest hypothesis cmake ninja pillow pyyaml matplotlib jsonschema rosbags mypy)
 
 log() { printf '== %s\n' "$*" >&2; }
 

@@ -260,3 +260,140 @@ def solve(
     progress: Callable[[Progress], Any] | None = None,
     stop: StoppingCriterion | None = None,
 ) -> SolverResult: ...
+
+# -- geometry (cpp/geometry: FCL workspace, OMPL roadmap, cost matrices) --------
+
+_Point = tuple[float, float] | Sequence[float]
+
+class Workspace:
+    """The robot's 2-D world: map bounds, a disc robot, static obstacles (FCL)
+    and keep-out regions. Grid cell (i, j) covers x in [ox + j*res, ...),
+    y in [oy + i*res, ...): row 0 is at the bottom."""
+
+    def __init__(self, bounds: Sequence[float], robot_radius: float) -> None: ...
+    def add_occupancy_grid(
+        self, grid: npt.NDArray[Any], resolution: float, origin: _Point = (0.0, 0.0)
+    ) -> int: ...
+    def add_box(self, xmin: float, ymin: float, xmax: float, ymax: float) -> None: ...
+    def add_polygon(self, points: Sequence[_Point]) -> int: ...
+    def add_keepout_disc(self, center: _Point, radius: float) -> None: ...
+    def add_keepout_grid(
+        self, grid: npt.NDArray[Any], resolution: float, origin: _Point = (0.0, 0.0)
+    ) -> None: ...
+    def is_valid(self, x: float, y: float) -> bool: ...
+    def clearance(self, x: float, y: float) -> float: ...
+    def motion_valid(self, a: _Point, b: _Point) -> bool: ...
+    def in_keepout(self, x: float, y: float) -> bool: ...
+    def segments_enter_keepout(
+        self, a: Sequence[_Point] | npt.NDArray[np.float64],
+        b: Sequence[_Point] | npt.NDArray[np.float64],
+        discs: Sequence[tuple[float, float, float]] = (),
+    ) -> npt.NDArray[np.bool_]: ...  # fmt: skip
+    @property
+    def bounds(self) -> tuple[float, float, float, float]: ...
+    @property
+    def keepout_rects(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def keepout_discs(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def robot_radius(self) -> float: ...
+    @property
+    def num_obstacle_shapes(self) -> int: ...
+    @property
+    def obstacle_boxes(self) -> npt.NDArray[np.float64]: ...
+
+class RoadmapParams:
+    """Settings of the roadmap build (OMPL PRM, mixture sampler)."""
+
+    def __init__(
+        self, *, milestones: int = 1000, k_neighbors: int = 10, star: bool = False,
+        uniform_weight: float = 0.5, bridge_weight: float = 0.3, gaussian_weight: float = 0.2,
+        obstacle_weight: float = 0.0, sampler_stddev: float = 0.0, sampler_attempts: int = 20,
+        expansion_milestones: int = 2000, expansion_step: int = 100, bridge_attempts: int = 30,
+        seed: int = 1,
+    ) -> None: ...  # fmt: skip
+    milestones: int
+    k_neighbors: int
+    star: bool
+    uniform_weight: float
+    bridge_weight: float
+    gaussian_weight: float
+    obstacle_weight: float
+    sampler_stddev: float
+    sampler_attempts: int
+    expansion_milestones: int
+    expansion_step: int
+    bridge_attempts: int
+    seed: int
+    def validate(self) -> None: ...
+
+class Roadmap:
+    """A roadmap as plain data: vertices (N, 2), edges (M, 2), their lengths."""
+
+    def __init__(
+        self, vertices: npt.ArrayLike, edges: npt.ArrayLike, lengths: npt.ArrayLike | None = None
+    ) -> None: ...
+    @property
+    def vertices(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def edges(self) -> npt.NDArray[np.int64]: ...
+    @property
+    def edge_lengths(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def num_vertices(self) -> int: ...
+    @property
+    def num_edges(self) -> int: ...
+    @property
+    def stats(self) -> dict[str, Any]: ...
+    def component_labels(self) -> npt.NDArray[np.int32]: ...
+    def save(self, path: str) -> None: ...
+    @staticmethod
+    def load(path: str) -> Roadmap: ...
+    def to_bytes(self) -> bytes: ...
+    @staticmethod
+    def from_bytes(data: bytes) -> Roadmap: ...
+
+class CostMatrixResult:
+    """Travel costs and leg paths: start_costs (n), costs (n, n),
+    start_paths[i] (S -> i) and paths[i][j] (i -> j) as (P, 2) arrays."""
+
+    @property
+    def names(self) -> list[str]: ...
+    @property
+    def start_costs(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def costs(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def start_paths(self) -> list[npt.NDArray[np.float64]]: ...
+    @property
+    def paths(self) -> list[list[npt.NDArray[np.float64]]]: ...
+    @property
+    def avoided(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def start_reachable(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def reachable(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def seconds(self) -> float: ...
+    @property
+    def num_sites(self) -> int: ...
+
+def build_roadmap(
+    workspace: Workspace, params: RoadmapParams, required_points: Sequence[_Point],
+    names: Sequence[str] | None = None,
+) -> Roadmap: ...  # fmt: skip
+def check_roadmap(
+    roadmap: Roadmap, workspace: Workspace, edge_samples: int = 0,
+    required_points: Sequence[_Point] | None = None, names: Sequence[str] | None = None,
+) -> str: ...  # fmt: skip
+def connect_by_grid(
+    roadmap: Roadmap, workspace: Workspace, required_points: Sequence[_Point],
+    names: Sequence[str], cell: float, max_nodes: int = 4000000,
+) -> tuple[Roadmap, list[str]]: ...  # fmt: skip
+def compute_costs(
+    workspace: Workspace, roadmap: Roadmap, start: _Point,
+    sites: Mapping[str, _Point] | Sequence[tuple[str, _Point]], *, k_attach: int = 10,
+    shortcut: bool = True, tighten: bool = True, avoid: Sequence[str] = (),
+    avoid_radius: float = 0.0, keepout_discs: Sequence[tuple[float, float, float]] = (),
+    threads: int = 0,
+) -> CostMatrixResult: ...  # fmt: skip
