@@ -50,8 +50,10 @@ def main(argv: list[str] | None = None) -> int:
     sc = load_scenario(args.scenario)
     t0 = time.perf_counter()
     planned = ScenarioPlanner(sc).plan(seed=1)
-    print(f"plan: {' '.join(planned.plan)} (cost {planned.cost:.1f} m), "
-          f"made in {time.perf_counter() - t0:.2f} s (not timed below)")  # fmt: skip
+    print(
+        f"plan: {' '.join(planned.plan)} (cost {planned.cost:.1f} m), "
+        f"made in {time.perf_counter() - t0:.2f} s (not timed below)"
+    )
     out_dir = args.keep or tempfile.mkdtemp(prefix="mp_anim_")
     os.makedirs(out_dir, exist_ok=True)
     rows = []
@@ -69,23 +71,36 @@ def main(argv: list[str] | None = None) -> int:
         t_plot = time.perf_counter() - t0
         with Image.open(gif) as im:
             size = im.size
-        rows.append({
-            "seed": seed, "people": args.people, "sim_time_s": round(run.metrics.time, 1),
-            "simulate_s": round(t_sim, 3), "loop_s": round(run.metrics.wall_time, 3),
-            "animate_s": round(t_anim, 3), "plot_s": round(t_plot, 3), "frames": frames,
-            "width_px": size[0], "height_px": size[1], "gif_kb": round(os.path.getsize(gif) / 1024),
-            "ratio": round(t_anim / t_sim, 2),
-        })  # fmt: skip
+        rows.append(
+            {
+                "seed": seed,
+                "people": args.people,
+                "sim_time_s": round(run.metrics.time, 1),
+                "simulate_s": round(t_sim, 3),
+                "loop_s": round(run.metrics.wall_time, 3),
+                "animate_s": round(t_anim, 3),
+                "plot_s": round(t_plot, 3),
+                "frames": frames,
+                "width_px": size[0],
+                "height_px": size[1],
+                "gif_kb": round(os.path.getsize(gif) / 1024),
+                "ratio": round(t_anim / t_sim, 2),
+            }
+        )
         r = rows[-1]
-        print(f"seed {seed}: simulate {t_sim:.2f} s (loop {r['loop_s']:.2f} s, "
-              f"{r['sim_time_s']:.0f} s simulated); animation {t_anim:.2f} s "
-              f"({frames} frames, {size[0]}x{size[1]} px, {r['gif_kb']} kB) = "
-              f"{r['ratio']:.2f}x the simulation; plot {t_plot:.2f} s")  # fmt: skip
+        print(
+            f"seed {seed}: simulate {t_sim:.2f} s (loop {r['loop_s']:.2f} s, "
+            f"{r['sim_time_s']:.0f} s simulated); animation {t_anim:.2f} s "
+            f"({frames} frames, {size[0]}x{size[1]} px, {r['gif_kb']} kB) = "
+            f"{r['ratio']:.2f}x the simulation; plot {t_plot:.2f} s"
+        )
     sim = sum(r["simulate_s"] for r in rows)
     anim = sum(r["animate_s"] for r in rows)
     ratio = anim / sim
-    print(f"overall: writing the animation takes {ratio:.2f}x the simulation "
-          f"(target <= {TARGET:g}x): {'OK' if ratio <= TARGET else 'ABOVE'}")  # fmt: skip
+    print(
+        f"overall: writing the animation takes {ratio:.2f}x the simulation "
+        f"(target <= {TARGET:g}x): {'OK' if ratio <= TARGET else 'ABOVE'}"
+    )
     if not args.keep:
         print(f"(pictures in {out_dir})")
     if args.csv:

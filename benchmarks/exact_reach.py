@@ -96,22 +96,49 @@ def main() -> int:
                 if r.valid and r.cost < best:
                     best, tour = r.cost, tsplib.tour_cost_of_plan(inst, start, r.plan)
             auto = missionplan.solve(tsplib.gtsp_problems(inst)[0][1]).solver
-            rows.append({"problem": name, "kind": "gtsp", "sites": inst.dimension, "max_atoms": "",
-                         "optimum": row["value"], "exact_cost": best, "tour_cost": tour, "states": states,
-                         "time_s": round(total, 3), "auto_picks": auto})  # fmt: skip
-            print(f"{name:>12}: exact {best:g} (tour {tour}, known optimum {row['value']}), "
-                  f"{states} states, {total:.2f} s; auto picks {auto}", flush=True)  # fmt: skip
+            rows.append(
+                {
+                    "problem": name,
+                    "kind": "gtsp",
+                    "sites": inst.dimension,
+                    "max_atoms": "",
+                    "optimum": row["value"],
+                    "exact_cost": best,
+                    "tour_cost": tour,
+                    "states": states,
+                    "time_s": round(total, 3),
+                    "auto_picks": auto,
+                }
+            )
+            print(
+                f"{name:>12}: exact {best:g} (tour {tour}, known optimum {row['value']}), "
+                f"{states} states, {total:.2f} s; auto picks {auto}",
+                flush=True,
+            )
     for seed in range(1, args.missions + 1):
         problem = staged_mission(100, seed)
         atoms = max(len(t.atoms) for t in problem.mission.tasks)
         r, dt = run(problem, "exact")
         auto = missionplan.solve(problem).solver
-        rows.append({"problem": f"staged14-100-s{seed}", "kind": "staged", "sites": 100, "max_atoms": atoms,
-                     "optimum": "", "exact_cost": r.cost, "tour_cost": "", "states": r.states,
-                     "time_s": round(dt, 3), "auto_picks": auto})  # fmt: skip
-        print(f"staged14-100-s{seed}: {len(problem.mission.tasks)} tasks of <= {atoms} atoms, exact {r.cost:.3f} "
-              f"({'optimal' if r.optimal else r.stop_reason}), {r.states} states, {dt:.3f} s; auto picks {auto}",
-              flush=True)  # fmt: skip
+        rows.append(
+            {
+                "problem": f"staged14-100-s{seed}",
+                "kind": "staged",
+                "sites": 100,
+                "max_atoms": atoms,
+                "optimum": "",
+                "exact_cost": r.cost,
+                "tour_cost": "",
+                "states": r.states,
+                "time_s": round(dt, 3),
+                "auto_picks": auto,
+            }
+        )
+        print(
+            f"staged14-100-s{seed}: {len(problem.mission.tasks)} tasks of <= {atoms} atoms, exact {r.cost:.3f} "
+            f"({'optimal' if r.optimal else r.stop_reason}), {r.states} states, {dt:.3f} s; auto picks {auto}",
+            flush=True,
+        )
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with open(out, "w", newline="") as f:

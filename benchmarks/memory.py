@@ -60,8 +60,15 @@ def formula_rows(cli: str, tmp: Path, sizes: list[int]) -> list[dict]:
             mission = f" {op} ".join(f"S{i % 3}" for i in range(m))
             path = problem(tmp / f"f{op == '|'}{m}.json", 3, mission)
             mb, s = peak([cli, "solve", str(path), "--solver", "ga", "--generations", "5"])
-            rows.append({"series": f"formula '{op}' chain", "size": m, "unit": "operands",
-                         "peak_mb": mb, "seconds": s})  # fmt: skip
+            rows.append(
+                {
+                    "series": f"formula '{op}' chain",
+                    "size": m,
+                    "unit": "operands",
+                    "peak_mb": mb,
+                    "seconds": s,
+                }
+            )
     return rows
 
 
@@ -103,8 +110,15 @@ def milestone_rows(tmp: Path, sizes: list[int]) -> list[dict]:
     scenario = ROOT / "examples" / "office_mission7.mission"
     for n in sizes:
         mb, s = peak([sys.executable, "-c", MILESTONES_CHILD, str(scenario), str(n)])
-        rows.append({"series": "roadmap (office map)", "size": n, "unit": "milestones",
-                     "peak_mb": mb, "seconds": s})  # fmt: skip
+        rows.append(
+            {
+                "series": "roadmap (office map)",
+                "size": n,
+                "unit": "milestones",
+                "peak_mb": mb,
+                "seconds": s,
+            }
+        )
     return rows
 
 
@@ -129,8 +143,15 @@ def map_rows(tmp: Path, sides: list[int]) -> list[dict]:
         d = tmp / f"map{side}"
         d.mkdir()
         mb, s = peak([sys.executable, "-c", MAP_CHILD, str(d), str(side)])
-        rows.append({"series": "map image (grey PNG)", "size": side * side, "unit": "pixels",
-                     "peak_mb": mb, "seconds": s})  # fmt: skip
+        rows.append(
+            {
+                "series": "map image (grey PNG)",
+                "size": side * side,
+                "unit": "pixels",
+                "peak_mb": mb,
+                "seconds": s,
+            }
+        )
     return rows
 
 

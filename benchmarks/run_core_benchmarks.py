@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import csv
 import io
+import itertools
 import os
 import platform
 import shutil
@@ -37,18 +38,51 @@ PROGRAMS = ("verifier", "ga", "exact")
 
 # Arguments for each program: full run and --quick run.
 FULL = {
-    "verifier": ["--lengths", "10,30,100,300,1000", "--min-time", "0.2", "--reps", "5", "--plans", "256"],
+    "verifier": [
+        "--lengths",
+        "10,30,100,300,1000",
+        "--min-time",
+        "0.2",
+        "--reps",
+        "5",
+        "--plans",
+        "256",
+    ],
     "ga": ["--sizes", "10,20,30,50,70,100", "--seeds", "5", "--preset", "paper", "--repeats", "3"],
-    "ga_default": ["--sizes", "10,20,30,50,70,100", "--seeds", "5", "--preset", "default", "--repeats", "3"],
+    "ga_default": [
+        "--sizes",
+        "10,20,30,50,70,100",
+        "--seeds",
+        "5",
+        "--preset",
+        "default",
+        "--repeats",
+        "3",
+    ],
     "exact": ["--max-states", "5000000", "--time-limit", "20", "--repeats", "3"],
 }
 QUICK = {
-    "verifier": ["--lengths", "10,30,100,300,1000", "--min-time", "0.05", "--reps", "1", "--plans", "64"],
+    "verifier": [
+        "--lengths",
+        "10,30,100,300,1000",
+        "--min-time",
+        "0.05",
+        "--reps",
+        "1",
+        "--plans",
+        "64",
+    ],
     "ga": ["--sizes", "10,50,100", "--seeds", "3", "--preset", "paper", "--repeats", "1"],
     "ga_default": ["--sizes", "10,50,100", "--seeds", "3", "--preset", "default", "--repeats", "1"],
     "exact": [
-        "--sizes", "4,6,8,10,12,14,16,20,30,40",
-        "--max-states", "1000000", "--time-limit", "3", "--repeats", "1",
+        "--sizes",
+        "4,6,8,10,12,14,16,20,30,40",
+        "--max-states",
+        "1000000",
+        "--time-limit",
+        "3",
+        "--repeats",
+        "1",
     ],
 }
 
@@ -70,10 +104,20 @@ def find_tool(name: str) -> str:
 
 def build(build_dir: Path, jobs: int) -> Path:
     cmake = find_tool("cmake")
-    configure = [cmake, "-S", str(ROOT), "-B", str(build_dir), "-DCMAKE_BUILD_TYPE=Release",
-                 "-DMISSIONPLAN_BUILD_PYTHON=OFF", "-DMISSIONPLAN_BUILD_TESTS=OFF",
-                 "-DMISSIONPLAN_BUILD_BENCHMARKS=ON"]
-    if not (build_dir / "CMakeCache.txt").exists() and (shutil.which("ninja") or (ROOT / ".venv/bin/ninja").exists()):
+    configure = [
+        cmake,
+        "-S",
+        str(ROOT),
+        "-B",
+        str(build_dir),
+        "-DCMAKE_BUILD_TYPE=Release",
+        "-DMISSIONPLAN_BUILD_PYTHON=OFF",
+        "-DMISSIONPLAN_BUILD_TESTS=OFF",
+        "-DMISSIONPLAN_BUILD_BENCHMARKS=ON",
+    ]
+    if not (build_dir / "CMakeCache.txt").exists() and (
+        shutil.which("ninja") or (ROOT / ".venv/bin/ninja").exists()
+    ):
         configure[1:1] = ["-G", "Ninja"]
     print("+", " ".join(configure), flush=True)
     subprocess.run(configure, check=True, stdout=subprocess.DEVNULL)
@@ -92,15 +136,17 @@ def one_core_prefix(enabled: bool) -> list[str]:
 
 
 def load() -> str:
-    return "%.2f %.2f %.2f" % os.getloadavg()
+    return "{:.2f} {:.2f} {:.2f}".format(*os.getloadavg())
 
 
 def run(cmd: list[str], log: list[str]) -> tuple[list[dict[str, str]], str]:
     before = load()
     t0 = time.monotonic()
     print("+", " ".join(cmd), flush=True)
-    out = subprocess.run(cmd, check=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    log.append(f"{' '.join(cmd)}\n    {time.monotonic() - t0:.1f} s, load average before {before}, after {load()}")
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True)
+    log.append(
+        f"{' '.join(cmd)}\n    {time.monotonic() - t0:.1f} s, load average before {before}, after {load()}"
+    )
     return list(csv.DictReader(io.StringIO(out.stdout))), out.stdout
 
 
@@ -116,10 +162,14 @@ def machine_description() -> str:
                 cpus = value.strip()
     except OSError:
         pass
-    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
-                            capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--", "cpp", "CMakeLists.txt"],
-                           capture_output=True, text=True).stdout.splitlines()
+    commit = subprocess.run(
+        ["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True, text=True
+    ).stdout.strip()
+    dirty = subprocess.run(
+        ["git", "-C", str(ROOT), "status", "--porcelain", "--", "cpp", "CMakeLists.txt"],
+        capture_output=True,
+        text=True,
+    ).stdout.splitlines()
     tree = f"{len(dirty)} uncommitted change(s) in cpp/" if dirty else "core sources as committed"
     return f"CPU: {model}, {cpus} logical CPUs; {platform.system()} {platform.release()}; commit {commit}, {tree}"
 
@@ -134,18 +184,47 @@ MARKDOWN = False  # set by main() while writing summary.md
 def table(headers: list[str], rows: list[list[str]]) -> str:
     if MARKDOWN:
         right = "|".join(" --- " if i == 0 else " ---: " for i in range(len(headers)))
-        return "\n".join([f"| {' | '.join(headers)} |", f"|{right}|", *(f"| {' | '.join(r)} |" for r in rows)])
-    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(headers)]
-    line = lambda cells: "  ".join(c.rjust(w) for c, w in zip(cells, widths))  # noqa: E731
+        return "\n".join(
+            [f"| {' | '.join(headers)} |", f"|{right}|", *(f"| {' | '.join(r)} |" for r in rows)]
+        )
+    widths = [
+        max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(headers)
+    ]
+    line = lambda cells: "  ".join(c.rjust(w) for c, w in zip(cells, widths))
     return "\n".join([line(headers), line(["-" * w for w in widths]), *map(line, rows)])
 
 
 def verifier_summary(rows):
-    out = [[r["mission"], r["sites"], r["tasks"], r["length"], f"{float(r['incremental_per_s']):,.0f}",
-            f"{float(r['reference_per_s']):,.0f}", f"{float(r['ratio']):.1f}", r["mean_tasks_completed"],
-            r["valid_fraction"], r["mismatches"]] for r in rows]
-    return table(["mission", "sites", "tasks", "length", "incremental/s", "Algorithm 2/s", "ratio",
-                  "tasks done", "valid", "mismatches"], out)
+    out = [
+        [
+            r["mission"],
+            r["sites"],
+            r["tasks"],
+            r["length"],
+            f"{float(r['incremental_per_s']):,.0f}",
+            f"{float(r['reference_per_s']):,.0f}",
+            f"{float(r['ratio']):.1f}",
+            r["mean_tasks_completed"],
+            r["valid_fraction"],
+            r["mismatches"],
+        ]
+        for r in rows
+    ]
+    return table(
+        [
+            "mission",
+            "sites",
+            "tasks",
+            "length",
+            "incremental/s",
+            "Algorithm 2/s",
+            "ratio",
+            "tasks done",
+            "valid",
+            "mismatches",
+        ],
+        out,
+    )
 
 
 def ga_groups(rows):
@@ -162,12 +241,35 @@ def ga_summary(rows):
         walls = [float(r["wall_s"]) for r in rs]
         valid = sum(int(r["valid"]) for r in rs)
         tasks = statistics.mean(int(r["tasks_completed"]) for r in rs)
-        out.append([shape, str(n), rs[0]["tasks"], f"{statistics.median(cpus) * 1e3:.1f}",
-                    f"{min(cpus) * 1e3:.1f}", f"{max(cpus) * 1e3:.1f}", f"{statistics.median(walls) * 1e3:.1f}",
-                    f"{statistics.median(int(r['evaluations']) for r in rs):.0f}", f"{valid}/{len(rs)}",
-                    f"{tasks:.1f}"])
-    return table(["shape", "sites", "tasks", "median ms", "min ms", "max ms", "median wall ms", "evaluations",
-                  "valid", "mean tasks done"], out)
+        out.append(
+            [
+                shape,
+                str(n),
+                rs[0]["tasks"],
+                f"{statistics.median(cpus) * 1e3:.1f}",
+                f"{min(cpus) * 1e3:.1f}",
+                f"{max(cpus) * 1e3:.1f}",
+                f"{statistics.median(walls) * 1e3:.1f}",
+                f"{statistics.median(int(r['evaluations']) for r in rs):.0f}",
+                f"{valid}/{len(rs)}",
+                f"{tasks:.1f}",
+            ]
+        )
+    return table(
+        [
+            "shape",
+            "sites",
+            "tasks",
+            "median ms",
+            "min ms",
+            "max ms",
+            "median wall ms",
+            "evaluations",
+            "valid",
+            "mean tasks done",
+        ],
+        out,
+    )
 
 
 def exact_summary(rows):
@@ -175,11 +277,35 @@ def exact_summary(rows):
     for r in rows:
         if r["status"] == "skipped":
             continue
-        out.append([r["shape"], r["sites"], r["tasks"], r["solver"], r["status"], f"{float(r['cpu_s']):.4f}",
-                    f"{float(r['wall_s']):.4f}",
-                    f"{int(r['states']):,}", f"{int(r['expanded']):,}", f"{float(r['cost']):.2f}"])
-    return table(["shape", "sites", "tasks", "solver", "status", "CPU s", "wall s", "states", "expanded", "cost"],
-                 out)
+        out.append(
+            [
+                r["shape"],
+                r["sites"],
+                r["tasks"],
+                r["solver"],
+                r["status"],
+                f"{float(r['cpu_s']):.4f}",
+                f"{float(r['wall_s']):.4f}",
+                f"{int(r['states']):,}",
+                f"{int(r['expanded']):,}",
+                f"{float(r['cost']):.2f}",
+            ]
+        )
+    return table(
+        [
+            "shape",
+            "sites",
+            "tasks",
+            "solver",
+            "status",
+            "CPU s",
+            "wall s",
+            "states",
+            "expanded",
+            "cost",
+        ],
+        out,
+    )
 
 
 def seconds(t: float) -> str:
@@ -210,7 +336,7 @@ def exact_reach(rows):
     reach: dict[tuple[str, str], list] = {}
     for r in rows:
         key = (r["shape"], r["solver"])
-        solved, gave = reach.setdefault(key, [None, None])
+        _solved, gave = reach.setdefault(key, [None, None])
         if r["status"] == "optimal":
             reach[key][0] = int(r["sites"])
         elif r["status"] == "gave_up" and gave is None:
@@ -230,24 +356,47 @@ def exact_consistency(rows):
     for r in rows:
         if r["status"] == "optimal":
             by.setdefault((r["shape"], r["sites"]), {})[r["solver"]] = float(r["cost"])
-    return [k for k, v in by.items() if len(v) == 2 and abs(v["exact"] - v["ucs"]) > 1e-6 * (1 + abs(v["exact"]))]
+    return [
+        k
+        for k, v in by.items()
+        if len(v) == 2 and abs(v["exact"] - v["ucs"]) > 1e-6 * (1 + abs(v["exact"]))
+    ]
 
 
 def ga_gap_summary(results):
     """GA cost against the proven optimum on the same problem (bench_ga's first
     problem of a shape and size is bench_exact's problem of that size)."""
-    best = {(r["shape"], r["sites"]): float(r["cost"]) for r in results.get("exact", [])
-            if r["solver"] == "exact" and r["status"] == "optimal"}
+    best = {
+        (r["shape"], r["sites"]): float(r["cost"])
+        for r in results.get("exact", [])
+        if r["solver"] == "exact" and r["status"] == "optimal"
+    }
     out = []
     for key, preset in (("ga", "paper"), ("ga_default", "default")):
         for r in results.get(key, []):
             opt = best.get((r["shape"], r["sites"]))
             if opt is None or r["seed"] != "1":
                 continue
-            gap = f"{100 * (float(r['cost']) / opt - 1):+.1f}%" if r["valid"] == "1" else "no valid plan"
-            out.append([r["shape"], r["sites"], preset, f"{opt:.1f}",
-                        f"{float(r['cost']):.1f}" if r["valid"] == "1" else "-", gap])
-    return table(["shape", "sites", "preset", "optimum (exact)", "GA cost", "GA gap"], out) if out else ""
+            gap = (
+                f"{100 * (float(r['cost']) / opt - 1):+.1f}%"
+                if r["valid"] == "1"
+                else "no valid plan"
+            )
+            out.append(
+                [
+                    r["shape"],
+                    r["sites"],
+                    preset,
+                    f"{opt:.1f}",
+                    f"{float(r['cost']):.1f}" if r["valid"] == "1" else "-",
+                    gap,
+                ]
+            )
+    return (
+        table(["shape", "sites", "preset", "optimum (exact)", "GA cost", "GA gap"], out)
+        if out
+        else ""
+    )
 
 
 # ---------------------------------------------------------------------------
@@ -259,35 +408,61 @@ def targets(results) -> list[tuple[str, str, str]]:
     if "verifier" in results:
         rows = results["verifier"]
         for mission in dict.fromkeys(r["mission"] for r in rows):
-            rs = sorted((r for r in rows if r["mission"] == mission), key=lambda r: int(r["length"]))
+            rs = sorted(
+                (r for r in rows if r["mission"] == mission), key=lambda r: int(r["length"])
+            )
             ratios = [float(r["ratio"]) for r in rs]
-            grows = all(b > a for a, b in zip(ratios, ratios[1:]))
-            t.append((f"verifier ratio grows with length ({mission})",
-                      " -> ".join(f"{x:.1f}" for x in ratios),
-                      "PASS" if grows else "MISS"))
+            grows = all(b > a for a, b in itertools.pairwise(ratios))
+            t.append(
+                (
+                    f"verifier ratio grows with length ({mission})",
+                    " -> ".join(f"{x:.1f}" for x in ratios),
+                    "PASS" if grows else "MISS",
+                )
+            )
             at = [float(r["ratio"]) for r in rs if int(r["length"]) == VERIFIER_RATIO_AT]
             if at:
-                t.append((f"verifier ratio >= {VERIFIER_RATIO_MIN:.0f}x at length {VERIFIER_RATIO_AT} ({mission})",
-                          f"{at[0]:.1f}x", "PASS" if at[0] >= VERIFIER_RATIO_MIN else "MISS"))
+                t.append(
+                    (
+                        f"verifier ratio >= {VERIFIER_RATIO_MIN:.0f}x at length {VERIFIER_RATIO_AT} ({mission})",
+                        f"{at[0]:.1f}x",
+                        "PASS" if at[0] >= VERIFIER_RATIO_MIN else "MISS",
+                    )
+                )
             mism = sum(int(r["mismatches"]) for r in rs)
             if mism:
-                t.append((f"verifier agrees with Algorithm 2 ({mission})", f"{mism} mismatches", "MISS"))
+                t.append(
+                    (f"verifier agrees with Algorithm 2 ({mission})", f"{mism} mismatches", "MISS")
+                )
     if "ga" in results:
         for (shape, n), rs in ga_groups(results["ga"]).items():
             if n == GA_SITES:
                 med = statistics.median(float(r["cpu_s"]) for r in rs)
                 wall = statistics.median(float(r["wall_s"]) for r in rs)
-                t.append((f"GA paper preset < {GA_MAX_S} s at {GA_SITES} sites ({shape})",
-                          f"median {med * 1e3:.1f} ms CPU ({wall * 1e3:.1f} ms wall)",
-                          "PASS" if med < GA_MAX_S else "MISS"))
+                t.append(
+                    (
+                        f"GA paper preset < {GA_MAX_S} s at {GA_SITES} sites ({shape})",
+                        f"median {med * 1e3:.1f} ms CPU ({wall * 1e3:.1f} ms wall)",
+                        "PASS" if med < GA_MAX_S else "MISS",
+                    )
+                )
     if "exact" in results:
         for (shape, solver), (solved, gave) in exact_reach(results["exact"]).items():
             what = f"solved up to {solved} sites" if solved else "solved none"
-            what += f"; gave up at {gave[0]} sites ({limit_name(gave[1])})" if gave else "; never gave up"
+            what += (
+                f"; gave up at {gave[0]} sites ({limit_name(gave[1])})"
+                if gave
+                else "; never gave up"
+            )
             t.append((f"{solver} on {shape}", what, "INFO"))
         bad = exact_consistency(results["exact"])
-        t.append(("exact and ucs optima agree", "all sizes both solved" if not bad else f"differ at {bad}",
-                  "PASS" if not bad else "MISS"))
+        t.append(
+            (
+                "exact and ucs optima agree",
+                "all sizes both solved" if not bad else f"differ at {bad}",
+                "PASS" if not bad else "MISS",
+            )
+        )
     return t
 
 
@@ -309,15 +484,33 @@ def plots(results, out: Path) -> list[Path]:
         rows = results["verifier"]
         fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
         for mission in dict.fromkeys(r["mission"] for r in rows):
-            rs = sorted((r for r in rows if r["mission"] == mission), key=lambda r: int(r["length"]))
+            rs = sorted(
+                (r for r in rows if r["mission"] == mission), key=lambda r: int(r["length"])
+            )
             L = [int(r["length"]) for r in rs]
             label = f"{mission} ({rs[0]['sites']} sites, {rs[0]['tasks']} tasks)"
-            (line,) = a.loglog(L, [float(r["incremental_per_s"]) for r in rs], "o-", label=f"incremental, {label}")
-            a.loglog(L, [float(r["reference_per_s"]) for r in rs], "s--", color=line.get_color(),
-                     label=f"Algorithm 2, {label}")
+            (line,) = a.loglog(
+                L, [float(r["incremental_per_s"]) for r in rs], "o-", label=f"incremental, {label}"
+            )
+            a.loglog(
+                L,
+                [float(r["reference_per_s"]) for r in rs],
+                "s--",
+                color=line.get_color(),
+                label=f"Algorithm 2, {label}",
+            )
             b.semilogx(L, [float(r["ratio"]) for r in rs], "o-", label=label)
-        a.set(xlabel="plan length", ylabel="verifications per second", title="Verifier throughput (one core)")
-        b.axhline(VERIFIER_RATIO_MIN, color="grey", ls=":", label=f"target {VERIFIER_RATIO_MIN:.0f}x at {VERIFIER_RATIO_AT}")
+        a.set(
+            xlabel="plan length",
+            ylabel="verifications per second",
+            title="Verifier throughput (one core)",
+        )
+        b.axhline(
+            VERIFIER_RATIO_MIN,
+            color="grey",
+            ls=":",
+            label=f"target {VERIFIER_RATIO_MIN:.0f}x at {VERIFIER_RATIO_AT}",
+        )
         b.axvline(VERIFIER_RATIO_AT, color="grey", ls=":")
         b.set(xlabel="plan length", ylabel="incremental / Algorithm 2", title="Speed-up")
         a.legend(fontsize=7)
@@ -332,12 +525,23 @@ def plots(results, out: Path) -> list[Path]:
             ns = sorted(n for s, n in groups if s == shape)
             walls = [[float(r["cpu_s"]) * 1e3 for r in groups[(shape, n)]] for n in ns]
             med = [statistics.median(w) for w in walls]
-            err = [[m - min(w) for m, w in zip(med, walls)], [max(w) - m for m, w in zip(med, walls)]]
+            err = [
+                [m - min(w) for m, w in zip(med, walls)],
+                [max(w) - m for m, w in zip(med, walls)],
+            ]
             ax.errorbar(ns, med, yerr=err, fmt="o-", capsize=3, label=shape)
         if key == "ga":
-            ax.axhline(GA_MAX_S * 1e3, color="grey", ls=":", label=f"target {GA_MAX_S * 1e3:.0f} ms at {GA_SITES} sites")
-        ax.set(xlabel="sites", ylabel="time on one core, ms (median of seeds, min-max)",
-               title=f"GA, {title} (population 150, {results[key][0]['generations']} generations), one core")
+            ax.axhline(
+                GA_MAX_S * 1e3,
+                color="grey",
+                ls=":",
+                label=f"target {GA_MAX_S * 1e3:.0f} ms at {GA_SITES} sites",
+            )
+        ax.set(
+            xlabel="sites",
+            ylabel="time on one core, ms (median of seeds, min-max)",
+            title=f"GA, {title} (population 150, {results[key][0]['generations']} generations), one core",
+        )
         ax.set_ylim(bottom=0)
         ax.legend(fontsize=8)
         made.append(save(fig, out / f"{key}.png"))
@@ -350,9 +554,16 @@ def plots(results, out: Path) -> list[Path]:
                 if not rs:
                     continue
                 n = [int(r["sites"]) for r in rs]
-                (line,) = a.semilogy(n, [max(float(r["cpu_s"]), 1e-6) for r in rs], style, label=f"{solver}, {shape}")
-                b.semilogy(n, [max(int(r["states"]), 1) for r in rs], style, color=line.get_color(),
-                           label=f"{solver}, {shape}")
+                (line,) = a.semilogy(
+                    n, [max(float(r["cpu_s"]), 1e-6) for r in rs], style, label=f"{solver}, {shape}"
+                )
+                b.semilogy(
+                    n,
+                    [max(int(r["states"]), 1) for r in rs],
+                    style,
+                    color=line.get_color(),
+                    label=f"{solver}, {shape}",
+                )
                 for r in rs:
                     if r["status"] == "gave_up":
                         a.plot(int(r["sites"]), float(r["cpu_s"]), "x", color="red", ms=10)
@@ -383,15 +594,21 @@ def report(results, log) -> str:
     lines: list[str] = []
     lines.append(("\n\n" if MARKDOWN else "\n").join(log))
     if "verifier" in results:
-        lines.append(heading("Verifier throughput: incremental vs Algorithm 2 (verifications per second)"))
+        lines.append(
+            heading("Verifier throughput: incremental vs Algorithm 2 (verifications per second)")
+        )
         lines.append(verifier_summary(results["verifier"]))
-    for key, title in (("ga", "paper preset: population 150, 100 generations"),
-                       ("ga_default", "default preset, for comparison")):
+    for key, title in (
+        ("ga", "paper preset: population 150, 100 generations"),
+        ("ga_default", "default preset, for comparison"),
+    ):
         if key in results:
             lines.append(heading(f"GA wall time, {title}"))
             lines.append(ga_summary(results[key]))
     if "exact" in results:
-        lines.append(heading("exact vs ucs (blank: not run after that solver gave up at a smaller size)"))
+        lines.append(
+            heading("exact vs ucs (blank: not run after that solver gave up at a smaller size)")
+        )
         lines.append(exact_pivot(results["exact"]))
         if not MARKDOWN:
             lines.append(heading("exact vs ucs, every run"))
@@ -406,16 +623,25 @@ def report(results, log) -> str:
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="short runs (about 20 s): fewer sizes, seeds, repeats")
-    ap.add_argument("--only", default=",".join(PROGRAMS), help="comma-separated subset of verifier,ga,exact")
+    ap = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    ap.add_argument(
+        "--quick", action="store_true", help="short runs (about 20 s): fewer sizes, seeds, repeats"
+    )
+    ap.add_argument(
+        "--only", default=",".join(PROGRAMS), help="comma-separated subset of verifier,ga,exact"
+    )
     ap.add_argument("--build-dir", default=str(ROOT / "build" / "bench"))
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "out"))
     ap.add_argument("--jobs", type=int, default=1, help="build jobs (default 1)")
     ap.add_argument("--no-build", action="store_true", help="use the programs already built")
     ap.add_argument("--all-cores", action="store_true", help="do not pin to one core with taskset")
-    ap.add_argument("--report-only", action="store_true",
-                    help="run nothing: redraw the plots and the summary from the CSV files in --out")
+    ap.add_argument(
+        "--report-only",
+        action="store_true",
+        help="run nothing: redraw the plots and the summary from the CSV files in --out",
+    )
     args = ap.parse_args()
 
     only = [p.strip() for p in args.only.split(",") if p.strip()]
@@ -432,12 +658,19 @@ def main() -> int:
             if (out / f"{key}.csv").exists():
                 texts[key] = (out / f"{key}.csv").read_text()
                 results[key] = list(csv.DictReader(io.StringIO(texts[key])))
-        log = (out / "machine.txt").read_text().splitlines() if (out / "machine.txt").exists() else ["?"]
+        log = (
+            (out / "machine.txt").read_text().splitlines()
+            if (out / "machine.txt").exists()
+            else ["?"]
+        )
     else:
         build_dir = Path(args.build_dir)
         bin_dir = build_dir / "benchmarks" / "cpp" if args.no_build else build(build_dir, args.jobs)
         prefix = one_core_prefix(not args.all_cores)
-        log = [machine_description(), f"mode: {'quick' if args.quick else 'full'}; pinned: {' '.join(prefix) or 'no'}"]
+        log = [
+            machine_description(),
+            f"mode: {'quick' if args.quick else 'full'}; pinned: {' '.join(prefix) or 'no'}",
+        ]
         for key in keys:
             program = bin_dir / f"bench_{key.split('_')[0]}"
             results[key], texts[key] = run([*prefix, str(program), *conf[key]], log)

@@ -41,23 +41,37 @@ def main(argv: list[str] | None = None) -> int:
     sc = dataclasses.replace(sc, mission=MISSION, name="Office, ten sites")
     t0 = time.perf_counter()
     planned = ScenarioPlanner(sc).plan(seed=1)
-    print(f"plan: {' '.join(planned.plan)} (cost {planned.cost:.1f} m), "
-          f"made in {time.perf_counter() - t0:.2f} s (not timed below)")  # fmt: skip
+    print(
+        f"plan: {' '.join(planned.plan)} (cost {planned.cost:.1f} m), "
+        f"made in {time.perf_counter() - t0:.2f} s (not timed below)"
+    )
     rows = []
     for seed in args.seeds:
         cfg = SimConfig(people=args.people, robots=args.robots, seed=seed, dt=args.dt)
         m = simulate(sc, cfg, planned=planned).metrics
-        rows.append({
-            "seed": seed, "people": args.people, "robots": args.robots, "dt": args.dt,
-            "steps": m.steps, "sim_time_s": round(m.time, 2), "wall_time_s": round(m.wall_time, 3),
-            "ratio": round(m.speedup, 1), "success": m.success, "collisions": len(m.collisions),
-            "robot_at_fault": len(m.collisions_by_robot), "replans": len(m.replans),
-        })  # fmt: skip
+        rows.append(
+            {
+                "seed": seed,
+                "people": args.people,
+                "robots": args.robots,
+                "dt": args.dt,
+                "steps": m.steps,
+                "sim_time_s": round(m.time, 2),
+                "wall_time_s": round(m.wall_time, 3),
+                "ratio": round(m.speedup, 1),
+                "success": m.success,
+                "collisions": len(m.collisions),
+                "robot_at_fault": len(m.collisions_by_robot),
+                "replans": len(m.replans),
+            }
+        )
         r = rows[-1]
-        print(f"seed {seed}: {r['sim_time_s']:.1f} s simulated in {r['wall_time_s']:.2f} s "
-              f"= {r['ratio']:.0f}x real time ({m.steps} steps, "
-              f"{'success' if m.success else 'failed: ' + m.stop_reason}, "
-              f"{r['collisions']} collisions, {r['robot_at_fault']} by the robot)")  # fmt: skip
+        print(
+            f"seed {seed}: {r['sim_time_s']:.1f} s simulated in {r['wall_time_s']:.2f} s "
+            f"= {r['ratio']:.0f}x real time ({m.steps} steps, "
+            f"{'success' if m.success else 'failed: ' + m.stop_reason}, "
+            f"{r['collisions']} collisions, {r['robot_at_fault']} by the robot)"
+        )
     sim = sum(r["sim_time_s"] for r in rows)
     wall = sum(r["wall_time_s"] for r in rows)
     ratio = sim / wall

@@ -2,6 +2,7 @@
 # One-stop set-up for a fresh Debian 12 machine (idempotent), then a job:
 #   bash scripts/dev.sh example   solve the bundled example mission
 #   bash scripts/dev.sh test      run the C++ tests (ctest) and the Python tests (pytest)
+#   bash scripts/dev.sh lint      ruff check and ruff format --check
 #   bash scripts/dev.sh setup     only install and build
 # Installs the Debian packages that are missing (apt-get; needs root or sudo),
 # creates .venv, installs the Python tools, builds and installs missionplan.
@@ -15,7 +16,7 @@ APT_PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev
 )
-PY_PACKAGES=(scikit-build-core pybind11 numpy pytest hypothesis cmake ninja pillow pyyaml matplotlib jsonschema rosbags mypy)
+PY_PACKAGES=(scikit-build-core pybind11 numpy pytest hypothesis cmake ninja pillow pyyaml matplotlib jsonschema rosbags mypy ruff)
 
 log() { printf '== %s\n' "$*" >&2; }
 
@@ -54,16 +55,28 @@ run_ctest() {
   .venv/bin/ctest --test-dir build/ctest --output-on-failure -j "$(nproc)"
 }
 
+run_lint() {
+  log "checking style: ruff check and ruff format --check (rules in pyproject.toml)"
+  .venv/bin/ruff check python tests benchmarks
+  .venv/bin/ruff format --check python tests benchmarks
+}
+
 run_pytest() {
   log "running the Python tests"
   PATH="$PWD/.venv/bin:$PATH" .venv/bin/python -m pytest -q tests/python
 }
 
-install_debian_packages
-setup_python
+case "$job" in
+  setup|example|test) install_debian_packages; setup_python ;;
+  lint)
+    # Only the linter: it does not need the build (nor reinstall the package).
+    [ -x .venv/bin/python ] || python3 -m venv .venv
+    [ -x .venv/bin/ruff ] || .venv/bin/python -m pip install -q --disable-pip-version-check ruff ;;
+  *) echo "usage: $0 example|test|lint|setup" >&2; exit 2 ;;
+esac
 case "$job" in
   setup) ;;
   example) .venv/bin/missionplan solve examples/office_mission7.json --seed 1 ;;
   test) run_ctest; run_pytest ;;
-  *) echo "usage: $0 example|test|setup" >&2; exit 2 ;;
+  lint) run_lint ;;
 esac

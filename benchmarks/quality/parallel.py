@@ -27,12 +27,13 @@ import os
 import statistics
 from pathlib import Path
 
-import missionplan
-from missionplan.bench import generator, tsplib
 from quality import (  # this folder's other script (on sys.path as the script's own folder)
     _read,
     _write,
 )
+
+import missionplan
+from missionplan.bench import generator, tsplib
 
 HERE = Path(__file__).resolve().parent
 LEVELS = (0.01, 0.005, 0.001, 0.0)
@@ -74,18 +75,26 @@ def _time_to(history, target: float, budget: float) -> float | None:
 
 
 def main(argv=None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("--time", type=float, default=10.0, help="seconds per run")
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--tsp", default=",".join(TSP))
     ap.add_argument("--gtsp", default=",".join(GTSP))
-    ap.add_argument("--missions", default=",".join(f"{s}:{n}" for s, n in MISSIONS),
-                    help="generator missions as shape:sites, seed 1")  # fmt: skip
+    ap.add_argument(
+        "--missions",
+        default=",".join(f"{s}:{n}" for s, n in MISSIONS),
+        help="generator missions as shape:sites, seed 1",
+    )
     ap.add_argument("--out", type=Path, default=HERE / "results")
     ap.add_argument("--img-dir", type=Path, default=None, help="PNG directory (default: --out)")
-    ap.add_argument("--from-csv", action="store_true",
-                    help="rewrite the report and plot from parallel_<time>s.csv without running")  # fmt: skip
+    ap.add_argument(
+        "--from-csv",
+        action="store_true",
+        help="rewrite the report and plot from parallel_<time>s.csv without running",
+    )
     args = ap.parse_args(argv)
     if args.from_csv:
         return _from_csv(args)
@@ -99,30 +108,50 @@ def main(argv=None) -> None:
         runs = []
         for threads in counts:
             for seed in range(1, args.seeds + 1):
-                r = missionplan.solve(p, solver="ga", seed=seed, time_limit=args.time, threads=threads)
+                r = missionplan.solve(
+                    p, solver="ga", seed=seed, time_limit=args.time, threads=threads
+                )
                 final = r.cost if r.valid else math.inf
                 if inst is not None and r.valid:  # tour length from the instance (TSPLIB rules)
                     final = tsplib.tour_cost_of_plan(inst, start, r.plan)
                 runs.append((threads, seed, r, final))
-                print(f"  {name} threads={threads} seed={seed}: {final:.6g} ({r.generations} generations)", flush=True)
+                print(
+                    f"  {name} threads={threads} seed={seed}: {final:.6g} ({r.generations} generations)",
+                    flush=True,
+                )
         ref = opt if opt is not None else min(f for *_, f in runs)
         for threads, seed, r, final in runs:
-            row = {"instance": name, "reference": ref, "reference_kind": "optimum" if opt is not None else "best-seen",
-                   "threads": threads, "seed": seed, "final_cost": final, "final_gap": final / ref - 1,
-                   "generations": r.generations}  # fmt: skip
+            row = {
+                "instance": name,
+                "reference": ref,
+                "reference_kind": "optimum" if opt is not None else "best-seen",
+                "threads": threads,
+                "seed": seed,
+                "final_cost": final,
+                "final_gap": final / ref - 1,
+                "generations": r.generations,
+            }
             # The history holds the search's own costs; on TSPLIB missions they
             # equal the tour length up to the instance's rounding, which the
             # converter makes exact (nint distances in the matrix).
             for lv in LEVELS:
-                row[f"t_{100 * lv:g}%"] = _time_to(r.history, ref * (1 + lv) + 1e-9 * abs(ref), args.time)
+                row[f"t_{100 * lv:g}%"] = _time_to(
+                    r.history, ref * (1 + lv) + 1e-9 * abs(ref), args.time
+                )
             rows.append(row)
     csv_path = args.out / f"parallel_{args.time:g}s.csv"
     _write(csv_path, rows)
     levels = [f"within {100 * lv:g} %" for lv in LEVELS]
     head = ["instance", "reference", "threads", *levels, "median final gap", "generations"]
-    lines = [(f"`python benchmarks/quality/parallel.py --time {args.time:g} --seeds {args.seeds}"
-              f" --threads {args.threads}`; {where}"), "",
-             "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]  # fmt: skip
+    lines = [
+        (
+            f"`python benchmarks/quality/parallel.py --time {args.time:g} --seeds {args.seeds}"
+            f" --threads {args.threads}`; {where}"
+        ),
+        "",
+        "| " + " | ".join(head) + " |",
+        "|" + "---|" * len(head),
+    ]
     for name in dict.fromkeys(r["instance"] for r in rows):
         for threads in counts:
             sel = [r for r in rows if r["instance"] == name and r["threads"] == threads]
@@ -131,12 +160,19 @@ def main(argv=None) -> None:
                 ts = [r[f"t_{100 * lv:g}%"] for r in sel]
                 hit = [t for t in ts if t is not None]
                 med = statistics.median([t if t is not None else args.time for t in ts])
-                cells.append(f"{len(hit)}/{len(ts)}, {med:.2f} s" + ("" if len(hit) == len(ts) else "+"))
+                cells.append(
+                    f"{len(hit)}/{len(ts)}, {med:.2f} s" + ("" if len(hit) == len(ts) else "+")
+                )
             cells.append(f"{100 * statistics.median(r['final_gap'] for r in sel):.3f} %")
             cells.append(f"{statistics.median(r['generations'] for r in sel):.0f}")
             lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", ("Each level: runs that reached it / runs, median time to reach it (a `+`: some runs "
-                   "never did and count as the full budget).")]  # fmt: skip
+    lines += [
+        "",
+        (
+            "Each level: runs that reached it / runs, median time to reach it (a `+`: some runs "
+            "never did and count as the full budget)."
+        ),
+    ]
     md = "\n".join(lines) + "\n"
     (args.out / f"parallel_{args.time:g}s.md").write_text(md)
     print(md)
@@ -144,7 +180,10 @@ def main(argv=None) -> None:
 
 
 def _from_csv(args) -> None:
-    rows = _read(args.out / f"parallel_{args.time:g}s.csv", "run without --from-csv first, with the same --time")
+    rows = _read(
+        args.out / f"parallel_{args.time:g}s.csv",
+        "run without --from-csv first, with the same --time",
+    )
     for r in rows:
         r["threads"] = int(r["threads"])
         for lv in LEVELS:
@@ -157,6 +196,7 @@ def _plot(rows, args) -> None:
     """One panel per level: the median time to reach it per instance, one bar
     per thread count (a hatched bar: some runs never reached it)."""
     from matplotlib.patches import Patch
+
     from missionplan.bench.common import pyplot
 
     plt = pyplot()
@@ -181,9 +221,16 @@ def _plot(rows, args) -> None:
         ax.set_title(f"time to within {100 * lv:g} % (median)")
         ax.set_xticks(range(len(names)))
         ax.set_xticklabels(names, rotation=60, ha="right", fontsize=7)
-        ax.legend(handles=[Patch(color=f"C{k}", label=f"{th} thread{'s' if th > 1 else ''}") for k, th in enumerate(counts)]
-                  + [Patch(facecolor="white", edgecolor="black", hatch="//", label="some runs never did")],
-                  fontsize=7)  # fmt: skip
+        ax.legend(
+            handles=[
+                Patch(color=f"C{k}", label=f"{th} thread{'s' if th > 1 else ''}")
+                for k, th in enumerate(counts)
+            ]
+            + [
+                Patch(facecolor="white", edgecolor="black", hatch="//", label="some runs never did")
+            ],
+            fontsize=7,
+        )
     axes[0].set_ylabel("seconds")
     fig.tight_layout()
     path = (args.img_dir or args.out) / f"parallel_{args.time:g}s.png"

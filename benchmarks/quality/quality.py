@@ -101,9 +101,11 @@ def _summary(label: str, gaps: list[float], hit_tol: float = 1e-9) -> str:
     finite = [g for g in gaps if math.isfinite(g)]
     mean = statistics.fmean(finite) if len(finite) == len(gaps) else math.inf
     worst = max(gaps)
-    return (f"{label}: {len(gaps)} runs, optimum {hits}/{len(gaps)} = {100 * hits / len(gaps):.1f} %, "
-            f"mean gap {100 * mean:.3f} %, worst {100 * worst:.2f} %"
-            + (f" ({below} below the known optimum, counted as 0)" if below else ""))  # fmt: skip
+    return (
+        f"{label}: {len(gaps)} runs, optimum {hits}/{len(gaps)} = {100 * hits / len(gaps):.1f} %, "
+        f"mean gap {100 * mean:.3f} %, worst {100 * worst:.2f} %"
+        + (f" ({below} below the known optimum, counted as 0)" if below else "")
+    )
 
 
 # -- missions -------------------------------------------------------------------------------
@@ -127,8 +129,10 @@ def _optima(path: Path, specs, exact_time: float) -> dict[tuple, float | None]:
         changed = True
         print(f"  exact {shape} {n} s{seed}: {cache[key]} ({r.time_s:.1f} s)", flush=True)
     if changed:
-        rows = [{"shape": k[0], "sites": k[1], "seed": k[2], "optimum": "" if v is None else repr(v)}
-                for k, v in sorted(cache.items())]  # fmt: skip
+        rows = [
+            {"shape": k[0], "sites": k[1], "seed": k[2], "optimum": "" if v is None else repr(v)}
+            for k, v in sorted(cache.items())
+        ]
         _write(path, rows)
     return cache
 
@@ -158,7 +162,11 @@ def _cell(rows: list[dict]) -> str:
         return "-"
     gaps = [max(r["gap"], 0.0) for r in rows]
     finite = [g for g in gaps if math.isfinite(g)]
-    tb = [r["time_to_best_s"] for r in rows if r["time_to_best_s"] is not None and math.isfinite(r["gap"])]
+    tb = [
+        r["time_to_best_s"]
+        for r in rows
+        if r["time_to_best_s"] is not None and math.isfinite(r["gap"])
+    ]
     med = f"{statistics.median(tb):.2g} s" if tb else "-"
     if not finite:
         return f"0/{len(gaps)}, no plan"
@@ -168,12 +176,17 @@ def _cell(rows: list[dict]) -> str:
     return out
 
 
-def _report(rows: list[dict], solvers: list[str], shapes: list[str], sizes: list[int], header: str) -> str:
+def _report(
+    rows: list[dict], solvers: list[str], shapes: list[str], sizes: list[int], header: str
+) -> str:
     """Markdown: one row per shape and size (and per shape over all sizes),
     one column per solver."""
-    lines = [header, "",
-             "| shape | sites | missions | " + " | ".join(solvers) + " |",
-             "|---|---:|---:|" + "---|" * len(solvers)]  # fmt: skip
+    lines = [
+        header,
+        "",
+        "| shape | sites | missions | " + " | ".join(solvers) + " |",
+        "|---|---:|---:|" + "---|" * len(solvers),
+    ]
     for shape in shapes:
         for n in sizes + [None]:
             sel = [r for r in rows if r["shape"] == shape and (n is None or r["sites"] == n)]
@@ -185,9 +198,18 @@ def _report(rows: list[dict], solvers: list[str], shapes: list[str], sizes: list
             lines.append(f"| {shape} | {label} | {missions} | " + " | ".join(cells) + " |")
     sel = rows
     cells = [_cell([r for r in sel if r["solver"] == sv]) for sv in solvers]
-    lines.append(f"| **all** | | {len({(r['shape'], r['sites'], r['seed']) for r in sel})} | " + " | ".join(cells) + " |")
-    lines += ["", ("Each cell: optimum hits (within 1e-6 of the proven optimum) / runs, mean gap, "
-                   "worst gap, median time to the best plan (elkai reports only its total time).")]  # fmt: skip
+    lines.append(
+        f"| **all** | | {len({(r['shape'], r['sites'], r['seed']) for r in sel})} | "
+        + " | ".join(cells)
+        + " |"
+    )
+    lines += [
+        "",
+        (
+            "Each cell: optimum hits (within 1e-6 of the proven optimum) / runs, mean gap, "
+            "worst gap, median time to the best plan (elkai reports only its total time)."
+        ),
+    ]
     return "\n".join(lines) + "\n"
 
 
@@ -197,7 +219,9 @@ def _plot(rows: list[dict], solvers: list[str], shapes: list[str], path: Path) -
     from missionplan.bench.common import pyplot
 
     plt = pyplot()
-    fig, axes = plt.subplots(1, len(shapes), figsize=(3.2 * len(shapes), 3.2), sharey=True, squeeze=False)
+    fig, axes = plt.subplots(
+        1, len(shapes), figsize=(3.2 * len(shapes), 3.2), sharey=True, squeeze=False
+    )
     for ax, shape in zip(axes[0], shapes):
         for k, sv in enumerate(solvers):
             sel = [r for r in rows if r["shape"] == shape and r["solver"] == sv]
@@ -206,7 +230,9 @@ def _plot(rows: list[dict], solvers: list[str], shapes: list[str], path: Path) -
             sizes = sorted({r["sites"] for r in sel})
             ys = []
             for n in sizes:
-                gs = [max(r["gap"], 0.0) for r in sel if r["sites"] == n and math.isfinite(r["gap"])]
+                gs = [
+                    max(r["gap"], 0.0) for r in sel if r["sites"] == n and math.isfinite(r["gap"])
+                ]
                 ys.append(100 * statistics.fmean(gs) if gs else math.nan)
             hits = _hits([max(r["gap"], 0.0) for r in sel])
             ax.plot(sizes, ys, "o-", color=f"C{k}", label=f"{sv} ({hits}/{len(sel)} optimal)")
@@ -240,8 +266,17 @@ def missions(args) -> None:
         for preset in presets:
             r, wall, t_best = _run(p, preset, args.run_seed, args.time, args.threads)
             g = _gap(r.cost, opt)
-            rows.append(dict(base, solver=preset, cost=r.cost, gap=g, time_s=wall,
-                             time_to_best_s=t_best, generations=r.generations))  # fmt: skip
+            rows.append(
+                dict(
+                    base,
+                    solver=preset,
+                    cost=r.cost,
+                    gap=g,
+                    time_s=wall,
+                    time_to_best_s=t_best,
+                    generations=r.generations,
+                )
+            )
             if preset == "default" and g > 1e-9:
                 print(f"  miss {shape} {n} s{s}: {r.cost} vs {opt} (+{100 * g:.2f} %)", flush=True)
         for peer in peers:
@@ -249,23 +284,41 @@ def missions(args) -> None:
             if r is None:
                 skipped.add(peer)
                 continue
-            rows.append(dict(base, solver=peer, cost=r["cost"], gap=_gap(r["cost"], opt), time_s=r["time_s"],
-                             time_to_best_s=r["time_to_best_s"], generations=None))  # fmt: skip
+            rows.append(
+                dict(
+                    base,
+                    solver=peer,
+                    cost=r["cost"],
+                    gap=_gap(r["cost"], opt),
+                    time_s=r["time_s"],
+                    time_to_best_s=r["time_to_best_s"],
+                    generations=None,
+                )
+            )
         print(f"  {shape} {n} s{s} done", flush=True)
     _write(args.out / f"missions_{args.time:g}s.csv", rows)
     solvers = presets + [pe for pe in peers if any(r["solver"] == pe for r in rows)]
     for sv in solvers:
         for shape in shapes:
-            print(_summary(f"{sv:8s} {shape:11s}", [r["gap"] for r in rows if r["solver"] == sv and r["shape"] == shape]))
+            print(
+                _summary(
+                    f"{sv:8s} {shape:11s}",
+                    [r["gap"] for r in rows if r["solver"] == sv and r["shape"] == shape],
+                )
+            )
         print(_summary(f"{sv:8s} all        ", [r["gap"] for r in rows if r["solver"] == sv]))
     if args.paper:
         by = {(r["shape"], r["sites"], r["seed"], r["solver"]): r["gap"] for r in rows}
         worse = [k[:3] for k in by if k[3] == "default" and by[k] > by[k[:3] + ("paper",)] + 1e-9]
         print(f"default worse than paper on {len(worse)} missions {worse[:10]}")
-    header = (f"`python benchmarks/quality/quality.py missions --time {args.time:g} --seeds {args.seeds}"
-              f" --sizes {args.sizes}" + (" --paper" if args.paper else "")
-              + (f" --peers {args.peers}" if peers else "") + (f" --threads {args.threads}" if args.threads > 1 else "")
-              + f"`: {args.time:g} s per run, run seed {args.run_seed}; {where}")  # fmt: skip
+    header = (
+        f"`python benchmarks/quality/quality.py missions --time {args.time:g} --seeds {args.seeds}"
+        f" --sizes {args.sizes}"
+        + (" --paper" if args.paper else "")
+        + (f" --peers {args.peers}" if peers else "")
+        + (f" --threads {args.threads}" if args.threads > 1 else "")
+        + f"`: {args.time:g} s per run, run seed {args.run_seed}; {where}"
+    )
     md = _report(rows, solvers, shapes, sizes, header)
     if skipped:
         md += "\nPeers run only on the TSP- and GTSP-shaped missions (`tour`, `and-of-ors`).\n"
@@ -273,7 +326,9 @@ def missions(args) -> None:
     path.write_text(md)
     print(md)
     print(f"wrote {path}")
-    _plot(rows, solvers, shapes, (args.img_dir or args.out) / f"quality_missions_{args.time:g}s.png")
+    _plot(
+        rows, solvers, shapes, (args.img_dir or args.out) / f"quality_missions_{args.time:g}s.png"
+    )
 
 
 def report(args) -> None:
@@ -295,7 +350,9 @@ def report(args) -> None:
         md += "\nPeers run only on the TSP- and GTSP-shaped missions (`tour`, `and-of-ors`).\n"
     md_path.write_text(md)
     print(md)
-    _plot(rows, solvers, shapes, (args.img_dir or args.out) / f"quality_missions_{args.time:g}s.png")
+    _plot(
+        rows, solvers, shapes, (args.img_dir or args.out) / f"quality_missions_{args.time:g}s.png"
+    )
 
 
 def _machine() -> str:
@@ -303,7 +360,7 @@ def _machine() -> str:
         from missionplan.bench.common import machine
 
         return machine()
-    except Exception:  # noqa: BLE001 - the description is informative only
+    except Exception:
         return ""
 
 
@@ -315,7 +372,11 @@ def public(args, family: str) -> None:
     if root is None:
         sys.exit("shared benchmarks not found: set MISSIONPLAN_BENCHMARKS")
     optima = tsplib.known_optima(root)
-    names = [k for k, v in optima.items() if v["family"] == family and args.min_n <= int(v["nodes"]) <= args.max_n]
+    names = [
+        k
+        for k, v in optima.items()
+        if v["family"] == family and args.min_n <= int(v["nodes"]) <= args.max_n
+    ]
     if args.instances:
         names = [n for n in names if n in args.instances.split(",")]
     names.sort(key=lambda k: int(optima[k]["nodes"]))
@@ -323,19 +384,31 @@ def public(args, family: str) -> None:
     for name in names:
         row = optima[name]
         inst = tsplib.read(root / row["file"])
-        problems = [(0, tsplib.tsp_problem(inst))] if family == "tsp" else tsplib.gtsp_problems(inst)
+        problems = (
+            [(0, tsplib.tsp_problem(inst))] if family == "tsp" else tsplib.gtsp_problems(inst)
+        )
         opt = float(row["value"])
         for preset in ["default"] + (["paper"] if args.paper else []):
             best = None
             for start, p in problems:
-                r, wall, t_best = _run(p, preset, args.run_seed, args.time, args.threads)
+                r, _wall, _t_best = _run(p, preset, args.run_seed, args.time, args.threads)
                 if r.valid:
                     c = tsplib.tour_cost_of_plan(inst, start, r.plan)
                     best = c if best is None else min(best, c)
             g = _gap(best, opt)
             gaps.setdefault(preset, []).append(g)
-            rows.append({"instance": name, "nodes": row["nodes"], "preset": preset, "starts": len(problems),
-                         "optimum": opt, "cost": best, "gap": g, "time_s_per_start": args.time})  # fmt: skip
+            rows.append(
+                {
+                    "instance": name,
+                    "nodes": row["nodes"],
+                    "preset": preset,
+                    "starts": len(problems),
+                    "optimum": opt,
+                    "cost": best,
+                    "gap": g,
+                    "time_s_per_start": args.time,
+                }
+            )
             print(f"  {name:12s} {preset:8s} {best} vs {opt:g}: +{100 * g:.2f} %", flush=True)
     _write(args.out / f"{family}_{args.time:g}s.csv", rows)
     for preset, gs in gaps.items():
@@ -343,17 +416,28 @@ def public(args, family: str) -> None:
 
 
 def main(argv=None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("suite", choices=["missions", "tsp", "gtsp", "report"],
-                    help="report: rewrite missions_<time>s.md from its CSV (with --time and the run's flags)")
+    ap = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    ap.add_argument(
+        "suite",
+        choices=["missions", "tsp", "gtsp", "report"],
+        help="report: rewrite missions_<time>s.md from its CSV (with --time and the run's flags)",
+    )
     ap.add_argument("--time", type=float, default=2.0, help="seconds per run")
     ap.add_argument("--paper", action="store_true", help="also run the paper preset at equal time")
-    ap.add_argument("--peers", default="", help="missions: comma-separated peers (ortools, elkai) on the "
-                    "TSP- and GTSP-shaped missions, same time per run")
+    ap.add_argument(
+        "--peers",
+        default="",
+        help="missions: comma-separated peers (ortools, elkai) on the "
+        "TSP- and GTSP-shaped missions, same time per run",
+    )
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--run-seed", type=int, default=1)
     ap.add_argument("--out", type=Path, default=HERE / "results")
-    ap.add_argument("--img-dir", type=Path, default=None, help="missions: PNG directory (default: --out)")
+    ap.add_argument(
+        "--img-dir", type=Path, default=None, help="missions: PNG directory (default: --out)"
+    )
     ap.add_argument("--sizes", default="8,12,16,20,30,40")
     ap.add_argument("--shapes", default=",".join(SHAPES))
     ap.add_argument("--seeds", type=int, default=4, help="missions per shape and size")

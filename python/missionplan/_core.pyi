@@ -285,10 +285,11 @@ class Workspace:
     def motion_valid(self, a: _Point, b: _Point) -> bool: ...
     def in_keepout(self, x: float, y: float) -> bool: ...
     def segments_enter_keepout(
-        self, a: Sequence[_Point] | npt.NDArray[np.float64],
+        self,
+        a: Sequence[_Point] | npt.NDArray[np.float64],
         b: Sequence[_Point] | npt.NDArray[np.float64],
         discs: Sequence[tuple[float, float, float]] = (),
-    ) -> npt.NDArray[np.bool_]: ...  # fmt: skip
+    ) -> npt.NDArray[np.bool_]: ...
     @property
     def bounds(self) -> tuple[float, float, float, float]: ...
     @property
@@ -306,12 +307,22 @@ class RoadmapParams:
     """Settings of the roadmap build (OMPL PRM, mixture sampler)."""
 
     def __init__(
-        self, *, milestones: int = 1000, k_neighbors: int = 10, star: bool = False,
-        uniform_weight: float = 0.5, bridge_weight: float = 0.3, gaussian_weight: float = 0.2,
-        obstacle_weight: float = 0.0, sampler_stddev: float = 0.0, sampler_attempts: int = 20,
-        expansion_milestones: int = 2000, expansion_step: int = 100, bridge_attempts: int = 30,
+        self,
+        *,
+        milestones: int = 1000,
+        k_neighbors: int = 10,
+        star: bool = False,
+        uniform_weight: float = 0.5,
+        bridge_weight: float = 0.3,
+        gaussian_weight: float = 0.2,
+        obstacle_weight: float = 0.0,
+        sampler_stddev: float = 0.0,
+        sampler_attempts: int = 20,
+        expansion_milestones: int = 2000,
+        expansion_step: int = 100,
+        bridge_attempts: int = 30,
         seed: int = 1,
-    ) -> None: ...  # fmt: skip
+    ) -> None: ...
     milestones: int
     k_neighbors: int
     star: bool
@@ -379,21 +390,37 @@ class CostMatrixResult:
     def num_sites(self) -> int: ...
 
 def build_roadmap(
-    workspace: Workspace, params: RoadmapParams, required_points: Sequence[_Point],
+    workspace: Workspace,
+    params: RoadmapParams,
+    required_points: Sequence[_Point],
     names: Sequence[str] | None = None,
-) -> Roadmap: ...  # fmt: skip
+) -> Roadmap: ...
 def check_roadmap(
-    roadmap: Roadmap, workspace: Workspace, edge_samples: int = 0,
-    required_points: Sequence[_Point] | None = None, names: Sequence[str] | None = None,
-) -> str: ...  # fmt: skip
+    roadmap: Roadmap,
+    workspace: Workspace,
+    edge_samples: int = 0,
+    required_points: Sequence[_Point] | None = None,
+    names: Sequence[str] | None = None,
+) -> str: ...
 def connect_by_grid(
-    roadmap: Roadmap, workspace: Workspace, required_points: Sequence[_Point],
-    names: Sequence[str], cell: float, max_nodes: int = 4000000,
-) -> tuple[Roadmap, list[str]]: ...  # fmt: skip
+    roadmap: Roadmap,
+    workspace: Workspace,
+    required_points: Sequence[_Point],
+    names: Sequence[str],
+    cell: float,
+    max_nodes: int = 4000000,
+) -> tuple[Roadmap, list[str]]: ...
 def compute_costs(
-    workspace: Workspace, roadmap: Roadmap, start: _Point,
-    sites: Mapping[str, _Point] | Sequence[tuple[str, _Point]], *, k_attach: int = 10,
-    shortcut: bool = True, tighten: bool = True, avoid: Sequence[str] = (),
-    avoid_radius: float = 0.0, keepout_discs: Sequence[tuple[float, float, float]] = (),
+    workspace: Workspace,
+    roadmap: Roadmap,
+    start: _Point,
+    sites: Mapping[str, _Point] | Sequence[tuple[str, _Point]],
+    *,
+    k_attach: int = 10,
+    shortcut: bool = True,
+    tighten: bool = True,
+    avoid: Sequence[str] = (),
+    avoid_radius: float = 0.0,
+    keepout_discs: Sequence[tuple[float, float, float]] = (),
     threads: int = 0,
-) -> CostMatrixResult: ...  # fmt: skip
+) -> CostMatrixResult: ...

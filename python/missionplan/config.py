@@ -47,6 +47,9 @@ __all__ = [
 
 CONFIG_NAME = "missionplan.toml"
 SECTIONS = ("robot", "planner", "solver", "simulation")
+# The largest settings file read (a bigger one, or a device that never ends,
+# is not a settings file).
+MAX_CONFIG_BYTES = 2**20
 # [robot] key -> the SimConfig field it sets.
 ROBOT_FIELDS = {
     "radius": "robot_radius",
@@ -131,11 +134,15 @@ class Config:
         p = os.fspath(path)
         try:
             with open(p, "rb") as f:
-                raw = f.read()
+                raw = f.read(MAX_CONFIG_BYTES + 1)
         except IsADirectoryError:
             raise InputError.of("--config", f"{p} is a directory, not a TOML file") from None
         except OSError as e:
             raise InputError.of("config", f"cannot read it: {e.strerror}", p) from None
+        if len(raw) > MAX_CONFIG_BYTES:
+            raise InputError.of(
+                "config", f"larger than {MAX_CONFIG_BYTES // 2**20} MiB: not a settings file", p
+            )
         try:
             text = raw.decode("utf-8")
         except UnicodeDecodeError:
@@ -219,8 +226,10 @@ class Config:
                     return n
                 current = parts[0]
                 continue
-            if key is not None and current == section and re.match(
-                rf"\s*[\"']?{re.escape(key)}[\"']?\s*[=.]", line
+            if (
+                key is not None
+                and current == section
+                and re.match(rf"\s*[\"']?{re.escape(key)}[\"']?\s*[=.]", line)
             ):
                 return n
         return None

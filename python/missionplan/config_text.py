@@ -132,15 +132,24 @@ def default_values() -> dict[str, dict[str, Any]]:
     sim = SimConfig()
     p = PlannerSettings()
     robot = {k: getattr(sim, f) for k, f in ROBOT_FIELDS.items()}
-    planner = {k: getattr(p, k) for k in ("milestones", "neighbors", "seed", "expansion",
-                                          "attach", "shortcut")}  # fmt: skip
+    planner = {
+        k: getattr(p, k)
+        for k in ("milestones", "neighbors", "seed", "expansion", "attach", "shortcut")
+    }
     planner["sampler"] = {k: getattr(p, k) for k in ("uniform", "bridge", "gaussian", "obstacle")}
     planner = {k: planner[k] for k in MEANINGS["planner"]}
-    simulation = {f.name: getattr(sim, f.name) for f in dataclasses.fields(sim)
-                  if f.name not in ROBOT_FIELDS.values()}  # fmt: skip
+    simulation = {
+        f.name: getattr(sim, f.name)
+        for f in dataclasses.fields(sim)
+        if f.name not in ROBOT_FIELDS.values()
+    }
     simulation["cone_angle"] = math.degrees(sim.cone_angle)
-    return {"robot": robot, "planner": planner, "solver": dict(SOLVER_DEFAULTS),
-            "simulation": simulation}  # fmt: skip
+    return {
+        "robot": robot,
+        "planner": planner,
+        "solver": dict(SOLVER_DEFAULTS),
+        "simulation": simulation,
+    }
 
 
 def toml_value(v: Any) -> str:
@@ -156,8 +165,11 @@ def toml_value(v: Any) -> str:
     if isinstance(v, str):
         return json.dumps(v, ensure_ascii=False)
     if dataclasses.is_dataclass(v) and not isinstance(v, type):
-        v = {f.name: getattr(v, f.name) for f in dataclasses.fields(v)
-             if getattr(v, f.name) is not None}  # fmt: skip
+        v = {
+            f.name: getattr(v, f.name)
+            for f in dataclasses.fields(v)
+            if getattr(v, f.name) is not None
+        }
     if isinstance(v, dict):
         if not v:
             return "{}"
@@ -229,8 +241,9 @@ def effective_settings(
         "robot": config.robot,
         "planner": config.planner,
         "solver": config.solver,
-        "simulation": {k: (math.degrees(v) if k == "cone_angle" else v)
-                       for k, v in config.simulation.items()},  # fmt: skip
+        "simulation": {
+            k: (math.degrees(v) if k == "cone_angle" else v) for k, v in config.simulation.items()
+        },
     }
     scenario_values: dict[str, dict[str, Any]] = {"robot": {}, "planner": {}}
     scenario_name = f"scenario {scenario.path}" if getattr(scenario, "path", None) else "scenario"
@@ -239,8 +252,11 @@ def effective_settings(
         p = scenario.planner
         for key in defaults["planner"]:
             if f"[planner] {key}" in scenario.locations:
-                v = ({k: getattr(p, k) for k in defaults["planner"]["sampler"]}
-                     if key == "sampler" else getattr(p, key))  # fmt: skip
+                v = (
+                    {k: getattr(p, k) for k in defaults["planner"]["sampler"]}
+                    if key == "sampler"
+                    else getattr(p, key)
+                )
                 scenario_values["planner"][key] = v
     result: dict[str, Any] = {}
     for section, keys in defaults.items():

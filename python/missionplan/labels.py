@@ -40,9 +40,15 @@ def marker_box(ax: Any, x: float, y: float, size: float) -> Any:
     return Bbox.from_extents(cx - h, cy - h, cx + h, cy + h)
 
 
-def place_labels(ax: Any, labels: Sequence[tuple[str, tuple[float, float], dict]],
-                 obstacles: Sequence[Any] = (), *, distances: Sequence[float] = (4, 8, 13, 20),
-                 pad: float = 1.5, ambiguous: float = 40.0) -> list[Any]:  # fmt: skip
+def place_labels(
+    ax: Any,
+    labels: Sequence[tuple[str, tuple[float, float], dict]],
+    obstacles: Sequence[Any] = (),
+    *,
+    distances: Sequence[float] = (4, 8, 13, 20),
+    pad: float = 1.5,
+    ambiguous: float = 40.0,
+) -> list[Any]:
     """Adds each label ``(text, (x, y), text properties)`` next to its point,
     greedily, in order: the first candidate offset (eight directions at each
     of ``distances`` points) whose rendered extent, grown by ``pad`` points,
@@ -72,8 +78,16 @@ def place_labels(ax: Any, labels: Sequence[tuple[str, tuple[float, float], dict]
     sy = np.array([np.sign(uy) for _, _, _, uy in cands])
     placed = []
     for text, (x, y), props in labels:
-        ann = ax.annotate(text, (x, y), xytext=(0, 0), textcoords="offset points",
-                          annotation_clip=False, ha="left", va="bottom", **props)  # fmt: skip
+        ann = ax.annotate(
+            text,
+            (x, y),
+            xytext=(0, 0),
+            textcoords="offset points",
+            annotation_clip=False,
+            ha="left",
+            va="bottom",
+            **props,
+        )
         ann.set_gid("label")
         own = ax.transData.transform((x, y))
         # The extent at the anchor, aligned left and bottom; the others are

@@ -53,8 +53,14 @@ UNKNOWN = -1
 
 _MODES = ("trinary", "scale", "raw")
 _KNOWN_KEYS = (
-    "image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode",
-)  # fmt: skip
+    "image",
+    "resolution",
+    "origin",
+    "negate",
+    "occupied_thresh",
+    "free_thresh",
+    "mode",
+)
 DEFAULT_OCCUPIED_THRESH = 0.65
 DEFAULT_FREE_THRESH = 0.25
 
@@ -244,16 +250,23 @@ def load_keepout(yaml_path: str | os.PathLike[str]) -> OccupancyMap:
 # -- reading ------------------------------------------------------------------
 
 
+# The largest map YAML file read (a map_server YAML is a few lines; the image
+# beside it has its own bounds).
+MAX_YAML_BYTES = 2**20
+
+
 def _read_yaml_text(path: str) -> tuple[str, bytes]:
     if os.path.isdir(path):
         raise MapError.at(path, "is a directory, not a map YAML file")
     try:
         with open(path, "rb") as f:
-            raw = f.read()
+            raw = f.read(MAX_YAML_BYTES + 1)
     except FileNotFoundError:
         raise MapError.at(path, "map file not found") from None
     except OSError as e:
         raise MapError.at(path, f"cannot read the map file: {e.strerror or e}") from None
+    if len(raw) > MAX_YAML_BYTES:
+        raise MapError.at(path, f"larger than {MAX_YAML_BYTES // 2**20} MiB: not a map YAML file")
     try:
         return raw.decode("utf-8"), raw
     except UnicodeDecodeError as e:

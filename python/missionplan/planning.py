@@ -372,8 +372,9 @@ class PlannedMission:
 
         write_plan_bag(self, path)
 
-    def export(self, format: str, path: str | os.PathLike[str] | None = None,
-               **options: Any) -> str | None:  # fmt: skip
+    def export(
+        self, format: str, path: str | os.PathLike[str] | None = None, **options: Any
+    ) -> str | None:
         """Writes the export ``format`` (problem, nav2, vda5050, geojson,
         rosbag2) to ``path`` atomically, or returns its text when ``path``
         is None (not for rosbag2)."""
@@ -405,7 +406,7 @@ class ScenarioPlanner:
         self,
         scenario: Scenario | str | os.PathLike[str],
         *,
-        cache: RoadmapCache | None | bool = None,
+        cache: RoadmapCache | bool | None = None,
         roadmap_seed: int | None = None,
     ) -> None:
         if not isinstance(scenario, Scenario):
@@ -476,9 +477,12 @@ class ScenarioPlanner:
         sc = self.scenario
         if name not in self._unreachable:  # a roadmap from the cache: search again for the reason
             _, reasons = _core.connect_by_grid(
-                self.roadmap, self.workspace, _required_points(sc), ["start"] + sc.site_names,
+                self.roadmap,
+                self.workspace,
+                _required_points(sc),
+                ["start"] + sc.site_names,
                 grid_cell(sc),
-            )  # fmt: skip
+            )
             self._unreachable = dict(zip(self.roadmap.stats["unconnected"], reasons, strict=True))
         proof = self._unreachable.get(name, "")
         if proof:
@@ -607,7 +611,7 @@ class ScenarioPlanner:
 def plan_scenario(
     scenario: Scenario | str | os.PathLike[str],
     *,
-    cache: RoadmapCache | None | bool = None,
+    cache: RoadmapCache | bool | None = None,
     roadmap_seed: int | None = None,
     **solve_kwargs: Any,
 ) -> PlannedMission:

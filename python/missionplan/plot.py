@@ -28,9 +28,16 @@ from .labels import marker_box, place_labels
 from .maps import FREE, OCCUPIED, UNKNOWN
 
 __all__ = [
-    "PlotUnavailable", "check_picture_path", "draw_keepouts", "known_bounds", "negated_sites",
-    "plot_plan", "plot_scenario", "require_matplotlib", "view_bounds",
-]  # fmt: skip
+    "PlotUnavailable",
+    "check_picture_path",
+    "draw_keepouts",
+    "known_bounds",
+    "negated_sites",
+    "plot_plan",
+    "plot_scenario",
+    "require_matplotlib",
+    "view_bounds",
+]
 
 # Colours shared by the plan plot and the run pictures.
 AVOID = "#d62728"
@@ -155,9 +162,13 @@ def plot_scenario(
         ax.set_title(title, fontsize=10)
     named = set(mission_sites) if mission_sites is not None else set(sc.site_names)
     kinds = {s.name: site_kind(s.name, sc.avoid, negated, named) for s in sc.sites}
-    legend(ax, sorted(set(kinds.values()), key=list(_KIND_STYLE).index) + ["start"]
-           + (["keep-out region"] if sc.keepout is not None else [])
-           + (["avoided"] if sc.avoid and sc.keepout_radius > 0 else []))  # fmt: skip
+    legend(
+        ax,
+        sorted(set(kinds.values()), key=list(_KIND_STYLE).index)
+        + ["start"]
+        + (["keep-out region"] if sc.keepout is not None else [])
+        + (["avoided"] if sc.avoid and sc.keepout_radius > 0 else []),
+    )
     tight_layout(fig)
     # Labels last: their placement measures the final layout.
     _draw_sites(ax, sc, plan, kinds)
@@ -210,8 +221,12 @@ def view_bounds(sc: Any, margin: float | None = None) -> tuple[float, float, flo
         x1, y1 = max(x1, p[:, 0].max()), max(y1, p[:, 1].max())
     if margin is None:
         margin = max(0.3, 0.04 * max(x1 - x0, y1 - y0))
-    return (max(bx0, x0 - margin), max(by0, y0 - margin), min(bx1, x1 + margin),
-            min(by1, y1 + margin))  # fmt: skip
+    return (
+        max(bx0, x0 - margin),
+        max(by0, y0 - margin),
+        min(bx1, x1 + margin),
+        min(by1, y1 + margin),
+    )
 
 
 # -- negated sites -------------------------------------------------------------
@@ -258,22 +273,60 @@ def scenario_negated_sites(sc: Any) -> set[str]:
 # -- legend --------------------------------------------------------------------
 
 _KIND_STYLE: dict[str, dict[str, Any]] = {
-    "mission site": {"marker": "o", "s": 42, "color": MISSION, "edgecolors": "white",
-                     "linewidths": 0.8, "zorder": 8},
-    "negated in a task": {"marker": "o", "s": 46, "facecolors": "#ffe0b2",
-                          "edgecolors": NEGATED, "linewidths": 1.6, "zorder": 8},
-    "avoided site": {"marker": "X", "s": 60, "color": AVOID, "edgecolors": "white",
-                     "linewidths": 0.5, "zorder": 8},
-    "other site": {"marker": "o", "s": 22, "facecolors": "white", "edgecolors": "0.45",
-                   "linewidths": 0.8, "zorder": 7},
-}  # fmt: skip
-_KIND_TEXT = {"mission site": ("#0b3c6b", "bold", "normal"),
-              "negated in a task": (NEGATED, "bold", "italic"),
-              "avoided site": (AVOID, "bold", "normal"), "other site": ("0.35", "normal", "normal")}  # fmt: skip
-START_LABEL = {"fontsize": 7, "color": "#1b6e1b", "fontweight": "bold", "zorder": 9,
-               "bbox": {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.75}}  # fmt: skip
-_START = {"marker": "*", "s": 160, "color": START, "edgecolors": "white", "linewidths": 0.8,
-          "zorder": 9}  # fmt: skip
+    "mission site": {
+        "marker": "o",
+        "s": 42,
+        "color": MISSION,
+        "edgecolors": "white",
+        "linewidths": 0.8,
+        "zorder": 8,
+    },
+    "negated in a task": {
+        "marker": "o",
+        "s": 46,
+        "facecolors": "#ffe0b2",
+        "edgecolors": NEGATED,
+        "linewidths": 1.6,
+        "zorder": 8,
+    },
+    "avoided site": {
+        "marker": "X",
+        "s": 60,
+        "color": AVOID,
+        "edgecolors": "white",
+        "linewidths": 0.5,
+        "zorder": 8,
+    },
+    "other site": {
+        "marker": "o",
+        "s": 22,
+        "facecolors": "white",
+        "edgecolors": "0.45",
+        "linewidths": 0.8,
+        "zorder": 7,
+    },
+}
+_KIND_TEXT = {
+    "mission site": ("#0b3c6b", "bold", "normal"),
+    "negated in a task": (NEGATED, "bold", "italic"),
+    "avoided site": (AVOID, "bold", "normal"),
+    "other site": ("0.35", "normal", "normal"),
+}
+START_LABEL = {
+    "fontsize": 7,
+    "color": "#1b6e1b",
+    "fontweight": "bold",
+    "zorder": 9,
+    "bbox": {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.75},
+}
+_START = {
+    "marker": "*",
+    "s": 160,
+    "color": START,
+    "edgecolors": "white",
+    "linewidths": 0.8,
+    "zorder": 9,
+}
 
 
 def site_kind(name: str, avoid: Iterable[str], negated: Iterable[str], named: Iterable[str]) -> str:
@@ -288,8 +341,15 @@ def draw_site_marker(ax: Any, x: float, y: float, kind: str, **over: Any) -> Any
     style = dict(_KIND_STYLE[kind], **over)
     art = ax.scatter([x], [y], **style)
     if kind == "negated in a task":  # a bar across: "not"
-        ax.scatter([x], [y], marker="_", s=style["s"] * 0.7, color=NEGATED, linewidths=1.6,
-                   zorder=style["zorder"] + 0.1)  # fmt: skip
+        ax.scatter(
+            [x],
+            [y],
+            marker="_",
+            s=style["s"] * 0.7,
+            color=NEGATED,
+            linewidths=1.6,
+            zorder=style["zorder"] + 0.1,
+        )
     return art
 
 
@@ -305,21 +365,55 @@ def legend_handle(kind: str) -> Any:
         if kind == "avoided site":
             edge = face
         if kind == "negated in a task":  # the circle and its bar
-            return (Line2D([], [], linestyle="none", marker="o", markersize=math.sqrt(st["s"]),
-                           markerfacecolor=face, markeredgecolor=edge, markeredgewidth=1.4,
-                           label=kind),
-                    Line2D([], [], linestyle="none", marker="_", markersize=math.sqrt(st["s"]) * 0.8,
-                           markeredgecolor=edge, markeredgewidth=1.4))  # fmt: skip
-        return Line2D([], [], linestyle="none", marker=st["marker"], markersize=math.sqrt(st["s"]),
-                      markerfacecolor=face, markeredgecolor=edge, label=kind)  # fmt: skip
+            return (
+                Line2D(
+                    [],
+                    [],
+                    linestyle="none",
+                    marker="o",
+                    markersize=math.sqrt(st["s"]),
+                    markerfacecolor=face,
+                    markeredgecolor=edge,
+                    markeredgewidth=1.4,
+                    label=kind,
+                ),
+                Line2D(
+                    [],
+                    [],
+                    linestyle="none",
+                    marker="_",
+                    markersize=math.sqrt(st["s"]) * 0.8,
+                    markeredgecolor=edge,
+                    markeredgewidth=1.4,
+                ),
+            )
+        return Line2D(
+            [],
+            [],
+            linestyle="none",
+            marker=st["marker"],
+            markersize=math.sqrt(st["s"]),
+            markerfacecolor=face,
+            markeredgecolor=edge,
+            label=kind,
+        )
     if kind == "start":
-        return Line2D([], [], linestyle="none", marker="*", markersize=11, color=START,
-                      markeredgecolor="white", label="start")  # fmt: skip
+        return Line2D(
+            [],
+            [],
+            linestyle="none",
+            marker="*",
+            markersize=11,
+            color=START,
+            markeredgecolor="white",
+            label="start",
+        )
     if kind == "keep-out region":
         return Patch(facecolor=KEEPOUT_FACE, edgecolor=DISC_EDGE, label=kind)
     if kind == "avoided":
-        return Patch(facecolor=DISC_FACE, edgecolor=DISC_EDGE, linestyle="--",
-                     label="keep-out disc")  # fmt: skip
+        return Patch(
+            facecolor=DISC_FACE, edgecolor=DISC_EDGE, linestyle="--", label="keep-out disc"
+        )
     raise KeyError(kind)
 
 
@@ -329,9 +423,18 @@ def legend(ax: Any, entries: Sequence[Any], rows: int = 2, fontsize: float = 7) 
     :func:`tight_layout` afterwards, which keeps the room it takes."""
     handles = [legend_handle(e) if isinstance(e, str) else e for e in entries]
     labels = [(h[0] if isinstance(h, tuple) else h).get_label() for h in handles]
-    return ax.figure.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.0),
-                            ncol=max(1, math.ceil(len(handles) / rows)), fontsize=fontsize, frameon=False,
-                            handletextpad=0.4, columnspacing=1.2, borderaxespad=0.2)  # fmt: skip
+    return ax.figure.legend(
+        handles,
+        labels,
+        loc="lower center",
+        bbox_to_anchor=(0.5, 0.0),
+        ncol=max(1, math.ceil(len(handles) / rows)),
+        fontsize=fontsize,
+        frameon=False,
+        handletextpad=0.4,
+        columnspacing=1.2,
+        borderaxespad=0.2,
+    )
 
 
 def tight_layout(fig: Any, pad: float = 1.08) -> None:
@@ -366,13 +469,20 @@ def _draw_map(ax: Any, sc: Any, keepout: bool = True) -> None:
         rgba = np.zeros(k.cells.shape + (4,))
         rgba[marked] = KEEPOUT_FACE
         x0, y0, x1, y1 = k.bounds
-        im = ax.imshow(rgba, origin="lower", extent=(x0, x1, y0, y1), interpolation="nearest",
-                       zorder=1)  # fmt: skip
+        im = ax.imshow(
+            rgba, origin="lower", extent=(x0, x1, y0, y1), interpolation="nearest", zorder=1
+        )
         im.set_gid("keepout-region")
         if marked.any():
-            cs = ax.contour(marked.astype(float), levels=[0.5], origin="lower",
-                            extent=(x0, x1, y0, y1), colors=[DISC_EDGE], linewidths=0.8,
-                            zorder=1)  # fmt: skip
+            cs = ax.contour(
+                marked.astype(float),
+                levels=[0.5],
+                origin="lower",
+                extent=(x0, x1, y0, y1),
+                colors=[DISC_EDGE],
+                linewidths=0.8,
+                zorder=1,
+            )
             cs.set_gid("keepout-region")
     for b in sc.boxes:
         ax.add_patch(
@@ -393,13 +503,23 @@ def draw_keepouts(ax: Any, discs: Any = (), rects: Any = (), zorder: float = 3) 
     d = np.asarray(discs, dtype=float).reshape(-1, 3)
     r = np.asarray(rects, dtype=float).reshape(-1, 4)
     if len(r):
-        c = PatchCollection([Rectangle((x0, y0), x1 - x0, y1 - y0) for x0, y0, x1, y1 in r],
-                            facecolor=KEEPOUT_FACE, edgecolor="none", zorder=zorder)  # fmt: skip
+        c = PatchCollection(
+            [Rectangle((x0, y0), x1 - x0, y1 - y0) for x0, y0, x1, y1 in r],
+            facecolor=KEEPOUT_FACE,
+            edgecolor="none",
+            zorder=zorder,
+        )
         c.set_gid("keepout-region")
         out.append(ax.add_collection(c))
     if len(d):
-        c = PatchCollection([Circle((x, y), rad) for x, y, rad in d], facecolor=DISC_FACE,
-                            edgecolor=DISC_EDGE, linestyle="--", linewidth=0.9, zorder=zorder)  # fmt: skip
+        c = PatchCollection(
+            [Circle((x, y), rad) for x, y, rad in d],
+            facecolor=DISC_FACE,
+            edgecolor=DISC_EDGE,
+            linestyle="--",
+            linewidth=0.9,
+            zorder=zorder,
+        )
         c.set_gid("keepout-disc")
         out.append(ax.add_collection(c))
     return out
@@ -436,15 +556,24 @@ def _draw_legs(ax: Any, legs: Sequence[np.ndarray]) -> None:
         a, b = leg[max(mid - 1, 0)], leg[mid] if mid < len(leg) else leg[-1]
         if np.linalg.norm(b - a) > 1e-9:
             ax.annotate(
-                "", xy=(b + a) / 2 + (b - a) * 0.01, xytext=(b + a) / 2 - (b - a) * 0.01,
-                arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2}, zorder=6,
-            )  # fmt: skip
+                "",
+                xy=(b + a) / 2 + (b - a) * 0.01,
+                xytext=(b + a) / 2 - (b - a) * 0.01,
+                arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2},
+                zorder=6,
+            )
 
 
 def label_props(kind: str) -> dict[str, Any]:
     color, weight, style = _KIND_TEXT[kind]
-    return {"fontsize": 7, "color": color, "fontweight": weight, "fontstyle": style, "zorder": 9,
-            "bbox": {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.75}}  # fmt: skip
+    return {
+        "fontsize": 7,
+        "color": color,
+        "fontweight": weight,
+        "fontstyle": style,
+        "zorder": 9,
+        "bbox": {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.75},
+    }
 
 
 def _draw_sites(ax: Any, sc: Any, plan: Sequence[str], kinds: dict[str, str]) -> None:
@@ -465,12 +594,29 @@ def _draw_sites(ax: Any, sc: Any, plan: Sequence[str], kinds: dict[str, str]) ->
         obstacles.append(marker_box(ax, s.x, s.y, _KIND_STYLE[kind]["s"]))
         color = _KIND_TEXT[kind][0]
         if s.heading is not None:
-            ax.arrow(s.x, s.y, 2.5 * off * np.cos(s.heading), 2.5 * off * np.sin(s.heading),
-                     width=off * 0.25, color=color, zorder=8, length_includes_head=True)  # fmt: skip
+            ax.arrow(
+                s.x,
+                s.y,
+                2.5 * off * np.cos(s.heading),
+                2.5 * off * np.sin(s.heading),
+                width=off * 0.25,
+                color=color,
+                zorder=8,
+                length_includes_head=True,
+            )
         labels.append((s.name, s.point, label_props(kind)))
     for s in sc.sites:
         if s.name in order:
-            labels.append((",".join(map(str, order[s.name])), s.point,
-                           {"fontsize": 7, "color": "white", "zorder": 10,
-                            "bbox": {"boxstyle": "round,pad=0.2", "fc": "#6a1b9a", "ec": "none"}}))  # fmt: skip
+            labels.append(
+                (
+                    ",".join(map(str, order[s.name])),
+                    s.point,
+                    {
+                        "fontsize": 7,
+                        "color": "white",
+                        "zorder": 10,
+                        "bbox": {"boxstyle": "round,pad=0.2", "fc": "#6a1b9a", "ec": "none"},
+                    },
+                )
+            )
     place_labels(ax, labels, obstacles)

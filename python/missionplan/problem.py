@@ -17,9 +17,18 @@ from .errors import InputError
 
 SCHEMA = "missionplan.problem/1"
 _KNOWN_KEYS = (
-    "schema", "sites", "start_costs", "costs", "start", "coordinates", "mission", "avoid",
-    "name", "description", "comment",
-)  # fmt: skip
+    "schema",
+    "sites",
+    "start_costs",
+    "costs",
+    "start",
+    "coordinates",
+    "mission",
+    "avoid",
+    "name",
+    "description",
+    "comment",
+)
 _METADATA_KEYS = ("name", "description", "comment")
 
 

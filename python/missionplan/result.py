@@ -33,9 +33,13 @@ class HistoryEntry:
     @classmethod
     def _from_core(cls, p: _core.Progress) -> HistoryEntry:
         return cls(
-            p.generation, p.best_cost, p.best_tasks_completed, p.valid_count, p.elapsed,
+            p.generation,
+            p.best_cost,
+            p.best_tasks_completed,
+            p.valid_count,
+            p.elapsed,
             p.evaluations,
-        )  # fmt: skip
+        )
 
 
 @dataclass(frozen=True)

@@ -170,9 +170,17 @@ def solve(
         else:
             raise InputError.of("problem", f"expected a Problem, got {type(problem).__name__}")
     options = _options(
-        solver, seed, time_limit, generations, population, preset, genome_length,
-        no_improvement, max_states, threads,
-    )  # fmt: skip
+        solver,
+        seed,
+        time_limit,
+        generations,
+        population,
+        preset,
+        genome_length,
+        no_improvement,
+        max_states,
+        threads,
+    )
     if stop is not None:
         if not isinstance(stop, _core.StoppingCriterion):
             raise InputError.of("stop", "must be a stopping criterion (e.g. MaxGenerations(100))")
@@ -186,9 +194,7 @@ def solve(
             if value is not None
         ]
         if given:
-            raise InputError.of(
-                "stop", f"give either stop or {', '.join(given)}, not both"
-            )
+            raise InputError.of("stop", f"give either stop or {', '.join(given)}, not both")
     selected_by = "auto" if options.solver == "auto" else None
     if stop is not None and options.solver == "auto":
         options.solver = "ga"  # a stopping criterion is the GA's

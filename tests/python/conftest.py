@@ -16,7 +16,7 @@ import pytest
 # their stdout is only what the command printed.
 os.environ.setdefault("SKBUILD_EDITABLE_VERBOSE", "0")
 
-import missionplan  # noqa: E402  (after the environment is set)
+import missionplan
 
 DATA = Path(__file__).resolve().parent.parent / "data"
 

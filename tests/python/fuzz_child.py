@@ -23,14 +23,13 @@ from pathlib import Path
 
 os.environ.setdefault("SKBUILD_EDITABLE_VERBOSE", "0")
 
-from hypothesis import HealthCheck, given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
+from conftest import SPEC_EXAMPLE
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-import missionplan as mp  # noqa: E402
-from missionplan import InputError  # noqa: E402
-from missionplan.cli.main import main  # noqa: E402
-
-from conftest import SPEC_EXAMPLE  # noqa: E402  (this folder is on sys.path: the script's own)
+import missionplan as mp
+from missionplan import InputError
+from missionplan.cli.main import main
 
 ROOT = Path(__file__).resolve().parents[2]
 TMP = Path(tempfile.mkdtemp(prefix="mp-fuzz-"))
@@ -79,11 +78,21 @@ flag_values = st.one_of(
             " 3",
             "0x10",
         ]
-    ),  # fmt: skip
+    ),
     st.integers(min_value=-(2**66), max_value=2**66).map(str),
 )
-SOLVE_FLAGS = ["--seed", "--population", "--genome-length", "--generations", "--no-improvement",
-               "--max-states", "--threads", "--time-limit", "--solver", "--preset"]  # fmt: skip
+SOLVE_FLAGS = [
+    "--seed",
+    "--population",
+    "--genome-length",
+    "--generations",
+    "--no-improvement",
+    "--max-states",
+    "--threads",
+    "--time-limit",
+    "--solver",
+    "--preset",
+]
 
 
 class Failure(Exception):
@@ -169,8 +178,18 @@ def solve_flags(n: int) -> None:
 
 def api_kwargs(n: int) -> None:
     problem = mp.Problem.from_dict(SPEC)
-    names = ["solver", "seed", "time_limit", "generations", "population", "preset",
-             "genome_length", "no_improvement", "max_states", "threads"]  # fmt: skip
+    names = [
+        "solver",
+        "seed",
+        "time_limit",
+        "generations",
+        "population",
+        "preset",
+        "genome_length",
+        "no_improvement",
+        "max_states",
+        "threads",
+    ]
 
     @settings(
         max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
@@ -233,7 +252,7 @@ def map_yaml(n: int) -> None:
                 "!!binary AAAA",
                 "&a [*a]",
             ]
-        ),  # fmt: skip
+        ),
         st.text(alphabet=st.characters(blacklist_categories=("Cs",)), max_size=12).map(json.dumps),
     )
 
@@ -260,13 +279,37 @@ def scenario_text(n: int) -> None:
     base = (ROOT / "tests" / "python" / "test_planning.py").read_text()
     two_rooms = base.split('TWO_ROOMS = """\\\n', 1)[1].split('"""', 1)[0]
     lines = two_rooms.splitlines()
-    junk = st.sampled_from([
-        "milestones: 100000000", "milestones: 1e3", "neighbors: 0", "seed: -1", "seed: 99999999999",
-        "robot radius: 0", "robot radius: 1e300", "start: 1e300 1", "site Z: 1 1", "site A: 3 6",
-        "bounds: 0 0 0 0", "bounds: 0 0 1e9 1e9", "box: 1 1 1 1", "mission: Z", "mission:", "avoid: A",
-        "keepout radius: -1", "map: nosuch.yaml", "[planner]", "shortcut: maybe", "sampler: bridge 1",
-        "expansion: 300000", "attach: 5000", "\t", "\ufeff", "site é: 1 1", "mission: A | (B",
-    ])  # fmt: skip
+    junk = st.sampled_from(
+        [
+            "milestones: 100000000",
+            "milestones: 1e3",
+            "neighbors: 0",
+            "seed: -1",
+            "seed: 99999999999",
+            "robot radius: 0",
+            "robot radius: 1e300",
+            "start: 1e300 1",
+            "site Z: 1 1",
+            "site A: 3 6",
+            "bounds: 0 0 0 0",
+            "bounds: 0 0 1e9 1e9",
+            "box: 1 1 1 1",
+            "mission: Z",
+            "mission:",
+            "avoid: A",
+            "keepout radius: -1",
+            "map: nosuch.yaml",
+            "[planner]",
+            "shortcut: maybe",
+            "sampler: bridge 1",
+            "expansion: 300000",
+            "attach: 5000",
+            "\t",
+            "\ufeff",
+            "site é: 1 1",
+            "mission: A | (B",
+        ]
+    )
 
     @settings(
         max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
@@ -289,8 +332,22 @@ def scenario_text(n: int) -> None:
 def json_text(n: int) -> None:
     """Raw text near a problem file: both readers refuse the same inputs."""
     good = json.dumps(SPEC)
-    edits = st.sampled_from(['{"a": 1, "a": 2}', "[" * 70 + "]" * 70, "\x00", "\ufeff", '"\\ud800"', "1e999",
-                             "NaN", ",", "}", "{", '"mission": 1', "\xff"])  # fmt: skip
+    edits = st.sampled_from(
+        [
+            '{"a": 1, "a": 2}',
+            "[" * 70 + "]" * 70,
+            "\x00",
+            "\ufeff",
+            '"\\ud800"',
+            "1e999",
+            "NaN",
+            ",",
+            "}",
+            "{",
+            '"mission": 1',
+            "\xff",
+        ]
+    )
 
     @settings(
         max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
@@ -323,12 +380,39 @@ def sim_toml(n: int) -> None:
     from missionplan.sim import SimConfig
 
     names = [f.name for f in fields(SimConfig)] + ["nosuch"]
-    values = st.sampled_from([
-        "0", "1", "-1", "0.5", "1e9", "1e300", "-1e300", "nan", "inf", "true", "false", '"no"',
-        '"yes"', '""', '"walkers"', '"social-force"', "[]", "[1, 2]", "[0.5, 1.5]", '["wait"]',
-        '["wait", "dance"]', "{}", "{ A = 0 }", "{ ZZ = 0 }", '[{ points = [[1, 1]] }]', '"x"',
-        "100000000", "2147483648", "18446744073709551616",
-    ])  # fmt: skip
+    values = st.sampled_from(
+        [
+            "0",
+            "1",
+            "-1",
+            "0.5",
+            "1e9",
+            "1e300",
+            "-1e300",
+            "nan",
+            "inf",
+            "true",
+            "false",
+            '"no"',
+            '"yes"',
+            '""',
+            '"walkers"',
+            '"social-force"',
+            "[]",
+            "[1, 2]",
+            "[0.5, 1.5]",
+            '["wait"]',
+            '["wait", "dance"]',
+            "{}",
+            "{ A = 0 }",
+            "{ ZZ = 0 }",
+            "[{ points = [[1, 1]] }]",
+            '"x"',
+            "100000000",
+            "2147483648",
+            "18446744073709551616",
+        ]
+    )
 
     @settings(
         max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
@@ -346,9 +430,22 @@ def sim_toml(n: int) -> None:
     case()
 
 
-SIM_FLAGS = ["--people", "--robots", "--seed", "--dt", "--max-time", "--dwell", "--max-speed",
-             "--robot-radius", "--people-model", "--inattentive", "--unavailable",
-             "--plan-seed", "--solver", "--roadmap-seed"]  # fmt: skip
+SIM_FLAGS = [
+    "--people",
+    "--robots",
+    "--seed",
+    "--dt",
+    "--max-time",
+    "--dwell",
+    "--max-speed",
+    "--robot-radius",
+    "--people-model",
+    "--inattentive",
+    "--unavailable",
+    "--plan-seed",
+    "--solver",
+    "--roadmap-seed",
+]
 
 
 def simulate_flags(n: int) -> None:
@@ -357,8 +454,10 @@ def simulate_flags(n: int) -> None:
     Runs are capped at 60 simulated seconds so that each case is short."""
     path = TMP / "two.mission"
     path.write_text(_two_rooms_text())
-    values = st.one_of(flag_values, st.sampled_from(["walkers", "social-force", "A@3", "Z@1",
-                                                       "A", "@", "ga", "exact"]))  # fmt: skip
+    values = st.one_of(
+        flag_values,
+        st.sampled_from(["walkers", "social-force", "A@3", "Z@1", "A", "@", "ga", "exact"]),
+    )
 
     @settings(
         max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
@@ -389,12 +488,23 @@ def map_image(n: int) -> None:
     would not fit in memory among them): loaded or refused with InputError."""
     from missionplan.maps import load_map
 
-    headers = st.sampled_from([
-        b"P5\n4 4\n255\n", b"P5\n100000 100000\n255\n", b"P5\n0 0\n255\n", b"P5\n4 4\n0\n",
-        b"P5\n4 4\n65535\n", b"P2\n4 4\n255\n", b"P5 4 4 255 ", b"P6\n4 4\n255\n", b"",
-        b"\x89PNG\r\n\x1a\n", b"P5\n# comment\n4 4\n255\n", b"P5\n-4 4\n255\n",
-        b"P5\n4294967296 1\n255\n",
-    ])  # fmt: skip
+    headers = st.sampled_from(
+        [
+            b"P5\n4 4\n255\n",
+            b"P5\n100000 100000\n255\n",
+            b"P5\n0 0\n255\n",
+            b"P5\n4 4\n0\n",
+            b"P5\n4 4\n65535\n",
+            b"P2\n4 4\n255\n",
+            b"P5 4 4 255 ",
+            b"P6\n4 4\n255\n",
+            b"",
+            b"\x89PNG\r\n\x1a\n",
+            b"P5\n# comment\n4 4\n255\n",
+            b"P5\n-4 4\n255\n",
+            b"P5\n4294967296 1\n255\n",
+        ]
+    )
 
     @settings(
         max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
@@ -415,9 +525,19 @@ def map_image(n: int) -> None:
 
 
 # Flags whose legal values would only make a case long, and the cap used.
-_CAPS = {"--time-limit": 1.0, "--max-time": 30.0, "--people": 20, "--robots": 3,
-         "--generations": 200, "--population": 300, "--sites": 60, "--max-states": 100000,
-         "--no-improvement": 200, "--genome-length": 200, "--threads": 2}  # fmt: skip
+_CAPS = {
+    "--time-limit": 1.0,
+    "--max-time": 30.0,
+    "--people": 20,
+    "--robots": 3,
+    "--generations": 200,
+    "--population": 300,
+    "--sites": 60,
+    "--max-states": 100000,
+    "--no-improvement": 200,
+    "--genome-length": 200,
+    "--threads": 2,
+}
 
 
 def every_flag(n: int) -> None:
@@ -435,24 +555,50 @@ def every_flag(n: int) -> None:
     problem = TMP / "spec.json"
     problem.write_text(json.dumps(SPEC))
     (TMP / "adir").mkdir(exist_ok=True)
-    positional = {"plan": [scenario], "export": [scenario], "simulate": [scenario],
-                  "generate": [], "verify": [problem, "A1", "R1"]}  # fmt: skip
+    positional = {
+        "plan": [scenario],
+        "export": [scenario],
+        "simulate": [scenario],
+        "generate": [],
+        "verify": [problem, "A1", "R1"],
+    }
     flags = {}
     for name in positional:
         parser = sub.choices[name]
-        flags[name] = [(o, a.nargs == 0, a.choices) for a in parser._actions
-                       for o in a.option_strings[-1:] if o.startswith("--") and o != "--help"]  # fmt: skip
-    paths = st.sampled_from([str(TMP / f) for f in ("o.png", "o.gif", "o.json", "o.csv", "o.yaml",
-                                                     "o.mcap", "o.xyz", "adir", "no/such/o.png",
-                                                     "two.mission", "spec.json")]
-                            + ["/dev/full", ""])  # fmt: skip
+        flags[name] = [
+            (o, a.nargs == 0, a.choices)
+            for a in parser._actions
+            for o in a.option_strings[-1:]
+            if o.startswith("--") and o != "--help"
+        ]
+    paths = st.sampled_from(
+        [
+            str(TMP / f)
+            for f in (
+                "o.png",
+                "o.gif",
+                "o.json",
+                "o.csv",
+                "o.yaml",
+                "o.mcap",
+                "o.xyz",
+                "adir",
+                "no/such/o.png",
+                "two.mission",
+                "spec.json",
+            )
+        ]
+        + ["/dev/full", ""]
+    )
 
     @settings(
         max_examples=n, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
     )
     @given(st.sampled_from(sorted(positional)), st.data())
     def case(command: str, data) -> None:
-        chosen = data.draw(st.lists(st.sampled_from(flags[command]), max_size=3, unique_by=lambda f: f[0]))
+        chosen = data.draw(
+            st.lists(st.sampled_from(flags[command]), max_size=3, unique_by=lambda f: f[0])
+        )
         argv: list[str] = [command, *map(str, positional[command])]
         for flag, bare, choices in chosen:
             argv.append(flag)
@@ -460,11 +606,21 @@ def every_flag(n: int) -> None:
                 continue
             if choices:
                 value = data.draw(st.one_of(st.sampled_from(list(choices)), flag_values))
-            elif flag in ("--plot", "--animate", "--log", "--bag", "--output", "--out", "--config",
-                          "--map"):
+            elif flag in (
+                "--plot",
+                "--animate",
+                "--log",
+                "--bag",
+                "--output",
+                "--out",
+                "--config",
+                "--map",
+            ):
                 value = data.draw(paths)
             elif flag == "--cache-dir":
-                value = data.draw(st.sampled_from([str(TMP / "cache"), "", str(TMP / "two.mission")]))
+                value = data.draw(
+                    st.sampled_from([str(TMP / "cache"), "", str(TMP / "two.mission")])
+                )
             else:
                 value = data.draw(flag_values)
             with contextlib.suppress(ValueError):
@@ -485,8 +641,18 @@ def every_flag(n: int) -> None:
 
 SURFACES = {
     f.__name__: f
-    for f in (problem_json, solve_flags, api_kwargs, map_yaml, scenario_text, json_text,
-              sim_toml, simulate_flags, map_image, every_flag)
+    for f in (
+        problem_json,
+        solve_flags,
+        api_kwargs,
+        map_yaml,
+        scenario_text,
+        json_text,
+        sim_toml,
+        simulate_flags,
+        map_image,
+        every_flag,
+    )
 }
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+
 from missionplan.scenario import parse_scenario
 from missionplan.sim import Leg, StaticMap
 

@@ -222,7 +222,7 @@ def plan_cost(
     index = {s: i for i, s in enumerate(sites)}
     idx = [index[s] for s in plan]
     total = start_costs[idx[0]]
-    for a, b in zip(idx, idx[1:]):
+    for a, b in itertools.pairwise(idx):
         total += costs[a][b]
     return total
 

@@ -17,13 +17,35 @@ import missionplan as mp
 from missionplan import InputError, MissionSyntaxError
 
 RESULT_KEYS_GA = [
-    "schema", "valid", "cost", "plan", "solver", "optimal", "seed", "time_s", "evaluations",
-    "tasks_completed", "generations", "interrupted", "stop_reason",
-]  # fmt: skip
+    "schema",
+    "valid",
+    "cost",
+    "plan",
+    "solver",
+    "optimal",
+    "seed",
+    "time_s",
+    "evaluations",
+    "tasks_completed",
+    "generations",
+    "interrupted",
+    "stop_reason",
+]
 RESULT_KEYS_EXACT = [
-    "schema", "valid", "cost", "plan", "solver", "optimal", "seed", "time_s", "evaluations",
-    "tasks_completed", "states", "interrupted", "stop_reason",
-]  # fmt: skip
+    "schema",
+    "valid",
+    "cost",
+    "plan",
+    "solver",
+    "optimal",
+    "seed",
+    "time_s",
+    "evaluations",
+    "tasks_completed",
+    "states",
+    "interrupted",
+    "stop_reason",
+]
 
 
 # -- Problem ----------------------------------------------------------------------
@@ -291,7 +313,9 @@ def test_history_is_per_generation():
     assert len(r.history) >= 20
     h = r.history[-1]
     assert isinstance(h, mp.HistoryEntry)
-    assert h.best_cost == pytest.approx(r.cost) or h.best_cost >= r.cost  # post-processing may improve
+    assert (
+        h.best_cost == pytest.approx(r.cost) or h.best_cost >= r.cost
+    )  # post-processing may improve
     assert all(math.isinf(x.best_cost) or x.best_cost >= 0 for x in r.history)
 
 

@@ -18,10 +18,15 @@ JOBS = [
         "tags": {"case": i},
         "history": True,
     }
-    for i, (n, s, shape) in enumerate([(8, 1, "errand"), (12, 2, "staged"), (15, 3, "mixed"),
-                                       (10, 4, "and-of-ors")])
-] + [{"problem": {"kind": "random", "sites": 9, "seed": 5, "shape": "tour"},
-      "solve": {"solver": "exact"}}]  # fmt: skip
+    for i, (n, s, shape) in enumerate(
+        [(8, 1, "errand"), (12, 2, "staged"), (15, 3, "mixed"), (10, 4, "and-of-ors")]
+    )
+] + [
+    {
+        "problem": {"kind": "random", "sites": 9, "seed": 5, "shape": "tour"},
+        "solve": {"solver": "exact"},
+    }
+]
 
 
 def test_run_job_row():
@@ -42,9 +47,12 @@ def test_process_pool_gives_the_same_rows():
 def test_dask_local_cluster_gives_the_same_rows():
     distributed = pytest.importorskip("distributed", reason="dask.distributed not installed")
     with distributed.LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+        n_workers=2,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
         dashboard_address=None,
-    ) as cluster:  # fmt: skip
+    ) as cluster:
         rows = run_sweep(JOBS, dask_scheduler=cluster.scheduler_address)
     assert same_results(run_sweep(JOBS, workers=1), rows)
 
@@ -73,10 +81,13 @@ def _instance_spec(name):
 
 @pytest.mark.parametrize("peer", ["ortools", "elkai"])
 def test_peer_on_burma14(peer):
-    pytest.importorskip({"ortools": "ortools", "elkai": "elkai"}[peer], reason=f"{peer} not installed")
+    pytest.importorskip(
+        {"ortools": "ortools", "elkai": "elkai"}[peer], reason=f"{peer} not installed"
+    )
     path, optimum = _instance_spec("burma14")
-    row = run_job({"problem": {"kind": "tsp", "file": path},
-                   "solve": {"peer": peer, "time_limit": 0.5}})  # fmt: skip
+    row = run_job(
+        {"problem": {"kind": "tsp", "file": path}, "solve": {"peer": peer, "time_limit": 0.5}}
+    )
     assert row["valid"] and optimum <= row["cost"] <= optimum * 1.05
 
 
@@ -85,8 +96,12 @@ def test_ortools_gtsp_disjunctions():
     path, optimum = _instance_spec("3burma14")
     inst = tsplib.read(path)
     start = sorted(inst.sets[tsplib.gtsp_start_cluster(inst)])[0]
-    row = run_job({"problem": {"kind": "gtsp", "file": path, "start": start},
-                   "solve": {"peer": "ortools", "time_limit": 0.3}})  # fmt: skip
+    row = run_job(
+        {
+            "problem": {"kind": "gtsp", "file": path, "start": start},
+            "solve": {"peer": "ortools", "time_limit": 0.3},
+        }
+    )
     assert row["valid"] and row["cost"] == optimum
 
 
@@ -106,8 +121,14 @@ def test_routing_shape_recognises_tsp_and_gtsp_missions():
 
     def shape_of(mission):
         sites = ["a", "b", "c", "d"]
-        return routing_shape(mp.Problem(sites=sites, start=(0, 0), coordinates=[(1, 0), (2, 0), (3, 0), (4, 0)],
-                                        mission=mission))  # fmt: skip
+        return routing_shape(
+            mp.Problem(
+                sites=sites,
+                start=(0, 0),
+                coordinates=[(1, 0), (2, 0), (3, 0), (4, 0)],
+                mission=mission,
+            )
+        )
 
     assert shape_of("a & (b | c) ; d").groups == ((0,), (1, 2))
     assert shape_of("(a | b) & (c | d)").groups == ((0, 1), (2, 3))
@@ -119,9 +140,13 @@ def test_routing_shape_recognises_tsp_and_gtsp_missions():
     assert shape_of("(a & b) | c") is None  # an OR of ANDs
 
 
-@pytest.mark.parametrize("shape,peer", [("tour", "ortools"), ("tour", "elkai"), ("and-of-ors", "ortools")])
+@pytest.mark.parametrize(
+    "shape,peer", [("tour", "ortools"), ("tour", "elkai"), ("and-of-ors", "ortools")]
+)
 def test_peers_on_generator_missions_find_the_optimum(shape, peer):
-    pytest.importorskip({"ortools": "ortools", "elkai": "elkai"}[peer], reason=f"{peer} not installed")
+    pytest.importorskip(
+        {"ortools": "ortools", "elkai": "elkai"}[peer], reason=f"{peer} not installed"
+    )
     import missionplan as mp
     from missionplan.bench.generator import random_problem
     from missionplan.bench.peers import solve_mission
@@ -160,13 +185,30 @@ def test_deap_ga_runs():
 def test_bench_command_exact_and_public(tmp_path, capsys):
     from missionplan.cli.main import main
 
-    assert main(["bench", "exact", "--shape", "errand", "--seeds", "1", "--out", str(tmp_path)]) == 0
+    assert (
+        main(["bench", "exact", "--shape", "errand", "--seeds", "1", "--out", str(tmp_path)]) == 0
+    )
     out = capsys.readouterr().out
     assert "machine:" in out
     assert (tmp_path / "exact.csv").is_file() and (tmp_path / "bench_exact.png").is_file()
     if tsplib.benchmarks_dir() is not None:
-        assert main(["bench", "public", "--instances", "3burma14", "--budgets", "0.1",
-                     "--seeds", "1", "--out", str(tmp_path)]) == 0  # fmt: skip
+        assert (
+            main(
+                [
+                    "bench",
+                    "public",
+                    "--instances",
+                    "3burma14",
+                    "--budgets",
+                    "0.1",
+                    "--seeds",
+                    "1",
+                    "--out",
+                    str(tmp_path),
+                ]
+            )
+            == 0
+        )
         assert "3burma14" in capsys.readouterr().out
         assert (tmp_path / "public.csv").is_file()
 
@@ -188,8 +230,20 @@ def test_bench_navigation_rows_and_summary(tmp_path, capsys):
     from missionplan.bench import navigation
     from missionplan.cli.main import main
 
-    args = ["bench", "navigation", "--scenarios", "office8", "--people", "0,3", "--seeds", "2",
-            "--models", "social-force,walkers", "--out", str(tmp_path)]  # fmt: skip
+    args = [
+        "bench",
+        "navigation",
+        "--scenarios",
+        "office8",
+        "--people",
+        "0,3",
+        "--seeds",
+        "2",
+        "--models",
+        "social-force,walkers",
+        "--out",
+        str(tmp_path),
+    ]
     assert main(args) == 0
     out = capsys.readouterr().out
     assert "Targets (issue 10):" in out and "office8" in out
@@ -197,8 +251,18 @@ def test_bench_navigation_rows_and_summary(tmp_path, capsys):
         rows = list(csv.DictReader(f))
     # 0 people: one run per model (the seed does not matter); 3 people: two seeds.
     assert len(rows) == 2 * (1 + 2)
-    for key in ("success", "robot_at_fault", "other_at_fault", "time_ratio", "intrusions",
-                "stalls", "recoveries", "keepout_entries", "distance_ratio", "min_gap_people"):
+    for key in (
+        "success",
+        "robot_at_fault",
+        "other_at_fault",
+        "time_ratio",
+        "intrusions",
+        "stalls",
+        "recoveries",
+        "keepout_entries",
+        "distance_ratio",
+        "min_gap_people",
+    ):
         assert key in rows[0]
     empty = [r for r in rows if r["people"] == "0"]
     assert all(r["success"] == "True" and float(r["time_ratio"]) == 1.0 for r in empty)
@@ -211,7 +275,8 @@ def test_bench_navigation_rows_and_summary(tmp_path, capsys):
     job = navigation.jobs(["office8"], [3], [1], ["social-force"])[0]
     a, b = navigation.run_job(job), navigation.run_job(job)
     assert {k: v for k, v in a.items() if k not in navigation.WALL_KEYS} == {
-        k: v for k, v in b.items() if k not in navigation.WALL_KEYS}
+        k: v for k, v in b.items() if k not in navigation.WALL_KEYS
+    }
     assert main(["bench", "navigation", "--scenarios", "nope"]) == 2
     assert main(["bench", "navigation", "--set", "predict_time=-1"]) == 2
     assert "--set predict_time: must be >= 0" in capsys.readouterr().err

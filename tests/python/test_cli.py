@@ -24,12 +24,20 @@ def test_solve_prints_readable_report(cli, spec_file):
 
 
 def test_solve_json_alone_on_stdout(cli, spec_file):
-    status, out, err = cli("solve", spec_file, "--json", "--seed", "4", "--generations", "10")
+    status, out, _err = cli("solve", spec_file, "--json", "--seed", "4", "--generations", "10")
     assert status == 0
     d = json.loads(out)
     assert list(d)[:9] == [
-        "schema", "valid", "cost", "plan", "solver", "optimal", "seed", "time_s", "evaluations",
-    ]  # fmt: skip
+        "schema",
+        "valid",
+        "cost",
+        "plan",
+        "solver",
+        "optimal",
+        "seed",
+        "time_s",
+        "evaluations",
+    ]
     assert d["plan"] == ["A2", "R1"] and d["cost"] == 4.5 and d["seed"] == 4
     assert d["generations"] == 10
 
@@ -39,11 +47,15 @@ def test_cli_and_api_give_the_same_plan(cli, write_json):
     p = mp.Problem.from_json(path)
     for args, kwargs in [
         (["--seed", "3", "--generations", "25"], {"seed": 3, "generations": 25}),
-        (["--seed", "9", "--preset", "paper", "--generations", "5"],
-         {"seed": 9, "preset": "paper", "generations": 5}),
-        (["--seed", "2", "--population", "20", "--generations", "8", "--genome-length", "12"],
-         {"seed": 2, "population": 20, "generations": 8, "genome_length": 12}),
-    ]:  # fmt: skip
+        (
+            ["--seed", "9", "--preset", "paper", "--generations", "5"],
+            {"seed": 9, "preset": "paper", "generations": 5},
+        ),
+        (
+            ["--seed", "2", "--population", "20", "--generations", "8", "--genome-length", "12"],
+            {"seed": 2, "population": 20, "generations": 8, "genome_length": 12},
+        ),
+    ]:
         status, out, _ = cli("solve", path, "--json", *args)
         assert status == 0
         d = json.loads(out)
@@ -119,12 +131,17 @@ def test_bad_files_exit_2(cli, tmp_path):
 
 
 def test_verify_command(cli, spec_file):
-    status, out, err = cli("verify", spec_file, "A1", "A2", "R1", "A1")
+    status, out, _err = cli("verify", spec_file, "A1", "A2", "R1", "A1")
     assert status == 0 and "Valid: yes" in out and "cost 7.5" in out
     status, out, _ = cli("verify", spec_file, "A1", "--json")
     d = json.loads(out)
-    assert d == {"valid": False, "cost": None, "tasks_completed": 1, "completion": [1, None],
-                 "plan": ["A1"]}  # fmt: skip
+    assert d == {
+        "valid": False,
+        "cost": None,
+        "tasks_completed": 1,
+        "completion": [1, None],
+        "plan": ["A1"],
+    }
     status, out, _ = cli("verify", spec_file, "A2", "R1", "R1", "--json")
     assert json.loads(out)["plan"] == ["A2", "R1"]
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import tomllib
 
 import pytest
@@ -70,9 +71,10 @@ def test_a_setting_in_the_file_gives_the_plan_its_flag_gives(cli, write_json, tm
     path = write_json(grid_problem(10))
     flags = ["--solver", "ga", "--generations", "20"]
     status, out, _ = cli("solve", path, "--json", *flags, "--seed", "5")
+    assert status == 0
     by_flag = json.loads(out)
     (tmp_path / "missionplan.toml").write_text("[solver]\nseed = 5\n")
-    status, out, _ = cli("solve", path, "--json", *flags)
+    _status, out, _ = cli("solve", path, "--json", *flags)
     by_file = json.loads(out)
     for key in ("plan", "cost", "seed", "evaluations"):
         assert by_file[key] == by_flag[key], key
@@ -149,8 +151,17 @@ def test_solver_and_planner_sections_reach_simulate(cli, tmp_path, scenario_file
     cli("simulate", scenario_file, "--no-cache")
     assert (seen["solver"], seen["plan_seed"], seen["generations"]) == ("ga", 4, 7)
     assert seen["milestones"] == 250 and seen["people"] == 2
-    cli("simulate", scenario_file, "--no-cache", "--plan-seed", "9", "--solver", "exact",
-        "--people", "0")  # fmt: skip
+    cli(
+        "simulate",
+        scenario_file,
+        "--no-cache",
+        "--plan-seed",
+        "9",
+        "--solver",
+        "exact",
+        "--people",
+        "0",
+    )
     assert (seen["solver"], seen["plan_seed"], seen["people"]) == ("exact", 9, 0)
 
 
@@ -177,28 +188,56 @@ def test_missing_config_file_exits_2(cli, spec_file, tmp_path):
     assert status == 2 and out == "" and "nope.toml" in err and "Traceback" not in err
 
 
+def test_endless_or_huge_config_file_exits_2(cli, spec_file, tmp_path):
+    """A settings file is read up to 1 MiB: a device that never ends or a
+    huge file is refused (not read into memory until it runs out)."""
+    from missionplan.config import MAX_CONFIG_BYTES
+
+    big = tmp_path / "big.toml"
+    big.write_text("# padding\n" * (MAX_CONFIG_BYTES // 10 + 1))
+    sources = [big] + [p for p in ("/dev/zero", "/dev/full") if os.path.exists(p)]
+    for path in sources:
+        status, out, err = cli("solve", spec_file, "--config", path)
+        assert status == 2 and out == "" and "Traceback" not in err
+        assert f"{path}: config: larger than 1 MiB" in err
+
+
 # -- checking: unknown keys and sections, types, ranges ------------------------------------
 
 
 @pytest.mark.parametrize(
     ("toml", "message"),
     [
-        ("[solver]\nsed = 1\n", "[solver] sed: unknown solver setting; did you mean 'seed'? (line 2)"),
+        (
+            "[solver]\nsed = 1\n",
+            "[solver] sed: unknown solver setting; did you mean 'seed'? (line 2)",
+        ),
         ("[solvr]\nseed = 1\n", "[solvr]: unknown section; did you mean [solver]?"),
         ("[planner]\nmilestone = 5\n", "did you mean 'milestones'?"),
-        ("[solver]\nmilestones = 5\n", "[solver] milestones: unknown solver setting; it belongs "
-                                       "in [planner]"),
-        ("[simulation]\nmax_sped = 1\n", "[simulation] max_sped: unknown simulation setting; did "
-                                         "you mean 'max_speed'?"),
-        ("[robot]\nradios = 0.3\n", "[robot] radios: unknown robot setting; did you mean 'radius'?"),
+        (
+            "[solver]\nmilestones = 5\n",
+            "[solver] milestones: unknown solver setting; it belongs in [planner]",
+        ),
+        (
+            "[simulation]\nmax_sped = 1\n",
+            "[simulation] max_sped: unknown simulation setting; did you mean 'max_speed'?",
+        ),
+        (
+            "[robot]\nradios = 0.3\n",
+            "[robot] radios: unknown robot setting; did you mean 'radius'?",
+        ),
         ("[planner]\nsampler = { uniform = 1, brige = 1 }\n", "did you mean 'bridge'?"),
-        ("seed = 1\n[solver]\n", "seed: a setting outside any section; put it in [planner], "
-                                 "[solver] or [simulation] (line 1)"),
+        (
+            "seed = 1\n[solver]\n",
+            "seed: a setting outside any section; put it in [planner], "
+            "[solver] or [simulation] (line 1)",
+        ),
         ("dt = 1\n[solver]\n", "dt: a setting outside any section; put it in [simulation]"),
     ],
 )
-def test_unknown_keys_and_sections_are_named_with_a_suggestion(cli, spec_file, tmp_path, toml,
-                                                               message):  # fmt: skip
+def test_unknown_keys_and_sections_are_named_with_a_suggestion(
+    cli, spec_file, tmp_path, toml, message
+):
     cfg = tmp_path / "bad.toml"
     cfg.write_text(toml)
     status, out, err = cli("solve", spec_file, "--config", cfg)
@@ -209,14 +248,22 @@ def test_unknown_keys_and_sections_are_named_with_a_suggestion(cli, spec_file, t
 @pytest.mark.parametrize(
     ("toml", "message"),
     [
-        ('[solver]\ngenerations = "ten"\n', "[solver] generations: expected a whole number "
-                                            "(got 'ten') (line 2)"),
-        ("[solver]\ntime_limit = true\n", "[solver] time_limit: expected a number of seconds (got true)"),
-        ('[solver]\nsolver = "exakt"\n', "[solver] solver: expected one of auto, ga, exact, ucs "
-                                         "(got 'exakt'); did you mean 'exact'?"),
+        (
+            '[solver]\ngenerations = "ten"\n',
+            "[solver] generations: expected a whole number (got 'ten') (line 2)",
+        ),
+        (
+            "[solver]\ntime_limit = true\n",
+            "[solver] time_limit: expected a number of seconds (got true)",
+        ),
+        (
+            '[solver]\nsolver = "exakt"\n',
+            "[solver] solver: expected one of auto, ga, exact, ucs "
+            "(got 'exakt'); did you mean 'exact'?",
+        ),
         ("[planner]\nshortcut = 1\n", "[planner] shortcut: expected true or false (got 1)"),
         ('[simulation]\nreplan = "no"\n', "[simulation] replan: expected true or false (got 'no')"),
-        ("[robot]\nradius = \"big\"\n", "[robot] radius: expected a finite number (got 'big')"),
+        ('[robot]\nradius = "big"\n', "[robot] radius: expected a finite number (got 'big')"),
         ("[planner]\nsampler = 0.5\n", "[planner] sampler: expected a table of weights"),
     ],
 )
@@ -286,14 +333,35 @@ def test_random_settings_files_raise_only_input_errors():
 
     from missionplan.config import SECTIONS, _keys
 
-    values = ["1", "-1", "0", "1.5", "true", '"x"', "[1, 2]", "[]", "{}", "{ a = 1 }", "inf", "nan",
-              "99999999999999999999999", "[[0, 0]]", '[{ points = [[0, 0]], waits = ["a"] }]',
-              "[{ points = 1 }]", '{ uniform = "a" }', "{ A = 1 }", '[0.5, "a"]', '["wait", 1]']  # fmt: skip
+    values = [
+        "1",
+        "-1",
+        "0",
+        "1.5",
+        "true",
+        '"x"',
+        "[1, 2]",
+        "[]",
+        "{}",
+        "{ a = 1 }",
+        "inf",
+        "nan",
+        "99999999999999999999999",
+        "[[0, 0]]",
+        '[{ points = [[0, 0]], waits = ["a"] }]',
+        "[{ points = 1 }]",
+        '{ uniform = "a" }',
+        "{ A = 1 }",
+        '[0.5, "a"]',
+        '["wait", 1]',
+    ]
     rng = random.Random(1)
     for _ in range(3000):
         section = rng.choice([*SECTIONS, None])
         keys = _keys(section or "simulation")
-        body = "".join(f"{rng.choice(keys)} = {rng.choice(values)}\n" for _ in range(rng.randint(1, 3)))
+        body = "".join(
+            f"{rng.choice(keys)} = {rng.choice(values)}\n" for _ in range(rng.randint(1, 3))
+        )
         text = (f"[{section}]\n" if section else "") + body
         try:
             Config.from_text(text, "f.toml").sim_config()
@@ -325,7 +393,7 @@ def test_defaults_round_trip(cli):
 
 def test_defaults_file_beside_a_scenario_changes_nothing(tmp_path, cli, scenario_file):
     before = _planner(scenario_file).params
-    status, out, _ = cli("config", "--defaults")
+    _status, out, _ = cli("config", "--defaults")
     (tmp_path / "missionplan.toml").write_text(out)
     after = _planner(scenario_file).params
     assert repr(after) == repr(before)
@@ -333,7 +401,7 @@ def test_defaults_file_beside_a_scenario_changes_nothing(tmp_path, cli, scenario
 
 
 def test_show_says_where_each_setting_came_from(cli, tmp_path, scenario_file):
-    (tmp_path / "missionplan.toml").write_text('[solver]\nseed = 4\n[planner]\nmilestones = 250\n')
+    (tmp_path / "missionplan.toml").write_text("[solver]\nseed = 4\n[planner]\nmilestones = 250\n")
     status, out, err = cli("config", "--show", scenario_file)
     assert status == 0, err
     assert "milestones = 250  # " + str(tmp_path / "missionplan.toml") in out
@@ -367,8 +435,9 @@ def test_bench_navigation_takes_robot_and_simulation_settings(cli, tmp_path):
 
 def test_old_simulation_toml_still_works(cli, tmp_path, scenario_file):
     old = tmp_path / "sim.toml"
-    old.write_text("max_speed = 0.5\ndt = 0.2\ncone_angle = 120\nrobot_radius = 0.25\n"
-                   "[unavailable]\nB = 0\n")  # fmt: skip
+    old.write_text(
+        "max_speed = 0.5\ndt = 0.2\ncone_angle = 120\nrobot_radius = 0.25\n[unavailable]\nB = 0\n"
+    )
     c = _sim_config(scenario_file, "--config", old)
     assert (c.max_speed, c.dt, c.robot_radius, c.unavailable) == (0.5, 0.2, 0.25, {"B": 0})
     assert c.cone_angle == pytest.approx(math.radians(120))
@@ -394,17 +463,28 @@ def test_robot_key_given_twice_is_an_error(tmp_path):
 @pytest.mark.parametrize(
     ("argv", "message"),
     [
-        (["plan", "x.mission", "--time-limt", "5"],
-         "unknown option '--time-limt'; did you mean '--time-limit'?"),
+        (
+            ["plan", "x.mission", "--time-limt", "5"],
+            "unknown option '--time-limt'; did you mean '--time-limit'?",
+        ),
         (["solve", "x.json", "--sed", "1"], "unknown option '--sed'; did you mean '--seed'?"),
-        (["simulate", "x.mission", "--peple=3"], "unknown option '--peple'; did you mean '--people'?"),
-        (["bench", "navigation", "--Seeds", "2"], "unknown option '--Seeds'; did you mean '--seeds'?"),
-        (["export", "x.mission", "--gen", "5"], "unknown option '--gen'; did you mean '--generations'?"),
+        (
+            ["simulate", "x.mission", "--peple=3"],
+            "unknown option '--peple'; did you mean '--people'?",
+        ),
+        (
+            ["bench", "navigation", "--Seeds", "2"],
+            "unknown option '--Seeds'; did you mean '--seeds'?",
+        ),
+        (
+            ["export", "x.mission", "--gen", "5"],
+            "unknown option '--gen'; did you mean '--generations'?",
+        ),
         (["slove", "x.json"], "unknown command 'slove'; did you mean 'solve'?"),
         (["solve", "x.json", "--solver", "exakt"], "did you mean 'exact'?"),
         (["verify", "x.json", "A", "--jsn"], "unknown option '--jsn'; did you mean '--json'?"),
     ],
-)  # fmt: skip
+)
 def test_unknown_flags_and_commands_get_a_suggestion(cli, argv, message):
     status, out, err = cli(*argv)
     assert status == 2 and out == ""
@@ -417,11 +497,19 @@ def test_every_command_suggests_its_own_flags(cli):
     parser = build_parser()
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
     for name, p in sub.choices.items():
-        flag = next(o for a in p._actions for o in a.option_strings
-                    if o.startswith("--") and o != "--help" and len(o) > 5 and not a.required)  # fmt: skip
+        flag = next(
+            o
+            for a in p._actions
+            for o in a.option_strings
+            if o.startswith("--") and o != "--help" and len(o) > 5 and not a.required
+        )
         typo = flag[:3] + flag[4:]  # one letter left out
-        positionals = {"bench": ["navigation"], "verify": ["x.json", "A"], "generate": ["--sites", "3"],
-                       "config": ["--defaults"]}.get(name, ["x"])  # fmt: skip
+        positionals = {
+            "bench": ["navigation"],
+            "verify": ["x.json", "A"],
+            "generate": ["--sites", "3"],
+            "config": ["--defaults"],
+        }.get(name, ["x"])
         status, _, err = cli(name, *positionals, typo)
         assert status == 2, (name, err)
         assert f"unknown option '{typo}'; did you mean '{flag}'?" in err, (name, err)

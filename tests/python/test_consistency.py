@@ -41,7 +41,7 @@ def test_unsatisfiable_tasks_name_the_file(tmp_path, change, task):
     ],
 )
 def test_bench_list_flags_are_checked_before_the_run(cli, tmp_path, flags, message):
-    status, out, err = cli("bench", "public", "--out", tmp_path / "out", *flags)
+    status, _out, err = cli("bench", "public", "--out", tmp_path / "out", *flags)
     assert status == 2
     assert message in err
     assert not (tmp_path / "out").exists()

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 import yaml
 from export_support import ROOMS, rooms_planned, schemas_dir
+
 from missionplan.errors import InputError
 from missionplan.export import export_text
 from missionplan.export.geojson import read_route_graph
@@ -214,9 +215,13 @@ def test_vda5050_needs_a_map_name():
 
 
 @needs_schemas
-@pytest.mark.parametrize("name, nodes, edges", [
-    ("route_sample_graph.geojson", 9, 24), ("route_turtlebot3_graph.geojson", 20, 65),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "name, nodes, edges",
+    [
+        ("route_sample_graph.geojson", 9, 24),
+        ("route_turtlebot3_graph.geojson", 20, 65),
+    ],
+)
 def test_reads_navigation2_graphs(name, nodes, edges):
     g = read_route_graph(SCHEMAS / "nav2" / name)
     assert (len(g.nodes), len(g.edges)) == (nodes, edges)
@@ -288,11 +293,21 @@ def test_graph_leaves_out_edges_into_the_avoided_disc(planned, tmp_path):
 
 
 def test_graph_reader_names_a_bad_edge(tmp_path):
-    doc = {"type": "FeatureCollection", "features": [
-        {"type": "Feature", "properties": {"id": 0}, "geometry": {"type": "Point", "coordinates": [0, 0]}},
-        {"type": "Feature", "properties": {"id": 1, "startid": 0, "endid": 7},
-         "geometry": {"type": "LineString", "coordinates": [[0, 0], [1, 1]]}},
-    ]}  # fmt: skip
+    doc = {
+        "type": "FeatureCollection",
+        "features": [
+            {
+                "type": "Feature",
+                "properties": {"id": 0},
+                "geometry": {"type": "Point", "coordinates": [0, 0]},
+            },
+            {
+                "type": "Feature",
+                "properties": {"id": 1, "startid": 0, "endid": 7},
+                "geometry": {"type": "LineString", "coordinates": [[0, 0], [1, 1]]},
+            },
+        ],
+    }
     path = tmp_path / "g.geojson"
     path.write_text(json.dumps(doc))
     with pytest.raises(
@@ -329,12 +344,18 @@ def test_vda_version_flag(cli, rooms_file):
     assert status == 0 and json.loads(out)["version"] == "3.0.0"
 
 
-@pytest.mark.parametrize("args, message", [
-    (["-f", "kml"], "invalid choice: 'kml'"),
-    (["-f", "nav2", "-o", "/no/such/folder/plan.yaml"], "--output: cannot write /no/such/folder"),
-    (["-f", "rosbag2"], "--output: a rosbag2 export is binary"),
-    (["-f", "vda5050", "--timestamp", "soon"], "--timestamp: expected an ISO 8601 time"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["-f", "kml"], "invalid choice: 'kml'"),
+        (
+            ["-f", "nav2", "-o", "/no/such/folder/plan.yaml"],
+            "--output: cannot write /no/such/folder",
+        ),
+        (["-f", "rosbag2"], "--output: a rosbag2 export is binary"),
+        (["-f", "vda5050", "--timestamp", "soon"], "--timestamp: expected an ISO 8601 time"),
+    ],
+)
 def test_cli_errors_exit_2(cli, rooms_file, args, message):
     status, out, err = cli("export", rooms_file, *args)
     assert status == 2 and message in err and "Traceback" not in err and out == ""
@@ -450,8 +471,12 @@ def test_depot_graph_keeps_out_of_the_keepout_mask(depot, tmp_path):
     ok = (rows >= 0) & (rows < mask.shape[0]) & (cols >= 0) & (cols < mask.shape[1]) & ~on_line
     assert not mask.marked[rows[ok], cols[ok]].any()
     names = {m["name"]: nid for nid, (*_, m) in g.nodes.items() if "name" in m}
-    assert g.nodes[names["QA1"]][3] == {"name": "QA1", "heading": 0.0, "dwell": 30.0,
-                                         "action": "inspect"}  # fmt: skip
+    assert g.nodes[names["QA1"]][3] == {
+        "name": "QA1",
+        "heading": 0.0,
+        "dwell": 30.0,
+        "action": "inspect",
+    }
 
 
 @needs_schemas

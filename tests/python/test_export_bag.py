@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from export_support import ROOMS, rooms_planned
+
 from missionplan.errors import InputError
 
 pytest.importorskip("rosbags")
@@ -153,8 +154,9 @@ def test_grid_of_inline_obstacles_draws_polygons():
 
     sc = parse_scenario(
         "bounds: 0 0 10 10\npolygon: 2 2, 8 2, 5 8\nrobot radius: 0.2\nstart: 1 1\n"
-        "site A: 9 9\nmission: A\n", "tri.mission",
-    )  # fmt: skip
+        "site A: 9 9\nmission: A\n",
+        "tri.mission",
+    )
     cells, res, origin = scenario_grid(sc)
     assert res == 0.05 and origin == (0.0, 0.0) and cells.shape == (200, 200)
     assert cells[int(4 / res), int(5 / res)] == 100  # inside the triangle
@@ -167,9 +169,10 @@ def test_grid_of_inline_obstacles_draws_polygons():
 
 
 def _run(tmp_path, **config):
+    from sim_worlds import two_rooms
+
     from missionplan.planning import RoadmapCache
     from missionplan.sim import SimConfig, simulate
-    from sim_worlds import two_rooms
 
     return simulate(two_rooms(), SimConfig(**config), cache=RoadmapCache(tmp_path / "c"))
 
@@ -181,15 +184,25 @@ def test_run_bag_holds_the_robot_agents_and_visits(tmp_path):
     bag = read_bag(path)
     steps = len(result.trajectory)
     assert {k: len(v) for k, v in bag.items() if k not in PLAN_TOPICS} == {
-        "/robot_pose": steps, "/tf": steps, "/agents": steps,
-        "/visits": len(result.metrics.visits), "/trajectory": 1,
-    }  # fmt: skip
+        "/robot_pose": steps,
+        "/tf": steps,
+        "/agents": steps,
+        "/visits": len(result.metrics.visits),
+        "/trajectory": 1,
+    }
     assert set(PLAN_TOPICS) <= set(bag)
     t_ns = [t for t, _, _ in bag["/robot_pose"]]
     assert t_ns == [round(t * 1e9) for t in result.trajectory[:, 0]]
-    xyt = np.array([[m.pose.position.x, m.pose.position.y,
-                     2 * math.atan2(m.pose.orientation.z, m.pose.orientation.w)]
-                    for _, _, m in bag["/robot_pose"]])  # fmt: skip
+    xyt = np.array(
+        [
+            [
+                m.pose.position.x,
+                m.pose.position.y,
+                2 * math.atan2(m.pose.orientation.z, m.pose.orientation.w),
+            ]
+            for _, _, m in bag["/robot_pose"]
+        ]
+    )
     assert np.allclose(xyt[:, :2], result.trajectory[:, 1:3])
     assert np.allclose(np.cos(xyt[:, 2] - result.trajectory[:, 3]), 1.0)
     (_, _, tf0), *_ = bag["/tf"]

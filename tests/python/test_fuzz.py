@@ -39,12 +39,21 @@ def _cap() -> None:
         ("simulate_flags", 40),
         ("map_image", 60),
         ("every_flag", 60),
-    ],  # fmt: skip
+    ],
 )
 def test_surface(surface, examples):
-    env = {**os.environ, "SKBUILD_EDITABLE_VERBOSE": "0",
-           "MISSIONPLAN_CLI": os.environ.get("MISSIONPLAN_CLI") or command("missionplan-cli")}  # fmt: skip
-    r = subprocess.run([sys.executable, str(CHILD), surface, str(examples)], capture_output=True,
-                       text=True, timeout=300, env=env, preexec_fn=_cap)  # fmt: skip
+    env = {
+        **os.environ,
+        "SKBUILD_EDITABLE_VERBOSE": "0",
+        "MISSIONPLAN_CLI": os.environ.get("MISSIONPLAN_CLI") or command("missionplan-cli"),
+    }
+    r = subprocess.run(
+        [sys.executable, str(CHILD), surface, str(examples)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
+        preexec_fn=_cap,
+    )
     assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
     assert f"ok {surface}" in r.stdout

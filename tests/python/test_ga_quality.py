@@ -15,8 +15,8 @@ import random
 import pytest
 from spec_reference import (
     And,
-    Atom,
     AtLeast,
+    Atom,
     Formula,
     Not,
     Or,

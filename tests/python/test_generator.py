@@ -90,7 +90,9 @@ def test_cli_generate(tmp_path):
     from missionplan.cli.main import main
 
     out = tmp_path / "p.json"
-    assert main(["generate", "--sites", "12", "--seed", "4", "--shape", "mixed", "-o", str(out)]) == 0
+    assert (
+        main(["generate", "--sites", "12", "--seed", "4", "--shape", "mixed", "-o", str(out)]) == 0
+    )
     d = json.loads(out.read_text())
     assert d == random_problem(12, 4, "mixed").to_dict()
     assert mp.Problem.from_json(out).num_sites == 12

@@ -16,7 +16,6 @@ import pytest
 from conftest import grid_problem
 from prop_support import CLIS, command, write_problem
 
-
 # The Python command line, started so that it says "ready" on stderr once
 # missionplan is imported (an editable install may rebuild first): a SIGINT
 # before that would only test Python's start-up.
@@ -31,8 +30,9 @@ CHILD = (
 def start(name: str, *args: str) -> subprocess.Popen:
     env = {**os.environ, "SKBUILD_EDITABLE_VERBOSE": "0"}
     argv = [sys.executable, "-c", CHILD] if name == "missionplan" else [command(name)]
-    proc = subprocess.Popen([*argv, *map(str, args)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env=env)  # fmt: skip
+    proc = subprocess.Popen(
+        [*argv, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env
+    )
     if name == "missionplan":
         assert proc.stderr.readline().strip() == "ready"
     return proc
@@ -67,8 +67,18 @@ def test_plan_sigint_prints_the_best_plan_and_exits_130(tmp_path):
     from test_planning import write
 
     path = write(tmp_path)
-    proc = start("missionplan", "plan", path, "--json", "--solver", "ga", "--time-limit", "60",
-                 "--cache-dir", tmp_path / "cache")  # fmt: skip
+    proc = start(
+        "missionplan",
+        "plan",
+        path,
+        "--json",
+        "--solver",
+        "ga",
+        "--time-limit",
+        "60",
+        "--cache-dir",
+        tmp_path / "cache",
+    )
     try:
         wait_until_solving(proc, 2.0)  # the roadmap and costs take about 0.2 s
         proc.send_signal(signal.SIGINT)

@@ -35,8 +35,12 @@ def run_capped(name: str, *args: str, memory_mb: int = 1024, timeout: float = 60
     env = {**os.environ, "SKBUILD_EDITABLE_VERBOSE": "0"}
     return subprocess.run(
         [command(name), *map(str, args)],
-        capture_output=True, text=True, timeout=timeout, env=env, preexec_fn=cap,
-    )  # fmt: skip
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=env,
+        preexec_fn=cap,
+    )
 
 
 def problem_with(tmp_path: Path, mission: str, name: str = "p.json") -> Path:
@@ -100,8 +104,18 @@ def test_largest_seed_is_accepted_by_both(tmp_path):
     path = write_problem(tmp_path / "p.json", SPEC_EXAMPLE)
     plans = set()
     for name in CLIS:
-        r = run_capped(name, "solve", path, "--seed", str(2**64 - 1), "--solver", "ga",
-                       "--generations", "3", "--json")  # fmt: skip
+        r = run_capped(
+            name,
+            "solve",
+            path,
+            "--seed",
+            str(2**64 - 1),
+            "--solver",
+            "ga",
+            "--generations",
+            "3",
+            "--json",
+        )
         assert r.returncode == 0, r.stderr
         assert json.loads(r.stdout)["seed"] == 2**64 - 1
         plans.add(tuple(json.loads(r.stdout)["plan"]))
@@ -122,13 +136,15 @@ def test_api_refuses_the_same_settings(spec_problem):
 def test_too_many_sites_is_refused_before_the_cost_matrix():
     n = LIMITS["sites"] + 1
     with pytest.raises(InputError, match=f"too many sites \\({n}; the limit is {n - 1}\\)"):
-        mp.Problem.from_dict({
-            "schema": "missionplan.problem/1",
-            "sites": [f"S{i}" for i in range(n)],
-            "start": [0, 0],
-            "coordinates": [[i, 0] for i in range(n)],
-            "mission": "S0",
-        })  # fmt: skip
+        mp.Problem.from_dict(
+            {
+                "schema": "missionplan.problem/1",
+                "sites": [f"S{i}" for i in range(n)],
+                "start": [0, 0],
+                "coordinates": [[i, 0] for i in range(n)],
+                "mission": "S0",
+            }
+        )
 
 
 # -- JSON -------------------------------------------------------------------------
@@ -174,8 +190,12 @@ def png_header_only(width: int, height: int) -> bytes:
         return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", crc)
 
     ihdr = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr)
-            + chunk(b"IDAT", zlib.compress(b"\0" * 16)) + chunk(b"IEND", b""))  # fmt: skip
+    return (
+        b"\x89PNG\r\n\x1a\n"
+        + chunk(b"IHDR", ihdr)
+        + chunk(b"IDAT", zlib.compress(b"\0" * 16))
+        + chunk(b"IEND", b"")
+    )
 
 
 @pytest.mark.parametrize(

@@ -10,8 +10,7 @@ import pytest
 from prop_support import CLIS, DATA, EXAMPLES, run_cli
 
 import missionplan as mp
-from missionplan.scenario import ScenarioError, parse_scenario
-from missionplan.scenario import ScenarioErrors
+from missionplan.scenario import ScenarioError, ScenarioErrors, parse_scenario
 from missionplan.scenario.parser import MAX_ERRORS
 
 SITES = ["MAIL", "KITCHEN", "WET", "DOCK"]

@@ -100,8 +100,14 @@ def test_a_full_stdout_exits_2(tmp_path, name):
     path = write_problem(tmp_path / "p.json", SPEC_EXAMPLE)
     env = {**os.environ, "SKBUILD_EDITABLE_VERBOSE": "0"}
     with open("/dev/full", "w") as full:
-        r = subprocess.run([command(name), "solve", str(path), "--json"], stdout=full,
-                           stderr=subprocess.PIPE, text=True, timeout=60, env=env)  # fmt: skip
+        r = subprocess.run(
+            [command(name), "solve", str(path), "--json"],
+            stdout=full,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=60,
+            env=env,
+        )
     assert r.returncode == 2, r.stderr
     assert "stdout: cannot write the output: No space left on device" in r.stderr
     assert "Traceback" not in r.stderr and "Exception ignored" not in r.stderr
@@ -128,9 +134,16 @@ def test_a_failed_write_leaves_the_old_file(tmp_path):
 
 
 def test_check_outputs_accepts_good_paths_and_devices(tmp_path):
-    check_outputs([Output("--plot", tmp_path / "a.PNG", (".png",)), Output("--log", tmp_path / "a.csv"),
-                   Output("--log2", os.devnull), Output("--log3", os.devnull), Output("-o", "-", stdout_ok=True)],
-                  [tmp_path / "input.mission"])  # fmt: skip
+    check_outputs(
+        [
+            Output("--plot", tmp_path / "a.PNG", (".png",)),
+            Output("--log", tmp_path / "a.csv"),
+            Output("--log2", os.devnull),
+            Output("--log3", os.devnull),
+            Output("-o", "-", stdout_ok=True),
+        ],
+        [tmp_path / "input.mission"],
+    )
     with pytest.raises(OutputError, match="the file name is empty"):
         check_outputs([Output("-o", "")])
     read_only = tmp_path / "ro"

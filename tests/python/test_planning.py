@@ -242,12 +242,12 @@ def test_plan_command_bad_input_exit_2(tmp_path, cli):
     status, _, err = cli("plan", str(tmp_path / "none.mission"))
     assert status == 2 and "scenario file not found" in err
     bad = write(tmp_path, TWO_ROOMS.replace("A | D", "A | E"))
-    status, out, err = cli("plan", bad)
+    status, _out, err = cli("plan", bad)
     assert status == 2 and "two.mission:15:9: unknown site 'E'" in err
     bad = write(tmp_path, TWO_ROOMS.replace("bounds: 0 0 12 8", "map: gone.yaml"))
-    status, out, err = cli("plan", bad)
+    status, _out, err = cli("plan", bad)
     assert status == 2 and "two.mission:2:6: map file not found" in err
-    status, out, err = cli("plan", write(tmp_path), "--time-limit", "0")
+    status, _out, err = cli("plan", write(tmp_path), "--time-limit", "0")
     assert status == 2 and "--time-limit" in err
 
 

@@ -107,9 +107,13 @@ def test_labels_overlap_neither_each_other_nor_the_start_and_stay_inside(tmp_pat
     assert sum(n.replace(",", "").isdigit() for n in names) == len(set(planned.plan))
     boxes = [label_extent(t, renderer) for t in texts]
     frame = ax.get_window_extent(renderer)
-    start = next(c for c in ax.collections
-                 if len(c.get_offsets()) == 1 and np.allclose(c.get_offsets()[0], sc.start)
-                 and c.get_sizes()[0] > 100)  # fmt: skip
+    start = next(
+        c
+        for c in ax.collections
+        if len(c.get_offsets()) == 1
+        and np.allclose(c.get_offsets()[0], sc.start)
+        and c.get_sizes()[0] > 100
+    )
     star = marker_box(ax, *sc.start, start.get_sizes()[0])
     for (na, a), (nb, b) in itertools.combinations(zip(names, boxes, strict=True), 2):
         assert not a.overlaps(b), f"{na!r} overlaps {nb!r}"
@@ -118,10 +122,16 @@ def test_labels_overlap_neither_each_other_nor_the_start_and_stay_inside(tmp_pat
         assert frame.x0 - 0.5 <= b.x0 and b.x1 <= frame.x1 + 0.5, f"{n!r} leaves the axes"
         assert frame.y0 - 0.5 <= b.y0 and b.y1 <= frame.y1 + 0.5, f"{n!r} leaves the axes"
     # The case is a real one: at one fixed offset (as before) labels collide.
-    naive = [ax.annotate(n, s, xytext=(5, 4), textcoords="offset points", fontsize=7)
-             for n, s in (("LAB_A (2)", sc.site("LAB_A").point), ("LAB_B", sc.site("LAB_B").point),
-                          ("start", sc.start), ("PACK", sc.site("PACK").point),
-                          ("CHARGER_EAST", sc.site("CHARGER_EAST").point))]  # fmt: skip
+    naive = [
+        ax.annotate(n, s, xytext=(5, 4), textcoords="offset points", fontsize=7)
+        for n, s in (
+            ("LAB_A (2)", sc.site("LAB_A").point),
+            ("LAB_B", sc.site("LAB_B").point),
+            ("start", sc.start),
+            ("PACK", sc.site("PACK").point),
+            ("CHARGER_EAST", sc.site("CHARGER_EAST").point),
+        )
+    ]
     nb = [t.get_window_extent(renderer) for t in naive]
     assert nb[0].overlaps(nb[1]) and nb[2].overlaps(nb[3]) and nb[4].x1 > frame.x1
 
@@ -140,8 +150,11 @@ def test_keepout_mask_and_avoided_discs_drawn_and_negated_sites_marked_apart():
 
     def marker_at(name):
         p = sc.site(name).point
-        return [c for c in ax.collections
-                if len(c.get_offsets()) == 1 and np.allclose(c.get_offsets()[0], p)]  # fmt: skip
+        return [
+            c
+            for c in ax.collections
+            if len(c.get_offsets()) == 1 and np.allclose(c.get_offsets()[0], p)
+        ]
 
     desk = marker_at("DESK")
     assert any(np.allclose(c.get_edgecolor()[0][:3], _rgb(NEGATED)) for c in desk)

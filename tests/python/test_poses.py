@@ -12,6 +12,7 @@ import sys
 import numpy as np
 import pytest
 from export_support import ROOMS, rooms_planned, rooms_scenario
+
 from missionplan.poses import (
     Pose,
     arrival_yaw,
@@ -60,9 +61,13 @@ def test_leg_points_face_the_next_point_and_the_last_has_the_visit_yaw():
 def test_a_site_at_the_same_place_keeps_the_robot_yaw():
     sites = [Site("A", 2, 0), Site("B", 2, 0), Site("C", 2, 2, heading=math.radians(180))]
     start, visits, poses = plan_poses(
-        (0, 0), None, sites, ["A", "B", "C"], [[[0, 0], [2, 0]], [[2, 0]], [[2, 0], [2, 2]]],
+        (0, 0),
+        None,
+        sites,
+        ["A", "B", "C"],
+        [[[0, 0], [2, 0]], [[2, 0]], [[2, 0], [2, 2]]],
         [2.0, 0.0, 2.0],
-    )  # fmt: skip
+    )
     assert start == Pose(0.0, 0.0, 0.0)  # no start heading: along the first segment
     assert [v.facing for v in visits] == ["arrival", "arrival", "heading"]
     assert visits[0].pose.yaw == 0.0 and visits[1].pose.yaw == 0.0
@@ -99,8 +104,10 @@ def test_plan_json_carries_poses(tmp_path, monkeypatch):
     path.write_text(ROOMS.replace("map name: floor_2\n", "map name: floor_2\nframe: odom\n"))
     out = subprocess.run(
         [sys.executable, "-m", "missionplan", "plan", str(path), "--json"],
-        capture_output=True, text=True, check=True,
-    ).stdout  # fmt: skip
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
     d = json.loads(out)
     assert d["frame_id"] == "odom" and d["map_name"] == "floor_2"
     assert d["start"]["yaw"] == 0.0 and d["start"]["orientation"]["w"] == 1.0

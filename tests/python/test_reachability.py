@@ -5,6 +5,8 @@ connected along it, or proves there is none, and the error says so."""
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from prop_support import EXAMPLES
@@ -43,7 +45,7 @@ def test_a_too_sparse_roadmap_is_connected_along_the_grid(tmp_path):
     assert len({labels[vertex[p]] for p in _required_points(sc)}) == 1
     # Each leg is a collision-free polyline.
     for leg in planned.legs:
-        for a, b in zip(leg[:-1], leg[1:], strict=True):
+        for a, b in itertools.pairwise(leg):
             assert planner.workspace.motion_valid(tuple(a), tuple(b))
 
 
@@ -52,8 +54,11 @@ def test_a_closed_in_site_is_proved_unreachable(tmp_path, cli):
         "box: 8 2 8.3 8              # a wall in the east room",
         "box: 8 2 8.3 8\nbox: 9.5 0 9.6 2\nbox: 9.5 1.9 11 2\nbox: 10.9 0 11 2",
     )  # B at (10, 1) is now in a closed box against the map's edge
-    with pytest.raises(ScenarioError, match=r"B is unreachable from the start: no way for the robot's disc from "
-                                             r"the start on a 0\.0625 m grid over the whole free space"):  # fmt: skip
+    with pytest.raises(
+        ScenarioError,
+        match=r"B is unreachable from the start: no way for the robot's disc from "
+        r"the start on a 0\.0625 m grid over the whole free space",
+    ):
         _ = ScenarioPlanner(scenario(text), cache=False).costs
     status, _, err = cli("plan", write(tmp_path, text), "--no-cache")
     assert status == 2

@@ -62,8 +62,10 @@ def test_same_plan_from_python_and_both_command_lines(path) -> None:
         (("--preset", "paper", "--generations", "10"), dict(preset="paper", generations=10)),
         (("--population", "12", "--generations", "15"), dict(population=12, generations=15)),
         (("--genome-length", "9", "--generations", "15"), dict(genome_length=9, generations=15)),
-        (("--preset", "paper", "--population", "1", "--generations", "40"),
-         dict(preset="paper", population=1, generations=40)),
+        (
+            ("--preset", "paper", "--population", "1", "--generations", "40"),
+            dict(preset="paper", population=1, generations=40),
+        ),
     ],
     ids=["paper", "population", "genome-length", "local-search-alone"],
 )
@@ -166,15 +168,15 @@ def test_parallel_islands_give_the_same_plan_for_the_same_seed_and_thread_count(
     path = EXAMPLES / "office_mission8.json"
     problem = missionplan.Problem.from_json(path)
     runs = [
-        missionplan.solve(problem, solver="ga", seed=5, generations=30, threads=2)
-        for _ in range(3)
+        missionplan.solve(problem, solver="ga", seed=5, generations=30, threads=2) for _ in range(3)
     ]
     assert len({(tuple(r.plan), r.cost, r.evaluations) for r in runs}) == 1
     first = runs[0]
     assert first.valid
     for name in CLIS:
-        out = cli_result(name, path, "--solver", "ga", "--seed", "5", "--generations", "30",
-                         "--threads", "2")  # fmt: skip
+        out = cli_result(
+            name, path, "--solver", "ga", "--seed", "5", "--generations", "30", "--threads", "2"
+        )
         assert out["plan"] == first.plan, name
         assert out["evaluations"] == first.evaluations, name
 

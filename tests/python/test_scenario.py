@@ -62,8 +62,13 @@ def test_full_scenario():
     assert sc.mission == "A & B ; (A | B) ; <>B ; A"
     p = sc.planner
     assert (p.milestones, p.neighbors, p.seed, p.expansion, p.attach, p.shortcut) == (
-        300, 8, 3, 500, 6, False,
-    )  # fmt: skip
+        300,
+        8,
+        3,
+        500,
+        6,
+        False,
+    )
     assert (p.uniform, p.bridge, p.gaussian, p.obstacle) == (0.6, 0.4, 0.0, 0.0)
     assert sc.site("A").location.line == 8
     assert sc.warnings == []
@@ -95,8 +100,10 @@ def test_headings_and_defaults():
 
 
 def test_warnings_are_located():
-    sc = parse("bounds: 0 0 5 5\nrobot radius: 0.1\nstart: 1 1\nsite A: 2 2\nsite B: 3 3\n"
-               "mission:\n    B & A | B\n")  # fmt: skip
+    sc = parse(
+        "bounds: 0 0 5 5\nrobot radius: 0.1\nstart: 1 1\nsite A: 2 2\nsite B: 3 3\n"
+        "mission:\n    B & A | B\n"
+    )
     assert len(sc.warnings) == 1 and sc.warnings[0].startswith("s.mission:7:")
 
 

@@ -15,6 +15,9 @@ import pytest
 pytest.importorskip("matplotlib")
 
 from matplotlib.colors import to_rgb
+from PIL import Image
+from sim_worlds import corridor_world
+
 from missionplan.labels import label_extent
 from missionplan.planning import RoadmapCache
 from missionplan.scenario import load_scenario
@@ -28,8 +31,6 @@ from missionplan.sim.animate import (
     plot_run,
     site_counter,
 )
-from PIL import Image
-from sim_worlds import corridor_world
 
 ROOT = Path(__file__).resolve().parents[2]
 SANDBOX = ROOT / "examples" / "maps" / "tb3_sandbox.yaml"
@@ -111,8 +112,11 @@ def test_animation_is_800_px_wide_and_every_frame_shows_the_keepouts(run, tmp_pa
     anim = Animation(run)  # the same layout, for the frames' coordinates
     frames = anim.frames()
     x0, y0, x1, y1 = REGION
-    region = [(x, y) for x in np.linspace(x0 + 0.05, x1 - 0.05, 4)
-              for y in np.linspace(y0 + 0.05, y1 - 0.05, 3)]  # fmt: skip
+    region = [
+        (x, y)
+        for x in np.linspace(x0 + 0.05, x1 - 0.05, 4)
+        for y in np.linspace(y0 + 0.05, y1 - 0.05, 3)
+    ]
     wx, wy = run.scenario.site("WET").point
     ring = [
         (wx + 0.24 * np.cos(a), wy + 0.24 * np.sin(a)) for a in np.linspace(0, 2 * np.pi, 17)[:-1]
@@ -137,8 +141,11 @@ def test_animation_is_800_px_wide_and_every_frame_shows_the_keepouts(run, tmp_pa
                     and MplPath(anim.cone.get_xy()).contains_points(near_p).any()
                 )  # its antialiased edge too
                 d = anim.ax.transData.transform(p)
-                return bool((np.hypot(*(c - p).T) < r + 0.05).any() or cone
-                            or any(b.contains(*d) for b in label_boxes))  # fmt: skip
+                return bool(
+                    (np.hypot(*(c - p).T) < r + 0.05).any()
+                    or cone
+                    or any(b.contains(*d) for b in label_boxes)
+                )
 
             seen = [p for p in region if not hidden(p)]
             on_disc = [p for p in ring if not hidden(p)]
@@ -153,8 +160,11 @@ def test_animation_is_800_px_wide_and_every_frame_shows_the_keepouts(run, tmp_pa
 
 def test_robot_in_its_own_colour_with_its_sensor_cone(run):
     anim = Animation(run)
-    k = next(k for k, s in enumerate(run.states)
-             if s == "driving" and k > 20 and np.isfinite(run.scans[k]).all())  # fmt: skip
+    k = next(
+        k
+        for k, s in enumerate(run.states)
+        if s == "driving" and k > 20 and np.isfinite(run.scans[k]).all()
+    )
     image = anim.render(k)
     x, y, th = run.trajectory[k, 1:4]
     r = run.robot_radius
@@ -162,8 +172,10 @@ def test_robot_in_its_own_colour_with_its_sensor_cone(run):
     assert near(body, ROBOT) and not near(body, PERSON)
     # The cone: light blue to the robot's sides, within the scanned range.
     reach = min(0.5, 0.8 * float(run.scans[k, :, 1].min()))
-    sides = [pixel(anim, image, x + reach * np.cos(th + a), y + reach * np.sin(th + a))
-             for a in (-1.2, -1.0, 1.0, 1.2)]  # fmt: skip
+    sides = [
+        pixel(anim, image, x + reach * np.cos(th + a), y + reach * np.sin(th + a))
+        for a in (-1.2, -1.0, 1.0, 1.2)
+    ]
     assert sum(b > rr + 15 and b > g for rr, g, b in sides) >= 3, sides
 
 
@@ -176,7 +188,9 @@ def test_counter_of_sites_done_matches_the_plan_and_the_replan(sandbox):
     m = res.metrics
     assert m.success and len(res.guides) == 2, m.summary()
     assert m.plan == ["PACK", "LAB"] and [n for n, _ in m.visits] in (
-        ["PACK", "EAST", "WEST"], ["PACK", "WEST", "EAST"])  # fmt: skip
+        ["PACK", "EAST", "WEST"],
+        ["PACK", "WEST", "EAST"],
+    )
     anim = Animation(res)
     last = len(res.trajectory) - 1
     replan = int(np.searchsorted(res.trajectory[:, 0], res.guides[1][0]))
@@ -197,8 +211,13 @@ def test_recoveries_shown_as_they_happen():
     that frame is drawn, captioned and marked, and the ones before are not."""
     person = Route([(10.0, 3.0), (17.5, 3.0), (17.5, 0.8)], waits=[20.0, 0.0, 0.0], speed=1.0)
     legs = [Leg("B", np.array([(1.0, 3.0), (19.0, 3.0)]))]
-    res = Simulation(corridor_world(), legs, SimConfig(routes=[person], people_model="walkers"),
-                     start=(1.0, 3.0, 0.0), robot_radius=0.3).run()  # fmt: skip
+    res = Simulation(
+        corridor_world(),
+        legs,
+        SimConfig(routes=[person], people_model="walkers"),
+        start=(1.0, 3.0, 0.0),
+        robot_radius=0.3,
+    ).run()
     assert res.metrics.recoveries, res.metrics.summary()
     k0 = next(k for k, s in enumerate(res.states) if s.startswith("recovery"))
     anim = Animation(res)
@@ -236,8 +255,10 @@ def test_trajectory_plot_draws_the_keepouts_and_crops(run, tmp_path):
     boxes = [label_extent(t, renderer) for t in texts]
     assert not any(a.overlaps(b) for a, b in itertools.combinations(boxes, 2))
     frame = ax.get_window_extent(renderer)
-    assert all(frame.x0 <= b.x0 and b.x1 <= frame.x1 and frame.y0 <= b.y0 and b.y1 <= frame.y1
-               for b in boxes)  # fmt: skip
+    assert all(
+        frame.x0 <= b.x0 and b.x1 <= frame.x1 and frame.y0 <= b.y0 and b.y1 <= frame.y1
+        for b in boxes
+    )
 
 
 @pytest.mark.parametrize(

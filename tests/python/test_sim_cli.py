@@ -7,10 +7,11 @@ import csv
 
 import numpy as np
 import pytest
+from sim_worlds import TWO_ROOMS, two_rooms
+
 from missionplan.errors import InputError
 from missionplan.planning import RoadmapCache
 from missionplan.sim import SimConfig, simulate
-from sim_worlds import TWO_ROOMS, two_rooms
 
 
 @pytest.fixture(autouse=True)
@@ -39,16 +40,39 @@ def test_random_people_same_seed_same_trajectory(tmp_path):
 
 def test_cli_prints_metrics_and_writes_files(cli, scenario_file, tmp_path):
     out_png, out_gif, out_csv = tmp_path / "run.png", tmp_path / "run.gif", tmp_path / "run.csv"
-    status, out, err = cli("simulate", scenario_file, "--people", "2", "--seed", "3",
-                           "--plot", out_png, "--animate", out_gif, "--log", out_csv)  # fmt: skip
+    status, out, err = cli(
+        "simulate",
+        scenario_file,
+        "--people",
+        "2",
+        "--seed",
+        "3",
+        "--plot",
+        out_png,
+        "--animate",
+        out_gif,
+        "--log",
+        out_csv,
+    )
     assert status == 0, err
     assert "Result: success" in out and "Collisions:" in out and "Replans: 0" in out
     assert "checked by missionplan.verify" in out
     assert out_png.stat().st_size > 0 and out_gif.read_bytes()[:6] in (b"GIF89a", b"GIF87a")
     with out_csv.open() as f:
         rows = list(csv.DictReader(f))
-    assert rows and {"t", "x", "y", "theta", "v", "target", "event", "in_personal_space",
-                     "keepout_depth", "sites_done", "state"} <= set(rows[0])  # fmt: skip
+    assert rows and {
+        "t",
+        "x",
+        "y",
+        "theta",
+        "v",
+        "target",
+        "event",
+        "in_personal_space",
+        "keepout_depth",
+        "sites_done",
+        "state",
+    } <= set(rows[0])
     assert any("reached" in r["event"] for r in rows)
     # The count of sites done grows to the plan's length, in step with the visits.
     done = [int(r["sites_done"]) for r in rows]
@@ -113,9 +137,19 @@ def test_failed_run_exits_1_and_says_why(cli, scenario_file):
     status, out, _ = cli("simulate", scenario_file, "--people", "2", "--json")
     d = json.loads(out)
     assert status == 0 and d["success"] is True
-    for key in ("collisions_robot_at_fault", "collisions_other_at_fault", "time_ratio",
-                "time_empty", "intrusions", "intrusion_time", "stalls", "recoveries",
-                "keepout_entries", "distance_ratio", "min_clearance_agents"):  # fmt: skip
+    for key in (
+        "collisions_robot_at_fault",
+        "collisions_other_at_fault",
+        "time_ratio",
+        "time_empty",
+        "intrusions",
+        "intrusion_time",
+        "stalls",
+        "recoveries",
+        "keepout_entries",
+        "distance_ratio",
+        "min_clearance_agents",
+    ):
         assert key in d, key
     assert d["time_empty"] > 0 and d["time_ratio"] >= 0.99
 
@@ -133,8 +167,9 @@ def test_failed_run_exits_1_and_says_why(cli, scenario_file):
         ("[simulation.unavailable]\nZZ = 0", "unavailable[ZZ]: unknown site 'ZZ'"),
     ],
 )
-def test_config_file_values_are_type_checked_and_bounded(cli, scenario_file, tmp_path, toml,
-                                                         message):  # fmt: skip
+def test_config_file_values_are_type_checked_and_bounded(
+    cli, scenario_file, tmp_path, toml, message
+):
     bad = tmp_path / "bad.toml"
     bad.write_text("[simulation]\n" + toml + "\n")
     status, out, err = cli("simulate", scenario_file, "--config", bad)
@@ -161,10 +196,20 @@ def test_ctrl_c_prints_the_metrics_so_far_and_exits_130(scenario_file, tmp_path)
 
     env = dict(os.environ, MISSIONPLAN_CACHE_DIR=str(tmp_path / "c"))
     # A crawling robot: the run lasts minutes unless interrupted.
-    cmd = [sys.executable, "-m", "missionplan", "simulate", scenario_file, "--people", "2",
-           "--max-speed", "0.01", "--log", str(tmp_path / "run.csv")]  # fmt: skip
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            env=env)  # fmt: skip
+    cmd = [
+        sys.executable,
+        "-m",
+        "missionplan",
+        "simulate",
+        scenario_file,
+        "--people",
+        "2",
+        "--max-speed",
+        "0.01",
+        "--log",
+        str(tmp_path / "run.csv"),
+    ]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     time.sleep(4.0)
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=60)
@@ -182,8 +227,13 @@ def test_long_runs_show_progress(tmp_path):
 
     seen = []
     cache = RoadmapCache(tmp_path / "c")
-    simulate(two_rooms(), SimConfig(people=1), cache=cache, baseline=False,
-             progress=lambda t, limit, done, planned: seen.append((t, limit, done, planned)))  # fmt: skip
+    simulate(
+        two_rooms(),
+        SimConfig(people=1),
+        cache=cache,
+        baseline=False,
+        progress=lambda t, limit, done, planned: seen.append((t, limit, done, planned)),
+    )
     assert len(seen) >= 2 and [s[0] for s in seen] == sorted(s[0] for s in seen)
     assert all(s[3] == 2 and 0 <= s[2] <= 2 for s in seen)
     out = io.StringIO()

@@ -5,9 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from sim_worlds import corridor_world, distance_to_polyline, door_world, straight_legs
+
 from missionplan.errors import InputError
 from missionplan.sim import Leg, Route, SimConfig, Simulation
-from sim_worlds import corridor_world, distance_to_polyline, door_world, straight_legs
 
 
 def run(world, legs, start=(1.0, 3.0, 0.0), **cfg):
@@ -54,8 +55,9 @@ def test_person_crossing_the_path_no_collision_and_the_robot_resumes():
 def test_corridor_blocked_for_a_while_the_robot_waits():
     # A robot stands in the 1.6 m corridor (too narrow to pass it) for 15 s,
     # then drives out of the far end and away.
-    blocker = Route([(10.0, 3.0), (17.5, 3.0), (17.5, 0.8)], waits=[15.0, 0.0, 0.0],
-                    kind="robot", speed=0.5)  # fmt: skip
+    blocker = Route(
+        [(10.0, 3.0), (17.5, 3.0), (17.5, 0.8)], waits=[15.0, 0.0, 0.0], kind="robot", speed=0.5
+    )
     legs = [Leg("B", np.array([(1.0, 3.0), (19.0, 3.0)]))]
     res = run(corridor_world(), legs, routes=[blocker])
     m = res.metrics
@@ -73,8 +75,10 @@ def test_corridor_blocked_for_a_while_the_robot_waits():
 
 def test_same_seed_same_trajectory():
     world = door_world()
-    routes = [Route([(3.0, 1.0), (3.0, 5.0)], loop="pingpong"),
-              Route([(14.0, 5.0), (14.0, 1.0)], loop="pingpong")]  # fmt: skip
+    routes = [
+        Route([(3.0, 1.0), (3.0, 5.0)], loop="pingpong"),
+        Route([(14.0, 5.0), (14.0, 1.0)], loop="pingpong"),
+    ]
     a = run(world, straight_legs(), routes=routes, seed=4)
     b = run(world, straight_legs(), routes=routes, seed=4)
     c = run(world, straight_legs(), routes=routes, seed=5)
@@ -85,9 +89,17 @@ def test_same_seed_same_trajectory():
 
 @pytest.mark.parametrize(
     ("field", "value"),
-    [("max_speed", -0.5), ("dt", 0.0), ("dt", 2.0), ("num_rays", 1), ("people", -1),
-     ("site_tolerance", float("nan")), ("person_speed", (1.5, 1.0)), ("max_accel", "fast")],
-)  # fmt: skip
+    [
+        ("max_speed", -0.5),
+        ("dt", 0.0),
+        ("dt", 2.0),
+        ("num_rays", 1),
+        ("people", -1),
+        ("site_tolerance", float("nan")),
+        ("person_speed", (1.5, 1.0)),
+        ("max_accel", "fast"),
+    ],
+)
 def test_bad_parameters_name_the_parameter(field, value):
     with pytest.raises(InputError) as e:
         SimConfig(**{field: value})
@@ -98,8 +110,9 @@ def test_bad_parameters_name_the_parameter(field, value):
 def test_robot_wider_than_the_door():
     world = door_world(radius=0.3)
     with pytest.raises(InputError) as e:
-        Simulation(world, straight_legs(), SimConfig(robot_radius=0.6), start=(1, 3, 0),
-                   robot_radius=0.3)  # fmt: skip
+        Simulation(
+            world, straight_legs(), SimConfig(robot_radius=0.6), start=(1, 3, 0), robot_radius=0.3
+        )
     assert e.value.field == "robot_radius"
     assert "does not fit" in str(e.value) and "leg 2" in str(e.value)
 
@@ -146,8 +159,14 @@ def test_keepout_disc_the_guide_would_clip_is_respected():
     # The guide (as the roadmap gives it) goes round the disc; the straight
     # line to the site, in sight past the walls, would cut 0.4 m into it.
     legs = [Leg("A", np.array([(1.0, 3.0), (8.5, 2.4), (11.5, 2.4), (19.0, 3.0)]))]
-    sim = Simulation(world, legs, SimConfig(), start=(1.0, 3.0, 0.0), robot_radius=0.3,
-                     avoid_discs={"X": (10.0, 3.6, 1.0)})  # fmt: skip
+    sim = Simulation(
+        world,
+        legs,
+        SimConfig(),
+        start=(1.0, 3.0, 0.0),
+        robot_radius=0.3,
+        avoid_discs={"X": (10.0, 3.6, 1.0)},
+    )
     res = sim.run()
     m = res.metrics
     assert m.success and m.keepout_entries == [], m.summary()
@@ -156,8 +175,14 @@ def test_keepout_disc_the_guide_would_clip_is_respected():
     # Without the reactive layer's keep-out (the navigator told nothing of
     # the disc) the robot cuts the corner through it: the run fails and
     # says where and how deep.
-    sim = Simulation(world, legs, SimConfig(), start=(1.0, 3.0, 0.0), robot_radius=0.3,
-                     avoid_discs={"X": (10.0, 3.6, 1.0)})  # fmt: skip
+    sim = Simulation(
+        world,
+        legs,
+        SimConfig(),
+        start=(1.0, 3.0, 0.0),
+        robot_radius=0.3,
+        avoid_discs={"X": (10.0, 3.6, 1.0)},
+    )
     sim.navigator.keepout_discs = np.zeros((0, 3))
     m = sim.run().metrics
     assert not m.success and m.keepout_entries
@@ -202,8 +227,9 @@ def test_the_runs_that_used_to_get_stuck_now_succeed(people, robots):
 
     seed = 5 if robots == 0 else 1
     mission = Path(__file__).resolve().parents[2] / "examples" / "office_mission7.mission"
-    m = simulate(mission, SimConfig(people=people, robots=robots,
-                 seed=seed), baseline=False).metrics  # fmt: skip
+    m = simulate(
+        mission, SimConfig(people=people, robots=robots, seed=seed), baseline=False
+    ).metrics
     assert m.success, m.summary()
     assert m.collisions_by_robot == []
     assert m.time < 300.0

@@ -6,10 +6,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from sim_worlds import DOOR_WALL, door_world, two_rooms
+
 from missionplan.sim import Agents, Route, SimConfig, StaticMap
 from missionplan.sim.people import WallIndex
 from missionplan.sim.world import ROBOT_PATIENCE
-from sim_worlds import DOOR_WALL, door_world, two_rooms
 
 FAR = (100.0, 100.0)  # the robot, out of everyone's way
 
@@ -57,10 +58,12 @@ def test_wall_index_signed_distance_and_normal():
 def test_head_on_pass_without_contact(offset):
     """Two people walking at each other along one line step aside and pass."""
     static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
-    cfg = SimConfig(routes=[
-        Route([(2.0, 3.0), (18.0, 3.0)], speed=1.2),
-        Route([(18.0, 3.0 + offset), (2.0, 3.0 + offset)], speed=1.2),
-    ])  # fmt: skip
+    cfg = SimConfig(
+        routes=[
+            Route([(2.0, 3.0), (18.0, 3.0)], speed=1.2),
+            Route([(18.0, 3.0 + offset), (2.0, 3.0 + offset)], speed=1.2),
+        ]
+    )
     agents, pos = walk(static, cfg, 25.0)
     assert min_pair_gap(pos, agents.radius) > 0.05
     # Both got where they were going, and did not wander far off the line.
@@ -75,8 +78,10 @@ def test_group_through_a_door_and_nobody_enters_a_wall():
     or another person."""
     static = door_world()
     starts = [(3.0, 1.5), (3.0, 3.0), (3.0, 4.5), (5.0, 2.2), (5.0, 3.8), (7.0, 3.0)]
-    routes = [Route([s, (10.0, 3.0), (15.0 + (k % 3), 1.8 + k * 0.45)], speed=1.1)
-              for k, s in enumerate(starts)]  # fmt: skip
+    routes = [
+        Route([s, (10.0, 3.0), (15.0 + (k % 3), 1.8 + k * 0.45)], speed=1.1)
+        for k, s in enumerate(starts)
+    ]
     cfg = SimConfig(routes=routes)
     agents, pos = walk(static, cfg, 40.0)
     assert (pos[-1, :, 0] > 14.0).all(), pos[-1]
@@ -92,12 +97,12 @@ def test_people_avoid_the_robot_and_never_enter_it():
     static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
     robot = (10.0, 3.0)
     route = [Route([(2.0, 3.02), (18.0, 3.02)], speed=1.2)]
-    agents, pos = walk(static, SimConfig(routes=route), 20.0, robot=robot)
+    _, pos = walk(static, SimConfig(routes=route), 20.0, robot=robot)
     gap = np.hypot(*(pos[:, 0] - robot).T) - 0.25 - 0.3
     assert gap.min() > 0.25
     assert pos[-1, 0, 0] == pytest.approx(18.0, abs=0.3)
     walkers = SimConfig(routes=route, people_model="walkers")
-    agents, pos = walk(static, walkers, 20.0, robot=robot)
+    _agents, pos = walk(static, walkers, 20.0, robot=robot)
     gap = np.hypot(*(pos[:, 0] - robot).T) - 0.25 - 0.3
     assert gap.min() > -1e-6
 
@@ -109,7 +114,7 @@ def test_a_walker_who_bumps_into_the_robot_walks_round_it():
     static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
     robot = (10.0, 3.0)
     cfg = SimConfig(routes=[Route([(2.0, 3.0), (18.0, 3.0)], speed=1.0)], people_model="walkers")
-    agents, pos = walk(static, cfg, 20.0, robot=robot)
+    _agents, pos = walk(static, cfg, 20.0, robot=robot)
     gap = np.hypot(*(pos[:, 0] - robot).T) - 0.25 - 0.3
     assert gap.min() > -1e-6
     assert pos[-1, 0, 0] == pytest.approx(18.0, abs=0.05)

@@ -4,13 +4,14 @@ when the rest cannot be done without the site."""
 
 from __future__ import annotations
 
-import missionplan as mp
 import numpy as np
 import pytest
+from sim_worlds import two_rooms
+
+import missionplan as mp
 from missionplan.planning import RoadmapCache
 from missionplan.sim import Route, SimConfig, rest_of_mission, simulate
 from missionplan.sim.replan import fold_task
-from sim_worlds import two_rooms
 
 
 @pytest.fixture
@@ -35,14 +36,18 @@ def test_fold_task_substitutes_seen_atoms():
 @pytest.mark.parametrize(
     ("visits", "rest", "done"),
     [
-        ([], "(((<>L1 & <>L2) & <>L3) & !<>L) ; (<>R1 | <>R2) ; (atleast(2, <>A, <>B, <>C) & <>H)", 0),
+        (
+            [],
+            "(((<>L1 & <>L2) & <>L3) & !<>L) ; (<>R1 | <>R2) ; (atleast(2, <>A, <>B, <>C) & <>H)",
+            0,
+        ),
         (["L1", "L3"], "(<>L2 & !<>L) ; (<>R1 | <>R2) ; (atleast(2, <>A, <>B, <>C) & <>H)", 0),
         (["L1", "L2", "L3"], "(<>R1 | <>R2) ; (atleast(2, <>A, <>B, <>C) & <>H)", 1),
         # The site completing a task does not count for the next one (Algorithm 2).
         (["L1", "L2", "L3", "R2", "A"], "((<>B | <>C) & <>H)", 2),
         (["L1", "L2", "L3", "R2", "A", "H", "C"], None, 3),
     ],
-)  # fmt: skip
+)
 def test_rest_of_mission(visits, rest, done):
     p = problem("<>((L1 & L2 & L3 & !L) & <>((R1 | R2) & <>(atleast(2, A, B, C) & H)))")
     r = rest_of_mission(p, visits)
@@ -103,11 +108,13 @@ def test_no_replanning_stops(cache):
 def test_the_scenarios_site_dwell_is_kept(cache):
     """A site's own dwell (scenario ``site A2: 3 6.5 dwell 6``) holds the
     robot there that long before the next leg."""
-    from missionplan.scenario import parse_scenario
     from sim_worlds import TWO_ROOMS
 
+    from missionplan.scenario import parse_scenario
+
     text = TWO_ROOMS.replace("site C: 3 6.5", "site A2: 3 6.5 dwell 6").replace(
-        "mission:\n    A | B\n    C\n", "mission:\n    A2\n    A | B\n")  # fmt: skip
+        "mission:\n    A | B\n    C\n", "mission:\n    A2\n    A | B\n"
+    )
     res = simulate(parse_scenario(text, "dwell.mission"), SimConfig(), cache=cache)
     m = res.metrics
     assert m.success and m.visits[0][0] == "A2", m.summary()

@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 import pytest
+from sim_worlds import door_world
+
 from missionplan.sim.navigator import direction_clearance, resample
 from missionplan.sim.sensor import (
     RangeSensor,
@@ -17,7 +19,6 @@ from missionplan.sim.sensor import (
     cast_segments,
 )
 from missionplan.sim.world import StaticMap
-from sim_worlds import door_world
 
 
 def test_boxes_slab_method():

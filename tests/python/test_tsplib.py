@@ -41,20 +41,22 @@ FULL = np.array([[0, 3, 5, 7], [3, 0, 2, 4], [5, 2, 0, 6], [7, 4, 6, 0]])
 def test_explicit_formats(tmp_path, fmt, entries):
     body = " ".join(str(int(v)) for v in entries)
     path = _write(
-        tmp_path, "t.tsp",
+        tmp_path,
+        "t.tsp",
         f"NAME: t\nTYPE: TSP\nDIMENSION: 4\nEDGE_WEIGHT_TYPE: EXPLICIT\n"
         f"EDGE_WEIGHT_FORMAT: {fmt} \nEDGE_WEIGHT_SECTION\n{body}\nEOF\n",
-    )  # fmt: skip
+    )
     assert (T.read(path).matrix == FULL).all()
 
 
 def test_coordinate_distances_and_header_quirks(tmp_path):
     path = _write(
-        tmp_path, "q.gtsp",
+        tmp_path,
+        "q.gtsp",
         "NAME : q.tsp\nTYPE  GTSP\nCOMMENT : a\nCOMMENT : b\nDIMENSION: 3\nGTSP_SETS : 2\n"
         "EDGE_WEIGHT_TYPE:  EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 3 4.2\n3 0 1.5\n"
         "GTSP_SET_SECTION\n1 1 3\n-1 2 2 -1\nEOF\n",
-    )  # fmt: skip
+    )
     inst = T.read(path)
     assert inst.type == "GTSP" and inst.sets == [[0, 2], [1]]
     assert inst.comment == "a\nb"

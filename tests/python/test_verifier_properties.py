@@ -12,8 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from spec_reference import (
     And,
-    Atom,
     AtLeast,
+    Atom,
     Not,
     Or,
     check,

@@ -39,9 +39,11 @@ def _sweep(opts: Options, jobs: list[dict[str, Any]], workers: int | None = None
             print(f"  {done[0]}/{len(jobs)} runs", flush=True)
 
     return run_sweep(
-        jobs, workers=workers if workers is not None else opts.workers,
-        dask_scheduler=opts.dask_scheduler, on_row=tick,
-    )  # fmt: skip
+        jobs,
+        workers=workers if workers is not None else opts.workers,
+        dask_scheduler=opts.dask_scheduler,
+        on_row=tick,
+    )
 
 
 def _random(sites: int, seed: int, shape: str) -> dict[str, Any]:
@@ -80,7 +82,10 @@ def convergence(opts: Options) -> str:
         for m, (kw, gens) in methods.items()
         for s in range(1, seeds + 1)
     ]
-    say(opts, f"convergence: {len(jobs)} runs, size 100, {shape} missions, {generations} generations")
+    say(
+        opts,
+        f"convergence: {len(jobs)} runs, size 100, {shape} missions, {generations} generations",
+    )
     rows = _sweep(opts, jobs)
     best = {}
     for r in rows:
@@ -102,11 +107,25 @@ def convergence(opts: Options) -> str:
         curves[r["method"]].append(curve)
         evals[r["method"]].append(ev)
         for g in range(0, generations + 1, max(1, generations // 20)):
-            out.append({"method": r["method"], "problem_seed": r["problem_seed"],
-                        "seed": r["seed"], "generation": g, "normalised_cost": curve[g]})  # fmt: skip
-        out.append({"method": r["method"], "problem_seed": r["problem_seed"], "seed": r["seed"],
-                    "generation": "final", "normalised_cost": (r["cost"] or math.nan) / ref,
-                    "evaluations": r["evaluations"]})  # fmt: skip
+            out.append(
+                {
+                    "method": r["method"],
+                    "problem_seed": r["problem_seed"],
+                    "seed": r["seed"],
+                    "generation": g,
+                    "normalised_cost": curve[g],
+                }
+            )
+        out.append(
+            {
+                "method": r["method"],
+                "problem_seed": r["problem_seed"],
+                "seed": r["seed"],
+                "generation": "final",
+                "normalised_cost": (r["cost"] or math.nan) / ref,
+                "evaluations": r["evaluations"],
+            }
+        )
     write_csv(opts.out / "convergence.csv", out)
 
     plt = pyplot()
@@ -118,18 +137,30 @@ def convergence(opts: Options) -> str:
         a1.plot(gens, avg, color=f"C{k}", label=f"{m}")
         for ev in evals[m]:
             if ev:
-                a2.step([e for e, _ in ev], [c for _, c in ev], where="post", alpha=0.4,
-                         color=f"C{k}")  # fmt: skip
+                a2.step(
+                    [e for e, _ in ev], [c for _, c in ev], where="post", alpha=0.4, color=f"C{k}"
+                )
         a2.plot([], [], color=f"C{k}", label=m)
         first = [next((g for g in gens if math.isfinite(c[g])), None) for c in cs]
         finals = [r for r in rows if r["method"] == m]
-        summary.append([
-            m, len(cs), f"{sum(r['valid'] for r in finals) / len(finals):.0%}",
-            mean([f for f in first if f is not None]),
-            avg[min(50, generations)], avg[min(100, generations)], avg[-1],
-            mean([(r["cost"] or math.nan) / best.get(r["problem_seed"], math.nan) for r in finals]),
-            mean([r["evaluations"] / max(1, r["generations"]) for r in finals]),
-        ])  # fmt: skip
+        summary.append(
+            [
+                m,
+                len(cs),
+                f"{sum(r['valid'] for r in finals) / len(finals):.0%}",
+                mean([f for f in first if f is not None]),
+                avg[min(50, generations)],
+                avg[min(100, generations)],
+                avg[-1],
+                mean(
+                    [
+                        (r["cost"] or math.nan) / best.get(r["problem_seed"], math.nan)
+                        for r in finals
+                    ]
+                ),
+                mean([r["evaluations"] / max(1, r["generations"]) for r in finals]),
+            ]
+        )
     a1.set_xlabel("generation")
     a1.set_ylabel("best cost / best found on the problem")
     a1.set_title(f"Convergence, {shape} missions of 100 sites (mean over valid runs)")
@@ -143,10 +174,19 @@ def convergence(opts: Options) -> str:
     fig.savefig(opts.images / "bench_convergence.png", dpi=110)
     plt.close(fig)
     return table(
-        ["method", "runs", "valid at end", "first valid gen", "norm. cost g50", "g100",
-         f"g{generations}", "final (post-processed)", "evals/gen"],
+        [
+            "method",
+            "runs",
+            "valid at end",
+            "first valid gen",
+            "norm. cost g50",
+            "g100",
+            f"g{generations}",
+            "final (post-processed)",
+            "evals/gen",
+        ],
         summary,
-    )  # fmt: skip
+    )
 
 
 # -- Fig. 7 -------------------------------------------------------------------
@@ -159,35 +199,84 @@ def runtime(opts: Options) -> str:
     seeds = opts.seeds or (3 if opts.quick else 10)
     sizes = list(range(10, 101, 10))
     jobs = [
-        {"problem": _random(n, 2000 + s, shape),
-         "solve": {"solver": "ga", "seed": s, "preset": "paper", "population": 150, "generations": 100},
-         "tags": {"shape": shape}}
-        for shape in shapes for n in sizes for s in range(1, seeds + 1)
-    ]  # fmt: skip
-    say(opts, f"runtime: {len(jobs)} runs (paper preset: population 150, 100 generations), one process")
+        {
+            "problem": _random(n, 2000 + s, shape),
+            "solve": {
+                "solver": "ga",
+                "seed": s,
+                "preset": "paper",
+                "population": 150,
+                "generations": 100,
+            },
+            "tags": {"shape": shape},
+        }
+        for shape in shapes
+        for n in sizes
+        for s in range(1, seeds + 1)
+    ]
+    say(
+        opts,
+        f"runtime: {len(jobs)} runs (paper preset: population 150, 100 generations), one process",
+    )
     rows = _sweep(opts, jobs, workers=1)  # timings: never two runs at once
-    write_csv(opts.out / "runtime.csv", rows, ["shape", "problem_sites", "problem_seed", "seed",
-              "num_tasks", "time_s", "valid", "cost", "evaluations", "generations"])  # fmt: skip
+    write_csv(
+        opts.out / "runtime.csv",
+        rows,
+        [
+            "shape",
+            "problem_sites",
+            "problem_seed",
+            "seed",
+            "num_tasks",
+            "time_s",
+            "valid",
+            "cost",
+            "evaluations",
+            "generations",
+        ],
+    )
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     t_rows, trends = [], []
     for k, shape in enumerate(shapes):
-        by = {n: [r for r in rows if r["problem_sites"] == n and r["shape"] == shape] for n in sizes}
+        by = {
+            n: [r for r in rows if r["problem_sites"] == n and r["shape"] == shape] for n in sizes
+        }
         # The median: robust to other processes' load spikes on a shared machine.
         ms = [1000 * float(np.median([r["time_s"] for r in by[n]])) for n in sizes]
         slope, icpt = np.polyfit(sizes, ms, 1)
         pred = np.polyval([slope, icpt], sizes)
-        r2 = 1 - float(np.sum((np.array(ms) - pred) ** 2) / np.sum((np.array(ms) - np.mean(ms)) ** 2))
-        ax.scatter([r["problem_sites"] for r in rows if r["shape"] == shape],
-                   [1000 * r["time_s"] for r in rows if r["shape"] == shape], s=8, alpha=0.35,
-                   color=f"C{k}")  # fmt: skip
+        r2 = 1 - float(
+            np.sum((np.array(ms) - pred) ** 2) / np.sum((np.array(ms) - np.mean(ms)) ** 2)
+        )
+        ax.scatter(
+            [r["problem_sites"] for r in rows if r["shape"] == shape],
+            [1000 * r["time_s"] for r in rows if r["shape"] == shape],
+            s=8,
+            alpha=0.35,
+            color=f"C{k}",
+        )
         ax.plot(sizes, ms, "o-", color=f"C{k}", label=f"{shape}: median")
-        ax.plot(sizes, pred, "--", color=f"C{k}",
-                label=f"{shape}: trend {slope:.3f} ms/site {icpt:+.2f} ms (R² {r2:.2f})")  # fmt: skip
+        ax.plot(
+            sizes,
+            pred,
+            "--",
+            color=f"C{k}",
+            label=f"{shape}: trend {slope:.3f} ms/site {icpt:+.2f} ms (R² {r2:.2f})",
+        )
         trends.append(f"{shape}: time = {slope:.4f} ms x sites {icpt:+.3f} ms, R² = {r2:.3f}")
-        t_rows += [[shape, n, len(by[n]), ms[i], 1000 * max(r["time_s"] for r in by[n]),
-                    f"{sum(r['valid'] for r in by[n])}/{len(by[n])}",
-                    mean([r["evaluations"] for r in by[n]])] for i, n in enumerate(sizes)]  # fmt: skip
+        t_rows += [
+            [
+                shape,
+                n,
+                len(by[n]),
+                ms[i],
+                1000 * max(r["time_s"] for r in by[n]),
+                f"{sum(r['valid'] for r in by[n])}/{len(by[n])}",
+                mean([r["evaluations"] for r in by[n]]),
+            ]
+            for i, n in enumerate(sizes)
+        ]
     ax.set_xlabel("problem size (sites)")
     ax.set_ylabel("GA wall time (ms)")
     ax.set_title("GA run time, population 150, 100 generations (paper preset)")
@@ -195,19 +284,35 @@ def runtime(opts: Options) -> str:
     fig.tight_layout()
     fig.savefig(opts.images / "bench_runtime.png", dpi=110)
     plt.close(fig)
-    t = table(["shape", "sites", "runs", "median time (ms)", "max (ms)", "valid", "evaluations"], t_rows)
+    t = table(
+        ["shape", "sites", "runs", "median time (ms)", "max (ms)", "valid", "evaluations"], t_rows
+    )
     return t + "\n\ntrend (least squares on the medians):\n" + "\n".join(trends)
 
 
 # -- Figs. 8, 9 ---------------------------------------------------------------
 
 
-def best_known(opts: Options, problems: list[dict[str, Any]], max_states: int, exact_time: float,
-               ga_seeds: int, ga_time: float) -> dict[int, tuple[float, str]]:  # fmt: skip
+def best_known(
+    opts: Options,
+    problems: list[dict[str, Any]],
+    max_states: int,
+    exact_time: float,
+    ga_seeds: int,
+    ga_time: float,
+) -> dict[int, tuple[float, str]]:
     """Best known cost per problem (index): the exact optimum when ``exact``
     proves it, else the best of ``ga_seeds`` long GA runs ("ga-best")."""
-    rows = _sweep(opts, [{"problem": p, "solve": {"solver": "exact", "max_states": max_states,
-                                                  "time_limit": exact_time}} for p in problems])  # fmt: skip
+    rows = _sweep(
+        opts,
+        [
+            {
+                "problem": p,
+                "solve": {"solver": "exact", "max_states": max_states, "time_limit": exact_time},
+            }
+            for p in problems
+        ],
+    )
     known: dict[int, tuple[float, str]] = {}
     todo = []
     for i, r in enumerate(rows):
@@ -215,11 +320,14 @@ def best_known(opts: Options, problems: list[dict[str, Any]], max_states: int, e
             known[i] = (r["cost"], "optimal")
         else:
             todo.append(i)
-    jobs = [{"problem": problems[i], "solve": {"solver": "ga", "seed": 100 + s, "time_limit": ga_time}}
-            for i in todo for s in range(ga_seeds)]  # fmt: skip
+    jobs = [
+        {"problem": problems[i], "solve": {"solver": "ga", "seed": 100 + s, "time_limit": ga_time}}
+        for i in todo
+        for s in range(ga_seeds)
+    ]
     ga = _sweep(opts, jobs) if jobs else []
     for k, i in enumerate(todo):
-        costs = [r["cost"] for r in ga[k * ga_seeds:(k + 1) * ga_seeds] if r["valid"]]
+        costs = [r["cost"] for r in ga[k * ga_seeds : (k + 1) * ga_seeds] if r["valid"]]
         known[i] = (min(costs), "ga-best") if costs else (math.nan, "none")
     return known
 
@@ -234,11 +342,25 @@ def deviation(opts: Options) -> str:
     thresholds = [0.0, 0.1, 0.2, 0.4]
     problems = [_random(n, 3000 + k, shape) for n in sizes for k in range(per_size)]
     say(opts, f"deviation: best known costs for {len(problems)} problems")
-    known = best_known(opts, problems, 2_000_000 if opts.quick else 5_000_000,
-                       5.0 if opts.quick else 20.0, 3, (3 if opts.quick else 2) * budget)  # fmt: skip
-    jobs = [{"problem": p, "solve": {"solver": "ga", "seed": s, "time_limit": b},
-             "tags": {"problem_index": i, "budget": b}, "history": b == budget}
-            for i, p in enumerate(problems) for s in range(1, seeds + 1) for b in budgets]  # fmt: skip
+    known = best_known(
+        opts,
+        problems,
+        2_000_000 if opts.quick else 5_000_000,
+        5.0 if opts.quick else 20.0,
+        3,
+        (3 if opts.quick else 2) * budget,
+    )
+    jobs = [
+        {
+            "problem": p,
+            "solve": {"solver": "ga", "seed": s, "time_limit": b},
+            "tags": {"problem_index": i, "budget": b},
+            "history": b == budget,
+        }
+        for i, p in enumerate(problems)
+        for s in range(1, seeds + 1)
+        for b in budgets
+    ]
     say(opts, f"deviation: {len(jobs)} GA runs, budgets {budgets} s")
     runs = _sweep(opts, jobs)
     # Fig. 9: the final (post-processed) cost of a separate run per budget.
@@ -268,8 +390,19 @@ def deviation(opts: Options) -> str:
             r[f"dev_at_{b:g}s"] = (f["cost"] / ref - 1) if f["valid"] else math.inf
         r["final_dev"] = r[f"dev_at_{budget:g}s"]
         out.append(r)
-    cols = ["problem_sites", "problem_seed", "seed", "best_known", "best_known_status", "cost",
-            "final_dev"] + [f"time_to_{int(d * 100)}pct" for d in thresholds] + [f"dev_at_{b:g}s" for b in budgets]
+    cols = (
+        [
+            "problem_sites",
+            "problem_seed",
+            "seed",
+            "best_known",
+            "best_known_status",
+            "cost",
+            "final_dev",
+        ]
+        + [f"time_to_{int(d * 100)}pct" for d in thresholds]
+        + [f"dev_at_{b:g}s" for b in budgets]
+    )
     write_csv(opts.out / "deviation.csv", out, cols)
 
     plt = pyplot()
@@ -285,8 +418,14 @@ def deviation(opts: Options) -> str:
                 xs.append(n)
                 med.append(ts[len(ts) // 2])
                 if len(ts) < len(rs):
-                    a1.annotate(f"{len(ts)}/{len(rs)}", (n, med[-1]), fontsize=7, color=f"C{k}",
-                                xytext=(3, 3), textcoords="offset points")  # fmt: skip
+                    a1.annotate(
+                        f"{len(ts)}/{len(rs)}",
+                        (n, med[-1]),
+                        fontsize=7,
+                        color=f"C{k}",
+                        xytext=(3, 3),
+                        textcoords="offset points",
+                    )
         a1.plot(xs, med, "o-", color=f"C{k}", label=f"{d:.0%}")
     for b in budgets:
         key = f"dev_at_{b:g}s"
@@ -294,7 +433,9 @@ def deviation(opts: Options) -> str:
         for n in sizes:
             ds = sorted(r[key] for r in out if r["problem_sites"] == n)
             med.append(ds[len(ds) // 2])
-        a2.plot(sizes, [100 * m if math.isfinite(m) else math.nan for m in med], "o-", label=f"{b:g} s")
+        a2.plot(
+            sizes, [100 * m if math.isfinite(m) else math.nan for m in med], "o-", label=f"{b:g} s"
+        )
     for n in sizes:
         rs = [r for r in out if r["problem_sites"] == n]
         status = "/".join(sorted({r["best_known_status"] for r in rs}))
@@ -302,7 +443,11 @@ def deviation(opts: Options) -> str:
         for d in thresholds:
             ts = [r[f"time_to_{int(d * 100)}pct"] for r in rs]
             reached = [t for t in ts if t is not None]
-            row.append(f"{len(reached)}/{len(ts)}, {sorted(reached)[len(reached) // 2]:.3g} s" if reached else f"0/{len(ts)}")
+            row.append(
+                f"{len(reached)}/{len(ts)}, {sorted(reached)[len(reached) // 2]:.3g} s"
+                if reached
+                else f"0/{len(ts)}"
+            )
         row += [100 * sorted(r[f"dev_at_{b:g}s"] for r in rs)[len(rs) // 2] for b in budgets]
         t_rows.append(row)
     a1.set_yscale("log")
@@ -317,8 +462,12 @@ def deviation(opts: Options) -> str:
     fig.tight_layout()
     fig.savefig(opts.images / "bench_deviation.png", dpi=110)
     plt.close(fig)
-    return table(["sites", "runs", "best known"] + [f"reach {d:.0%} (n, median)" for d in thresholds]
-                 + [f"dev % @{b:g}s" for b in budgets], t_rows)  # fmt: skip
+    return table(
+        ["sites", "runs", "best known"]
+        + [f"reach {d:.0%} (n, median)" for d in thresholds]
+        + [f"dev % @{b:g}s" for b in budgets],
+        t_rows,
+    )
 
 
 # -- exact solvers ------------------------------------------------------------
@@ -327,25 +476,50 @@ def deviation(opts: Options) -> str:
 def exact(opts: Options) -> str:
     shapes = [opts.shape] if opts.shape else ["errand", "staged"]
     seeds = opts.seeds or (3 if opts.quick else 5)
-    sizes = list(range(4, 41, 2)) if opts.quick else list(range(4, 40, 2)) + list(range(40, 101, 10))
+    sizes = (
+        list(range(4, 41, 2)) if opts.quick else list(range(4, 40, 2)) + list(range(40, 101, 10))
+    )
     max_states = 2_000_000 if opts.quick else 20_000_000
     limit = 5.0 if opts.quick else 30.0
     rows = []
     for shape in shapes:
         for solver in ("ucs", "exact"):
             for n in sizes:
-                jobs = [{"problem": _random(n, 4000 + s, shape),
-                         "solve": {"solver": solver, "max_states": max_states, "time_limit": limit},
-                         "tags": {"shape": shape}} for s in range(seeds)]  # fmt: skip
+                jobs = [
+                    {
+                        "problem": _random(n, 4000 + s, shape),
+                        "solve": {"solver": solver, "max_states": max_states, "time_limit": limit},
+                        "tags": {"shape": shape},
+                    }
+                    for s in range(seeds)
+                ]
                 rs = run_sweep(jobs, workers=1, dask_scheduler=opts.dask_scheduler)
                 rows += rs
                 solved = sum(r["optimal"] for r in rs)
-                say(opts, f"  {shape} {solver} n={n}: {solved}/{seeds} solved, "
-                          f"max {max(r['time_s'] for r in rs):.3g} s, {max(r['states'] for r in rs)} states")  # fmt: skip
+                say(
+                    opts,
+                    f"  {shape} {solver} n={n}: {solved}/{seeds} solved, "
+                    f"max {max(r['time_s'] for r in rs):.3g} s, {max(r['states'] for r in rs)} states",
+                )
                 if solved == 0:
                     break
-    write_csv(opts.out / "exact.csv", rows, ["shape", "solver", "problem_sites", "problem_seed", "optimal",
-              "valid", "cost", "time_s", "states", "evaluations", "stop_reason"])  # fmt: skip
+    write_csv(
+        opts.out / "exact.csv",
+        rows,
+        [
+            "shape",
+            "solver",
+            "problem_sites",
+            "problem_seed",
+            "optimal",
+            "valid",
+            "cost",
+            "time_s",
+            "states",
+            "evaluations",
+            "stop_reason",
+        ],
+    )
     plt = pyplot()
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
     t_rows = []
@@ -359,8 +533,16 @@ def exact(opts: Options) -> str:
             a1.plot(ok, t, style, color=f"C{k}", label=f"{solver}, {shape}")
             a2.plot(ok, st, style, color=f"C{k}", label=f"{solver}, {shape}")
             gave_up = [n for n in ns if n not in ok]
-            t_rows.append([shape, solver, max(ok) if ok else None, min(gave_up) if gave_up else None,
-                           t[-1] if t else None, st[-1] if st else None])  # fmt: skip
+            t_rows.append(
+                [
+                    shape,
+                    solver,
+                    max(ok) if ok else None,
+                    min(gave_up) if gave_up else None,
+                    t[-1] if t else None,
+                    st[-1] if st else None,
+                ]
+            )
     for a, label in ((a1, "time (s)"), (a2, "states stored")):
         a.set_yscale("log")
         a.set_xlabel("problem size (sites)")
@@ -371,11 +553,25 @@ def exact(opts: Options) -> str:
     fig.tight_layout()
     fig.savefig(opts.images / "bench_exact.png", dpi=110)
     plt.close(fig)
-    return table(["shape", "solver", "largest size, all solved", "first size with a give-up",
-                  "time at largest (s)", "states at largest"], t_rows)  # fmt: skip
+    return table(
+        [
+            "shape",
+            "solver",
+            "largest size, all solved",
+            "first size with a give-up",
+            "time at largest (s)",
+            "states at largest",
+        ],
+        t_rows,
+    )
 
 
-EXPERIMENTS = {"convergence": convergence, "runtime": runtime, "deviation": deviation, "exact": exact}
+EXPERIMENTS = {
+    "convergence": convergence,
+    "runtime": runtime,
+    "deviation": deviation,
+    "exact": exact,
+}
 
 
 def run(name: str, opts: Options) -> str:

@@ -228,9 +228,7 @@ def generate(
         tasks.append(_Task("dock", ["dock"], ["dock"]))
 
     sites = [s for t in tasks for s in t.named] + avoid
-    coordinates = [
-        (round(rng.uniform(0, side), 3), round(rng.uniform(0, side), 3)) for _ in sites
-    ]
+    coordinates = [(round(rng.uniform(0, side), 3), round(rng.uniform(0, side), 3)) for _ in sites]
     if dock:
         coordinates[sites.index("dock")] = start
     return GeneratedMission(sites, coordinates, start, tasks, avoid)
@@ -260,6 +258,8 @@ def random_problem(
     return problem
 
 
-def witness_plan(num_sites: int, seed: int, shape: str = "errand", side: float = 100.0) -> list[str]:
+def witness_plan(
+    num_sites: int, seed: int, shape: str = "errand", side: float = 100.0
+) -> list[str]:
     """A plan that satisfies ``random_problem(num_sites, seed, shape, side)``."""
     return generate(num_sites, seed, shape, side).witness()

@@ -25,8 +25,9 @@ from .generator import generate
 __all__ = ["free_places", "scenario_text"]
 
 
-def free_places(map_yaml: str | os.PathLike[str], robot_radius: float, margin: float = 0.05,
-                cell: float = 0.1) -> list[tuple[float, float]]:  # fmt: skip
+def free_places(
+    map_yaml: str | os.PathLike[str], robot_radius: float, margin: float = 0.05, cell: float = 0.1
+) -> list[tuple[float, float]]:
     """Centres of the coarse cells in the largest connected free region."""
     from ..maps import load_map
 

@@ -84,8 +84,9 @@ def free_area(path: str, cell: float = 0.1) -> float:
         from ..sim import StaticMap
 
         planned = _planned(path)
-        static = StaticMap.from_workspace(planned.workspace,
-                                          [p.points for p in planned.scenario.polygons])  # fmt: skip
+        static = StaticMap.from_workspace(
+            planned.workspace, [p.points for p in planned.scenario.polygons]
+        )
         x0, y0, x1, y1 = static.bounds
         xs, ys = np.meshgrid(np.arange(x0 + cell / 2, x1, cell), np.arange(y0 + cell / 2, y1, cell))
         clear = static.clearance_many(np.column_stack([xs.ravel(), ys.ravel()]))
@@ -101,8 +102,9 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
     path = scenario_path(job["scenario"])
     planned = _planned(path)
     empty = _empty_time(path)
-    cfg = SimConfig(people=job["people"], seed=job["seed"], people_model=job["model"],
-                    **job.get("config", {}))  # fmt: skip
+    cfg = SimConfig(
+        people=job["people"], seed=job["seed"], people_model=job["model"], **job.get("config", {})
+    )
     t0 = time.perf_counter()
     m = simulate(planned.scenario, cfg, planned=planned, baseline=False).metrics
     wall = time.perf_counter() - t0
@@ -110,24 +112,36 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
     towards = m.collisions_robot_moving_towards
     stuck = (not m.success) and "stuck" in m.stop_reason
     return {
-        "scenario": job.get("name", Path(path).stem), "model": job["model"],
-        "people": job["people"], "free_area": round(free_area(path), 1),
+        "scenario": job.get("name", Path(path).stem),
+        "model": job["model"],
+        "people": job["people"],
+        "free_area": round(free_area(path), 1),
         "density": round(job["people"] / free_area(path), 5),
-        "seed": job["seed"], "success": m.success,
-        "stop_reason": m.stop_reason, "stuck": stuck, "time": round(m.time, 3),
+        "seed": job["seed"],
+        "success": m.success,
+        "stop_reason": m.stop_reason,
+        "stuck": stuck,
+        "time": round(m.time, 3),
         "time_empty": empty,
         "time_ratio": (m.time / empty) if (m.success and empty) else math.nan,
-        "distance": round(m.distance, 3), "plan_cost": round(m.plan_cost, 3),
-        "distance_ratio": round(m.distance_ratio, 4), "collisions": len(m.collisions),
-        "robot_at_fault": len(own), "other_at_fault": len(m.collisions) - len(own),
+        "distance": round(m.distance, 3),
+        "plan_cost": round(m.plan_cost, 3),
+        "distance_ratio": round(m.distance_ratio, 4),
+        "collisions": len(m.collisions),
+        "robot_at_fault": len(own),
+        "other_at_fault": len(m.collisions) - len(own),
         "moving_towards": len(towards),
         "min_gap_people": m.min_clearance_agents if math.isfinite(m.min_clearance_agents) else None,
-        "intrusions": m.intrusions, "intrusion_time": round(m.intrusion_time, 2),
-        "stalls": m.stalls, "recoveries": len(m.recoveries),
+        "intrusions": m.intrusions,
+        "intrusion_time": round(m.intrusion_time, 2),
+        "stalls": m.stalls,
+        "recoveries": len(m.recoveries),
         "recoveries_used": ",".join(r["behaviour"] for r in m.recoveries),
-        "keepout_entries": len(m.keepout_entries), "replans": len(m.replans),
-        "wall_s": round(wall, 3), "speedup": round(m.time / wall, 1) if wall > 0 else None,
-    }  # fmt: skip
+        "keepout_entries": len(m.keepout_entries),
+        "replans": len(m.replans),
+        "wall_s": round(wall, 3),
+        "speedup": round(m.time / wall, 1) if wall > 0 else None,
+    }
 
 
 def scenario_path(path: str) -> str:
@@ -142,21 +156,34 @@ def scenario_path(path: str) -> str:
     from ..errors import InputError
 
     raise InputError.of(
-        "--scenarios", f"{path} not found: run the benchmark from the repository's folder, "
-        "where examples/ is",
-    )  # fmt: skip
+        "--scenarios",
+        f"{path} not found: run the benchmark from the repository's folder, where examples/ is",
+    )
 
 
-def jobs(scenarios: Sequence[str], people: Sequence[int], seeds: Sequence[int],
-         models: Sequence[str], config: dict[str, Any] | None = None) -> list[dict[str, Any]]:  # fmt: skip
+def jobs(
+    scenarios: Sequence[str],
+    people: Sequence[int],
+    seeds: Sequence[int],
+    models: Sequence[str],
+    config: dict[str, Any] | None = None,
+) -> list[dict[str, Any]]:
     out = []
     for name in scenarios:
         for model in models:
             for n in people:
                 # With nobody about the run does not depend on the seed.
                 for s in seeds if n else seeds[:1]:
-                    out.append({"name": name, "scenario": SCENARIOS[name], "people": n,
-                                "seed": s, "model": model, "config": dict(config or {})})  # fmt: skip
+                    out.append(
+                        {
+                            "name": name,
+                            "scenario": SCENARIOS[name],
+                            "people": n,
+                            "seed": s,
+                            "model": model,
+                            "config": dict(config or {}),
+                        }
+                    )
     return out
 
 
@@ -201,28 +228,55 @@ def _median(xs: list[float]) -> float:
 def summarise(rows: list[dict[str, Any]]) -> str:
     """The tables (by model, scenario and density; and overall) and the
     targets of issue 10, as Markdown."""
-    headers = ["model", "scenario", "people", "per m^2", "runs", "success %", "robot at fault",
-               "other at fault", "stuck", "time ratio (median)", "path / plan",
-               "min gap (m)", "intrusions (mean)", "stalls", "recoveries", "keep-out entries",
-               "x real time (median)"]  # fmt: skip
+    headers = [
+        "model",
+        "scenario",
+        "people",
+        "per m^2",
+        "runs",
+        "success %",
+        "robot at fault",
+        "other at fault",
+        "stuck",
+        "time ratio (median)",
+        "path / plan",
+        "min gap (m)",
+        "intrusions (mean)",
+        "stalls",
+        "recoveries",
+        "keep-out entries",
+        "x real time (median)",
+    ]
     groups: dict[tuple, list[dict[str, Any]]] = {}
     for r in rows:
         groups.setdefault((r["model"], r["scenario"], r["people"]), []).append(r)
     lines = []
-    for key in sorted(groups, key=lambda k: (MODELS.index(k[0]) if k[0] in MODELS else 9,
-                                             k[1], k[2])):  # fmt: skip
+    for key in sorted(
+        groups, key=lambda k: (MODELS.index(k[0]) if k[0] in MODELS else 9, k[1], k[2])
+    ):
         g = groups[key]
         gaps = [r["min_gap_people"] for r in g if r["min_gap_people"] is not None]
-        lines.append([
-            key[0], key[1], key[2], g[0].get("density", math.nan), len(g),
-            100.0 * sum(r["success"] for r in g) / len(g),
-            sum(r["robot_at_fault"] for r in g), sum(r["other_at_fault"] for r in g),
-            sum(r["stuck"] for r in g), _median([r["time_ratio"] for r in g]),
-            _median([r["distance_ratio"] for r in g]), min(gaps) if gaps else None,
-            sum(r["intrusions"] for r in g) / len(g), sum(r["stalls"] for r in g),
-            sum(r["recoveries"] for r in g), sum(r["keepout_entries"] for r in g),
-            _median([r["speedup"] for r in g]),
-        ])  # fmt: skip
+        lines.append(
+            [
+                key[0],
+                key[1],
+                key[2],
+                g[0].get("density", math.nan),
+                len(g),
+                100.0 * sum(r["success"] for r in g) / len(g),
+                sum(r["robot_at_fault"] for r in g),
+                sum(r["other_at_fault"] for r in g),
+                sum(r["stuck"] for r in g),
+                _median([r["time_ratio"] for r in g]),
+                _median([r["distance_ratio"] for r in g]),
+                min(gaps) if gaps else None,
+                sum(r["intrusions"] for r in g) / len(g),
+                sum(r["stalls"] for r in g),
+                sum(r["recoveries"] for r in g),
+                sum(r["keepout_entries"] for r in g),
+                _median([r["speedup"] for r in g]),
+            ]
+        )
     out = [table(headers, lines), "", "Targets (issue 10):", ""]
 
     def pick(model: str, lo: int, hi: int) -> list[dict[str, Any]]:
@@ -277,11 +331,18 @@ def plot(rows: list[dict[str, Any]], path: Path) -> Path | None:
             if not g:
                 continue
             ns = sorted({r["people"] for r in g})
-            succ = [100.0 * sum(r["success"] for r in g if r["people"] == n)
-                    / max(1, sum(1 for r in g if r["people"] == n)) for n in ns]  # fmt: skip
+            succ = [
+                100.0
+                * sum(r["success"] for r in g if r["people"] == n)
+                / max(1, sum(1 for r in g if r["people"] == n))
+                for n in ns
+            ]
             ratio = [_median([r["time_ratio"] for r in g if r["people"] == n]) for n in ns]
-            intr = [sum(r["intrusions"] for r in g if r["people"] == n)
-                    / max(1, sum(1 for r in g if r["people"] == n)) for n in ns]  # fmt: skip
+            intr = [
+                sum(r["intrusions"] for r in g if r["people"] == n)
+                / max(1, sum(1 for r in g if r["people"] == n))
+                for n in ns
+            ]
             # One colour per scenario; solid for the social force, dashed for walkers.
             kw = dict(label=f"{name} ({model})", markersize=4, color=f"C{k}")
             axes[0].plot(ns, succ, style, **kw)
@@ -293,10 +354,10 @@ def plot(rows: list[dict[str, Any]], path: Path) -> Path | None:
     for ax in axes:
         ax.set_xlabel("people")
         ax.grid(alpha=0.3)
-    fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=6, fontsize=7,
-               frameon=False)  # fmt: skip
-    fig.suptitle("missionplan bench navigation (solid: social force; dashed: walkers)",
-                 fontsize=10)  # fmt: skip
+    fig.legend(
+        *axes[0].get_legend_handles_labels(), loc="lower center", ncol=6, fontsize=7, frameon=False
+    )
+    fig.suptitle("missionplan bench navigation (solid: social force; dashed: walkers)", fontsize=10)
     fig.tight_layout(rect=(0, 0.12, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
@@ -304,8 +365,14 @@ def plot(rows: list[dict[str, Any]], path: Path) -> Path | None:
     return path
 
 
-def run(opts: Options, *, scenarios: Sequence[str] = (), people: Sequence[int] = (),
-        models: Sequence[str] = (), config: dict[str, Any] | None = None) -> str:  # fmt: skip
+def run(
+    opts: Options,
+    *,
+    scenarios: Sequence[str] = (),
+    people: Sequence[int] = (),
+    models: Sequence[str] = (),
+    config: dict[str, Any] | None = None,
+) -> str:
     """Runs the benchmark, writes navigation.csv, navigation.md and
     bench_navigation.png, and returns the summary."""
     scenarios = tuple(scenarios) or tuple(SCENARIOS)
@@ -316,16 +383,26 @@ def run(opts: Options, *, scenarios: Sequence[str] = (), people: Sequence[int] =
     for name in scenarios:
         scenario_path(SCENARIOS[name])  # all there before the first run
     job_list = jobs(scenarios, people, seeds, models, config)
-    say(opts, f"navigation: {len(job_list)} runs ({len(scenarios)} scenarios x people "
-              f"{', '.join(map(str, people))} x {n_seeds} seeds x {len(models)} models)")  # fmt: skip
+    say(
+        opts,
+        f"navigation: {len(job_list)} runs ({len(scenarios)} scenarios x people "
+        f"{', '.join(map(str, people))} x {n_seeds} seeds x {len(models)} models)",
+    )
     t0 = time.perf_counter()
     rows = _run_all(job_list, opts)
     text = summarise(rows)
     settings = "".join(f", {k} = {v!r}" for k, v in (config or {}).items())
-    header = (f"missionplan bench navigation ({'quick' if opts.quick else 'full'}{settings}), "
-              f"{len(rows)} runs in {time.perf_counter() - t0:.0f} s; {machine()}\n\n")  # fmt: skip
+    header = (
+        f"missionplan bench navigation ({'quick' if opts.quick else 'full'}{settings}), "
+        f"{len(rows)} runs in {time.perf_counter() - t0:.0f} s; {machine()}\n\n"
+    )
     write_csv(opts.out / "navigation.csv", rows)
     (opts.out / "navigation.md").write_text(header + text)
     png = plot(rows, opts.images / "bench_navigation.png")
-    return header + text + f"\nWrote {opts.out / 'navigation.csv'}, {opts.out / 'navigation.md'}" + (
-        f", {png}" if png else "") + "\n"  # fmt: skip
+    return (
+        header
+        + text
+        + f"\nWrote {opts.out / 'navigation.csv'}, {opts.out / 'navigation.md'}"
+        + (f", {png}" if png else "")
+        + "\n"
+    )

@@ -53,8 +53,9 @@ def _matrix_and_nodes(spec: dict[str, Any]):
     return inst, inst.matrix
 
 
-def run_peer(peer: str, problem, spec: dict[str, Any], time_limit: float = 1.0, seed: int = 1,
-             **_: Any) -> dict[str, Any]:  # fmt: skip
+def run_peer(
+    peer: str, problem, spec: dict[str, Any], time_limit: float = 1.0, seed: int = 1, **_: Any
+) -> dict[str, Any]:
     """Runs a peer on a tsp / gtsp job; a row like run_job's."""
     if spec["kind"] not in ("tsp", "gtsp"):
         return {"valid": False, "cost": None, "skipped": f"{peer} runs TSP/GTSP instances only"}
@@ -107,7 +108,9 @@ def _ortools(inst, m, spec, time_limit: float) -> float | None:
                 routing.AddDisjunction([manager.NodeToIndex(where[v]) for v in s])
     params = pywrapcp.DefaultRoutingSearchParameters()
     params.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
-    params.local_search_metaheuristic = routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
+    params.local_search_metaheuristic = (
+        routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
+    )
     params.time_limit.FromMilliseconds(max(1, int(1000 * time_limit)))
     sol = routing.SolveWithParameters(params)
     return float(sol.ObjectiveValue()) if sol else None
@@ -192,7 +195,11 @@ def solve_mission(peer: str, problem, time_limit: float = 1.0, seed: int = 1) ->
 
     shape = routing_shape(problem)
     if shape is None:
-        return {"valid": False, "cost": None, "skipped": f"{peer} runs TSP/GTSP-shaped missions only"}
+        return {
+            "valid": False,
+            "cost": None,
+            "skipped": f"{peer} runs TSP/GTSP-shaped missions only",
+        }
     if peer == "elkai" and not shape.is_tsp:
         return {"valid": False, "cost": None, "skipped": "elkai solves plain TSPs only"}
     if peer not in PEERS:
@@ -227,8 +234,13 @@ def solve_mission(peer: str, problem, time_limit: float = 1.0, seed: int = 1) ->
     if shape.end is not None:
         plan.append(problem.sites[shape.end])
     v = verify(problem, plan)
-    return {"valid": bool(v.valid), "cost": float(v.cost) if v.valid else None, "plan": plan,
-            "time_s": elapsed, "time_to_best_s": t_best if t_best is not None else elapsed}  # fmt: skip
+    return {
+        "valid": bool(v.valid),
+        "cost": float(v.cost) if v.valid else None,
+        "plan": plan,
+        "time_s": elapsed,
+        "time_to_best_s": t_best if t_best is not None else elapsed,
+    }
 
 
 def _ortools_path(c, shape: RoutingShape, time_limit: float, t0: float):
@@ -242,7 +254,9 @@ def _ortools_path(c, shape: RoutingShape, time_limit: float, t0: float):
     manager = pywrapcp.RoutingIndexManager(n, 1, [0], [n - 1])
     routing = pywrapcp.RoutingModel(manager)
     arcs = (c * scale).round().astype(int).tolist()
-    cb = routing.RegisterTransitCallback(lambda i, j: arcs[manager.IndexToNode(i)][manager.IndexToNode(j)])
+    cb = routing.RegisterTransitCallback(
+        lambda i, j: arcs[manager.IndexToNode(i)][manager.IndexToNode(j)]
+    )
     routing.SetArcCostEvaluatorOfAllVehicles(cb)
     k = 1
     for g in shape.groups:
@@ -250,10 +264,14 @@ def _ortools_path(c, shape: RoutingShape, time_limit: float, t0: float):
             routing.AddDisjunction([manager.NodeToIndex(k + j) for j in range(len(g))])
         k += len(g)
     found: list[tuple[float, int]] = []
-    routing.AddAtSolutionCallback(lambda: found.append((time.perf_counter() - t0, routing.CostVar().Value())))
+    routing.AddAtSolutionCallback(
+        lambda: found.append((time.perf_counter() - t0, routing.CostVar().Value()))
+    )
     params = pywrapcp.DefaultRoutingSearchParameters()
     params.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
-    params.local_search_metaheuristic = routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
+    params.local_search_metaheuristic = (
+        routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
+    )
     params.time_limit.FromMilliseconds(max(1, int(1000 * time_limit)))
     sol = routing.SolveWithParameters(params)
     if not sol:
@@ -295,14 +313,21 @@ def _elkai_path(c):
     tour = tour[k:] + tour[:k]
     if tour[-1] != n - 1:  # LKH ignored the forced arc: not a valid path
         return None, None
-    return [v for v in tour[1:-1]], None
+    return list(tour[1:-1]), None
 
 
 # -- the paper's GA in DEAP -----------------------------------------------------
 
 
-def deap_ga(problem, seed: int = 1, population: int = 150, generations: int = 100,
-            local_search: int = 5, crossover: float = 0.9, mutation: float = 0.1) -> dict[str, Any]:  # fmt: skip
+def deap_ga(
+    problem,
+    seed: int = 1,
+    population: int = 150,
+    generations: int = 100,
+    local_search: int = 5,
+    crossover: float = 0.9,
+    mutation: float = 0.1,
+) -> dict[str, Any]:
     """The paper's GA with DEAP's toolbox; returns cost (None if no valid
     plan), time_s and evaluations."""
     from deap import base, creator
@@ -380,8 +405,11 @@ def deap_ga(problem, seed: int = 1, population: int = 150, generations: int = 10
                 best.fitness.values = c.fitness.values
     best = min(pop, key=lambda i: i.fitness.values[0])
     cost = best.fitness.values[0]
-    return {"cost": cost if math.isfinite(cost) else None, "time_s": time.perf_counter() - t0,
-            "evaluations": evaluations[0]}  # fmt: skip
+    return {
+        "cost": cost if math.isfinite(cost) else None,
+        "time_s": time.perf_counter() - t0,
+        "evaluations": evaluations[0],
+    }
 
 
 def _sus(pop, weights, k, rng):

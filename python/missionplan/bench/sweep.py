@@ -24,7 +24,7 @@ from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
-__all__ = ["make_problem", "run_job", "run_sweep", "TIME_KEYS"]
+__all__ = ["TIME_KEYS", "make_problem", "run_job", "run_sweep"]
 
 # Row keys that measure time (they differ between runs of the same job).
 TIME_KEYS = ("time_s", "wall_s", "history")
@@ -84,7 +84,7 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
     t0 = time.perf_counter()
     row: dict[str, Any] = dict(job.get("tags", {}))
     row.update({f"problem_{k}": v for k, v in job["problem"].items()})
-    row.update({k: v for k, v in kwargs.items()})
+    row.update(dict(kwargs.items()))
     if peer is not None:
         from .peers import run_peer
 

@@ -209,14 +209,16 @@ def _explicit(inst: Instance) -> np.ndarray:
     rows = fmt.endswith("_ROW")
     upper = fmt.startswith("UPPER")
     diag = "_DIAG_" in fmt
-    if fmt not in {f"{a}_{d}{b}" for a in ("UPPER", "LOWER") for d in ("", "DIAG_") for b in ("ROW", "COL")}:
+    if fmt not in {
+        f"{a}_{d}{b}" for a in ("UPPER", "LOWER") for d in ("", "DIAG_") for b in ("ROW", "COL")
+    }:
         raise ValueError(f"{inst.name}: unsupported EDGE_WEIGHT_FORMAT {fmt}")
     # A column-wise upper triangle is a row-wise lower one, and vice versa.
     if not rows:
         upper = not upper
     pairs = []
     for i in range(n):
-        js = range(i if diag else i + 1, n) if upper else range(0, i + 1 if diag else i)
+        js = range(i if diag else i + 1, n) if upper else range(i + 1 if diag else i)
         pairs.extend((i, j) for j in js)
     if len(w) != len(pairs):
         raise ValueError(f"{inst.name}: {fmt} needs {len(pairs)} weights, got {len(w)}")
@@ -311,10 +313,13 @@ def tsp_problem(inst: Instance) -> Problem:
     nodes = list(range(1, inst.dimension))
     mission = " & ".join(f"c{v + 1}" for v in nodes) + " ; home"
     return _problem(
-        inst, 0, nodes, mission,
+        inst,
+        0,
+        nodes,
+        mission,
         f"TSPLIB {inst.name} as a mission: visit every city from city 1, then return "
         "to home (a site on city 1)",
-    )  # fmt: skip
+    )
 
 
 def gtsp_start_cluster(inst: Instance) -> int:
@@ -339,11 +344,19 @@ def gtsp_problems(inst: Instance) -> list[tuple[int, Problem]]:
     mission = " & ".join(group(s) for s in others) + " ; home"
     out = []
     for start in sorted(inst.sets[first]):
-        out.append((start, _problem(
-            inst, start, nodes, mission,
-            f"GTSPLIB {inst.name} as a mission: one node of every cluster from node "
-            f"{start + 1} (cluster {first + 1}), then return to home (a site on node {start + 1})",
-        )))  # fmt: skip
+        out.append(
+            (
+                start,
+                _problem(
+                    inst,
+                    start,
+                    nodes,
+                    mission,
+                    f"GTSPLIB {inst.name} as a mission: one node of every cluster from node "
+                    f"{start + 1} (cluster {first + 1}), then return to home (a site on node {start + 1})",
+                ),
+            )
+        )
     return out
 
 
@@ -363,8 +376,8 @@ def known_optima(root: Path | None = None) -> dict[str, dict[str, str]]:
     """optima.csv rows by instance name (keys: family, file, value, status, ...)."""
     root = root or benchmarks_dir()
     if root is None:
-        raise FileNotFoundError("the shared benchmarks (optima.csv) were not found; "
-                                "set MISSIONPLAN_BENCHMARKS")  # fmt: skip
+        raise FileNotFoundError(
+            "the shared benchmarks (optima.csv) were not found; set MISSIONPLAN_BENCHMARKS"
+        )
     with open(root / "optima.csv", newline="") as f:
         return {row["instance"]: row for row in csv.DictReader(f)}
-

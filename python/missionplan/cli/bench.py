@@ -27,33 +27,74 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("name", metavar="NAME", choices=NAMES, help=" | ".join(NAMES))
     mode = p.add_mutually_exclusive_group()
-    mode.add_argument("--quick", dest="quick", action="store_true", default=True,
-                      help="a few minutes on 2 cores (default)")  # fmt: skip
+    mode.add_argument(
+        "--quick",
+        dest="quick",
+        action="store_true",
+        default=True,
+        help="a few minutes on 2 cores (default)",
+    )
     mode.add_argument("--full", dest="quick", action="store_false", help="the full experiment")
-    p.add_argument("--out", type=Path, default=Path("benchmarks/experiments/results"),
-                   metavar="DIR", help="CSV and summary directory")  # fmt: skip
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=Path("benchmarks/experiments/results"),
+        metavar="DIR",
+        help="CSV and summary directory",
+    )
     p.add_argument("--img-dir", type=Path, metavar="DIR", help="PNG directory (default: --out)")
-    p.add_argument("--workers", type=int, default=1, metavar="N",
-                   help="local processes for untimed sweeps (default: 1)")  # fmt: skip
-    p.add_argument("--dask-scheduler", metavar="ADDRESS",
-                   help="run the sweep on this Dask scheduler (tcp://host:port)")  # fmt: skip
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=1,
+        metavar="N",
+        help="local processes for untimed sweeps (default: 1)",
+    )
+    p.add_argument(
+        "--dask-scheduler",
+        metavar="ADDRESS",
+        help="run the sweep on this Dask scheduler (tcp://host:port)",
+    )
     p.add_argument("--seeds", type=int, metavar="N", help="seeds per problem (default: the mode's)")
     p.add_argument("--shape", metavar="SHAPE", help="mission shape of the random problems")
-    p.add_argument("--peers", metavar="LIST",
-                   help="public: comma-separated peers (ortools, elkai); missing ones are skipped")  # fmt: skip
-    p.add_argument("--instances", metavar="LIST",
-                   help="public: comma-separated instance names (default: the mode's)")  # fmt: skip
+    p.add_argument(
+        "--peers",
+        metavar="LIST",
+        help="public: comma-separated peers (ortools, elkai); missing ones are skipped",
+    )
+    p.add_argument(
+        "--instances",
+        metavar="LIST",
+        help="public: comma-separated instance names (default: the mode's)",
+    )
     p.add_argument("--budgets", metavar="LIST", help="public: time budgets in seconds")
-    p.add_argument("--scenarios", default="", metavar="LIST",
-                   help="navigation: comma-separated scenarios (default: all: office7, office8, "
-                   "office9, depot, warehouse, tb3_sandbox)")  # fmt: skip
-    p.add_argument("--people", default="", metavar="LIST",
-                   help="navigation: comma-separated people counts (default 0,10,20,40)")  # fmt: skip
-    p.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
-                   help="navigation: a simulation setting for every run (SimConfig field, "
-                   "TOML value), e.g. --set predict_time=0; repeatable")  # fmt: skip
-    p.add_argument("--models", default="", metavar="LIST",
-                   help="navigation: people models (default social-force,walkers)")  # fmt: skip
+    p.add_argument(
+        "--scenarios",
+        default="",
+        metavar="LIST",
+        help="navigation: comma-separated scenarios (default: all: office7, office8, "
+        "office9, depot, warehouse, tb3_sandbox)",
+    )
+    p.add_argument(
+        "--people",
+        default="",
+        metavar="LIST",
+        help="navigation: comma-separated people counts (default 0,10,20,40)",
+    )
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="navigation: a simulation setting for every run (SimConfig field, "
+        "TOML value), e.g. --set predict_time=0; repeatable",
+    )
+    p.add_argument(
+        "--models",
+        default="",
+        metavar="LIST",
+        help="navigation: people models (default social-force,walkers)",
+    )
     add_config_flags(p, discover=False)
     p.set_defaults(run=run)
 
@@ -91,18 +132,25 @@ def run(args: argparse.Namespace) -> int:
                 "--dask-scheduler", "needs dask.distributed: pip install 'missionplan[bench]'"
             )
     opts = Options(
-        quick=args.quick, out=args.out, img_dir=args.img_dir, workers=args.workers,
-        dask_scheduler=args.dask_scheduler, seeds=args.seeds, shape=args.shape,
+        quick=args.quick,
+        out=args.out,
+        img_dir=args.img_dir,
+        workers=args.workers,
+        dask_scheduler=args.dask_scheduler,
+        seeds=args.seeds,
+        shape=args.shape,
         peers=peers,
-    )  # fmt: skip
+    )
     if args.name == "navigation":
         from ..bench import navigation
 
         scen = tuple(s for s in args.scenarios.split(",") if s)
         for s in scen:
             if s not in navigation.SCENARIOS:
-                raise InputError.of("--scenarios", f"unknown scenario {s!r} (known: "
-                                    f"{', '.join(navigation.SCENARIOS)})")  # fmt: skip
+                raise InputError.of(
+                    "--scenarios",
+                    f"unknown scenario {s!r} (known: {', '.join(navigation.SCENARIOS)})",
+                )
         try:
             people = tuple(int(n) for n in args.people.split(",") if n)
         except ValueError:
@@ -112,8 +160,9 @@ def run(args: argparse.Namespace) -> int:
         models = tuple(m for m in args.models.split(",") if m)
         for m in models:
             if m not in navigation.MODELS:
-                raise InputError.of("--models", f"unknown model {m!r} (known: "
-                                    f"{', '.join(navigation.MODELS)})")  # fmt: skip
+                raise InputError.of(
+                    "--models", f"unknown model {m!r} (known: {', '.join(navigation.MODELS)})"
+                )
         import tomllib
 
         from ..sim import SimConfig
@@ -132,15 +181,19 @@ def run(args: argparse.Namespace) -> int:
         known = {f.name for f in fields(SimConfig)}
         for key in config:
             if key not in known or key in ("people", "seed", "people_model"):
-                raise InputError.of("--set", f"unknown or fixed simulation setting {key!r} "
-                                    "(people, seed and people_model are the sweep's)")  # fmt: skip
+                raise InputError.of(
+                    "--set",
+                    f"unknown or fixed simulation setting {key!r} "
+                    "(people, seed and people_model are the sweep's)",
+                )
         try:
             SimConfig(**{**settings, **config})
         except InputError as e:
             raise e.with_field(f"--set {e.field}") from None
         config = {**settings, **config}
-        write_stdout(navigation.run(opts, scenarios=scen, people=people, models=models,
-                                    config=config))  # fmt: skip
+        write_stdout(
+            navigation.run(opts, scenarios=scen, people=people, models=models, config=config)
+        )
         return EXIT_OK
     if args.name in ("public", "deap"):
         from ..bench import public
@@ -168,14 +221,21 @@ def _settings(args: argparse.Namespace) -> dict[str, object]:
     from ..config import ROBOT_FIELDS, load_config
 
     if args.name != "navigation":
-        raise InputError.of("--config", f"only 'bench navigation' takes a settings file (the "
-                            f"{args.name} experiment fixes its own settings)")  # fmt: skip
+        raise InputError.of(
+            "--config",
+            f"only 'bench navigation' takes a settings file (the "
+            f"{args.name} experiment fixes its own settings)",
+        )
     cfg = load_config(args.config)
     for section in ("planner", "solver"):
         if getattr(cfg, section):
             key = next(iter(getattr(cfg, section)))
-            raise cfg.error(section, key, "bench navigation takes only [robot] and [simulation] "
-                            "settings (the scenarios keep their own planner and solver)")  # fmt: skip
+            raise cfg.error(
+                section,
+                key,
+                "bench navigation takes only [robot] and [simulation] "
+                "settings (the scenarios keep their own planner and solver)",
+            )
     for key in ("people", "seed", "people_model"):
         if key in cfg.simulation:
             raise cfg.sim_error(key, "fixed by the sweep (--people, the seeds, --models)")

@@ -135,14 +135,23 @@ class Parser(argparse.ArgumentParser):
 def add_config_flags(p: argparse.ArgumentParser, discover: bool = True) -> None:
     """``--config FILE`` (and ``--no-config`` where a file is looked for
     beside the input): see docs/configuration.md."""
-    where = ("default: missionplan.toml beside the input file, if there is one"
-             if discover else "only [robot] and [simulation] apply")  # fmt: skip
-    p.add_argument("--config", metavar="FILE",
-                   help=f"settings file ([robot], [planner], [solver], [simulation]; {where}; "
-                   "see docs/configuration.md)")  # fmt: skip
+    where = (
+        "default: missionplan.toml beside the input file, if there is one"
+        if discover
+        else "only [robot] and [simulation] apply"
+    )
+    p.add_argument(
+        "--config",
+        metavar="FILE",
+        help=f"settings file ([robot], [planner], [solver], [simulation]; {where}; "
+        "see docs/configuration.md)",
+    )
     if discover:
-        p.add_argument("--no-config", action="store_true",
-                       help="read no missionplan.toml beside the input file")  # fmt: skip
+        p.add_argument(
+            "--no-config",
+            action="store_true",
+            help="read no missionplan.toml beside the input file",
+        )
 
 
 def read_config(args: argparse.Namespace, input_path: str | None):
@@ -150,9 +159,7 @@ def read_config(args: argparse.Namespace, input_path: str | None):
     input unless ``--no-config``), kept as ``args.settings``."""
     from ..config import load_config
 
-    config = load_config(
-        args.config, input_path, discover=not getattr(args, "no_config", True)
-    )
+    config = load_config(args.config, input_path, discover=not getattr(args, "no_config", True))
     args.settings = config
     return config
 

@@ -25,9 +25,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     what = p.add_mutually_exclusive_group(required=True)
     what.add_argument("--defaults", action="store_true", help="every setting and its default")
     what.add_argument("--show", action="store_true", help="the settings in effect, and from where")
-    p.add_argument("input", nargs="?", metavar="INPUT",
-                   help="--show: a scenario or problem file (its missionplan.toml is read, and a "
-                   "scenario's own robot radius and [planner])")  # fmt: skip
+    p.add_argument(
+        "input",
+        nargs="?",
+        metavar="INPUT",
+        help="--show: a scenario or problem file (its missionplan.toml is read, and a "
+        "scenario's own robot radius and [planner])",
+    )
     add_config_flags(p)
     p.set_defaults(run=run)
 

@@ -18,10 +18,15 @@ from .plan import add_roadmap_flags, add_solver_flags, make_planner, solve_plann
 
 # Option names of the Python exports -> the flags that set them.
 _FLAGS = {
-    "output": "--output", "format": "--format", "layout": "--layout",
-    "vda_version": "--vda-version", "manufacturer": "--manufacturer",
-    "serial_number": "--serial-number", "order_id": "--order-id", "timestamp": "--timestamp",
-}  # fmt: skip
+    "output": "--output",
+    "format": "--format",
+    "layout": "--layout",
+    "vda_version": "--vda-version",
+    "manufacturer": "--manufacturer",
+    "serial_number": "--serial-number",
+    "order_id": "--order-id",
+    "timestamp": "--timestamp",
+}
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -38,21 +43,40 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "markers). Files are written whole or not at all. See docs/export.md.",
     )
     p.add_argument("scenario", metavar="SCENARIO", help="scenario file (see docs/scenarios.md)")
-    p.add_argument("--format", "-f", choices=FORMATS, default="problem",
-                   help="what to write (default: problem)")  # fmt: skip
-    p.add_argument("-o", "--output", metavar="FILE", default="-",
-                   help="where to write it (default: stdout; rosbag2 needs a file: run.mcap, or "
-                   "a folder name for a rosbag2 folder)")  # fmt: skip
-    p.add_argument("--layout", choices=NAV2_LAYOUTS, default="goal",
-                   help="nav2: a FollowWaypoints goal (default) or the RViz panel's waypoints")  # fmt: skip
-    p.add_argument("--vda-version", choices=VERSIONS, default=DEFAULT_VERSION,
-                   help=f"vda5050: the standard's version (default {DEFAULT_VERSION})")  # fmt: skip
+    p.add_argument(
+        "--format",
+        "-f",
+        choices=FORMATS,
+        default="problem",
+        help="what to write (default: problem)",
+    )
+    p.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE",
+        default="-",
+        help="where to write it (default: stdout; rosbag2 needs a file: run.mcap, or "
+        "a folder name for a rosbag2 folder)",
+    )
+    p.add_argument(
+        "--layout",
+        choices=NAV2_LAYOUTS,
+        default="goal",
+        help="nav2: a FollowWaypoints goal (default) or the RViz panel's waypoints",
+    )
+    p.add_argument(
+        "--vda-version",
+        choices=VERSIONS,
+        default=DEFAULT_VERSION,
+        help=f"vda5050: the standard's version (default {DEFAULT_VERSION})",
+    )
     p.add_argument(
         "--manufacturer", default="missionplan", help="vda5050: the robot's manufacturer"
     )
     p.add_argument("--serial-number", default="robot1", help="vda5050: the robot's serial number")
-    p.add_argument("--order-id", help="vda5050: the order's id (default: from the scenario "
-                   "and the route)")  # fmt: skip
+    p.add_argument(
+        "--order-id", help="vda5050: the order's id (default: from the scenario and the route)"
+    )
     p.add_argument("--timestamp", help="vda5050: the header's time, ISO 8601 (default: now)")
     add_roadmap_flags(p)
     add_solver_flags(p)
@@ -64,9 +88,13 @@ def _options(args: argparse.Namespace) -> dict[str, object]:
     if args.format == "nav2":
         return {"layout": args.layout}
     if args.format == "vda5050":
-        return {"vda_version": args.vda_version, "manufacturer": args.manufacturer,
-                "serial_number": args.serial_number, "order_id": args.order_id,
-                "timestamp": args.timestamp}  # fmt: skip
+        return {
+            "vda_version": args.vda_version,
+            "manufacturer": args.manufacturer,
+            "serial_number": args.serial_number,
+            "order_id": args.order_id,
+            "timestamp": args.timestamp,
+        }
     return {}
 
 
@@ -86,8 +114,9 @@ def _run(args: argparse.Namespace) -> int:
         from ..export.rosbag import require_rosbags
 
         if to_stdout:
-            raise InputError.of("--output", "a rosbag2 export is binary: give a file name "
-                                "(-o run.mcap)")  # fmt: skip
+            raise InputError.of(
+                "--output", "a rosbag2 export is binary: give a file name (-o run.mcap)"
+            )
         require_rosbags()
     if not to_stdout:
         check_writable(args.output, "--output")

@@ -28,26 +28,32 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--shape", choices=SHAPES, default="errand", help="mission shape (default: errand)"
     )
     p.add_argument(
-        "--side", type=float, default=100.0, metavar="L",
+        "--side",
+        type=float,
+        default=100.0,
+        metavar="L",
         help="sites lie on an L x L square (default: 100)",
-    )  # fmt: skip
+    )
     p.add_argument(
-        "--map", metavar="MAP.yaml",
+        "--map",
+        metavar="MAP.yaml",
         help="write a scenario file (docs/scenarios.md) with the start and the sites at random "
         "free places of this ROS map instead of a problem file",
-    )  # fmt: skip
+    )
     p.add_argument(
-        "--robot-radius", type=float, default=0.3, metavar="R",
+        "--robot-radius",
+        type=float,
+        default=0.3,
+        metavar="R",
         help="with --map: the robot's radius in metres (default: 0.3)",
-    )  # fmt: skip
+    )
     p.add_argument("-o", "--output", metavar="FILE", help="output file (default: stdout)")
     p.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..bench.generator import random_problem
-
     from .. import _core
+    from ..bench.generator import random_problem
 
     if args.sites < 1:
         raise InputError.of("--sites", f"must be >= 1 (got {args.sites})")

@@ -48,8 +48,19 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 # The solver flags of plan and export: solve()'s keyword argument -> attribute.
-SOLVER_FLAGS = {k: k for k in ("solver", "seed", "time_limit", "generations", "population",
-                                "preset", "no_improvement", "max_states")}  # fmt: skip
+SOLVER_FLAGS = {
+    k: k
+    for k in (
+        "solver",
+        "seed",
+        "time_limit",
+        "generations",
+        "population",
+        "preset",
+        "no_improvement",
+        "max_states",
+    )
+}
 
 
 def add_solver_flags(p: argparse.ArgumentParser) -> None:
@@ -68,19 +79,30 @@ def add_solver_flags(p: argparse.ArgumentParser) -> None:
         help="population size (ga; 1 = local search alone)",
     )
     p.add_argument("--preset", choices=["default", "paper"], help="GA preset (default: default)")
-    p.add_argument("--no-improvement", type=integer, metavar="N",
-                   help="stop after N generations without improvement (ga)")  # fmt: skip
+    p.add_argument(
+        "--no-improvement",
+        type=integer,
+        metavar="N",
+        help="stop after N generations without improvement (ga)",
+    )
     p.add_argument(
         "--max-states", type=integer, metavar="N", help="give up after N states (exact, ucs)"
     )
 
 
 def add_roadmap_flags(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--roadmap-seed", type=integer, metavar="N",
-                   help="the roadmap's seed (default: the scenario's [planner] seed, else 1)")  # fmt: skip
-    p.add_argument("--cache-dir", metavar="DIR",
-                   help="roadmap cache (default: $MISSIONPLAN_CACHE_DIR, $XDG_CACHE_HOME/missionplan "
-                   "or ~/.cache/missionplan)")  # fmt: skip
+    p.add_argument(
+        "--roadmap-seed",
+        type=integer,
+        metavar="N",
+        help="the roadmap's seed (default: the scenario's [planner] seed, else 1)",
+    )
+    p.add_argument(
+        "--cache-dir",
+        metavar="DIR",
+        help="roadmap cache (default: $MISSIONPLAN_CACHE_DIR, $XDG_CACHE_HOME/missionplan "
+        "or ~/.cache/missionplan)",
+    )
     p.add_argument(
         "--no-cache", action="store_true", help="build the roadmap afresh, do not store it"
     )

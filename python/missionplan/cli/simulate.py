@@ -68,8 +68,9 @@ class SimProgressLine:
             return
         self.last = now
         self.drawn = True
-        self.stream.write(f"\rsimulating: {t:.0f} of at most {max_time:.0f} s, "
-                          f"{done}/{planned} sites done\033[K")  # fmt: skip
+        self.stream.write(
+            f"\rsimulating: {t:.0f} of at most {max_time:.0f} s, {done}/{planned} sites done\033[K"
+        )
         self.stream.flush()
 
     def clear(self) -> None:
@@ -95,36 +96,64 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("scenario", metavar="SCENARIO", help="scenario file (see docs/scenarios.md)")
     p.add_argument("--people", type=int, metavar="N", help="random walking people (default 0)")
     p.add_argument("--robots", type=int, metavar="N", help="other robots (default 0)")
-    p.add_argument("--seed", type=int, metavar="N",
-                   help="the world's seed: people, robots, replanning (default 1)")  # fmt: skip
+    p.add_argument(
+        "--seed",
+        type=int,
+        metavar="N",
+        help="the world's seed: people, robots, replanning (default 1)",
+    )
     add_config_flags(p)
     p.add_argument("--dt", type=float, metavar="S", help="time step (default 0.1 s)")
     p.add_argument("--max-time", type=float, metavar="S", help="give up after S simulated seconds")
     p.add_argument("--dwell", type=float, metavar="S", help="time spent at each site (default 0)")
     p.add_argument("--max-speed", type=float, metavar="V", help="robot top speed (default 0.8)")
-    p.add_argument("--robot-radius", type=float, metavar="R",
-                   help="robot radius in metres (default: the scenario's)")  # fmt: skip
-    p.add_argument("--people-model", choices=["social-force", "walkers"],
-                   help="how people walk: the social force model, avoiding walls, each other "
-                   "and the robot (default), or walkers who ignore everyone")  # fmt: skip
-    p.add_argument("--inattentive", type=float, metavar="SHARE",
-                   help="share of people (0-1) who do not see the robot (default 0)")  # fmt: skip
-    p.add_argument("--react", action="store_true",
-                   help="walkers stop for the robot (with --people-model walkers)")  # fmt: skip
-    p.add_argument("--unavailable", action="append", default=[], metavar="SITE@T",
-                   help="mark SITE unavailable from time T (s); repeatable")  # fmt: skip
+    p.add_argument(
+        "--robot-radius",
+        type=float,
+        metavar="R",
+        help="robot radius in metres (default: the scenario's)",
+    )
+    p.add_argument(
+        "--people-model",
+        choices=["social-force", "walkers"],
+        help="how people walk: the social force model, avoiding walls, each other "
+        "and the robot (default), or walkers who ignore everyone",
+    )
+    p.add_argument(
+        "--inattentive",
+        type=float,
+        metavar="SHARE",
+        help="share of people (0-1) who do not see the robot (default 0)",
+    )
+    p.add_argument(
+        "--react",
+        action="store_true",
+        help="walkers stop for the robot (with --people-model walkers)",
+    )
+    p.add_argument(
+        "--unavailable",
+        action="append",
+        default=[],
+        metavar="SITE@T",
+        help="mark SITE unavailable from time T (s); repeatable",
+    )
     p.add_argument("--no-replan", action="store_true", help="stop when a site stays blocked")
-    p.add_argument("--solver", choices=["auto", "ga", "exact", "ucs"],
-                   help="solver for the plan and replans (default: auto)")  # fmt: skip
-    p.add_argument("--plan-seed", type=int, metavar="N",
-                   help="the solver's seed (default: 1)")  # fmt: skip
+    p.add_argument(
+        "--solver",
+        choices=["auto", "ga", "exact", "ucs"],
+        help="solver for the plan and replans (default: auto)",
+    )
+    p.add_argument("--plan-seed", type=int, metavar="N", help="the solver's seed (default: 1)")
     add_roadmap_flags(p)
     p.add_argument("--animate", metavar="FILE", help="write an animation (GIF)")
     p.add_argument("--plot", metavar="FILE", help="draw the trajectory over the plan (.png)")
     p.add_argument("--log", metavar="FILE", help="write the robot's state per step (CSV)")
-    p.add_argument("--bag", metavar="FILE",
-                   help="write the run as a ROS 2 bag: FILE.mcap (one MCAP file), or a rosbag2 "
-                   "folder; needs pip install 'missionplan[ros]' (see docs/export.md)")  # fmt: skip
+    p.add_argument(
+        "--bag",
+        metavar="FILE",
+        help="write the run as a ROS 2 bag: FILE.mcap (one MCAP file), or a rosbag2 "
+        "folder; needs pip install 'missionplan[ros]' (see docs/export.md)",
+    )
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
     p.set_defaults(run=run)
 
@@ -134,11 +163,18 @@ def _config(args: argparse.Namespace):
     [robot], then the defaults."""
     settings = read_config(args, args.scenario)
     values = {
-        "people": args.people, "robots": args.robots, "seed": args.seed, "dt": args.dt,
-        "max_time": args.max_time, "dwell_time": args.dwell, "max_speed": args.max_speed,
-        "robot_radius": args.robot_radius, "people_react": True if args.react else None,
-        "people_model": args.people_model, "inattentive": args.inattentive,
-    }  # fmt: skip
+        "people": args.people,
+        "robots": args.robots,
+        "seed": args.seed,
+        "dt": args.dt,
+        "max_time": args.max_time,
+        "dwell_time": args.dwell,
+        "max_speed": args.max_speed,
+        "robot_radius": args.robot_radius,
+        "people_react": True if args.react else None,
+        "people_model": args.people_model,
+        "inattentive": args.inattentive,
+    }
     values = {k: v for k, v in values.items() if v is not None}
     if args.no_replan:
         values["replan"] = False
@@ -192,7 +228,9 @@ def run(args: argparse.Namespace) -> int:
     for w in scenario.warnings:
         warn(w)
     if settings.planner:
-        scenario = dataclasses.replace(scenario, planner=settings.planner_settings(scenario.planner))
+        scenario = dataclasses.replace(
+            scenario, planner=settings.planner_settings(scenario.planner)
+        )
     check_outputs(outputs, scenario_inputs(args, scenario))
     for item in args.unavailable:
         site = item.partition("@")[0]
@@ -221,10 +259,18 @@ def run(args: argparse.Namespace) -> int:
         line = SimProgressLine()
         try:
             result = simulate(
-                scenario, config, solver=solver, plan_seed=plan_seed, cache=cache,
-                roadmap_seed=args.roadmap_seed, animate=args.animate, plot=args.plot,
-                log=args.log, progress=line, **kwargs,
-            )  # fmt: skip
+                scenario,
+                config,
+                solver=solver,
+                plan_seed=plan_seed,
+                cache=cache,
+                roadmap_seed=args.roadmap_seed,
+                animate=args.animate,
+                plot=args.plot,
+                log=args.log,
+                progress=line,
+                **kwargs,
+            )
         finally:
             line.clear()
     except InputError as e:
@@ -244,10 +290,17 @@ def run(args: argparse.Namespace) -> int:
         write_stdout(m.to_json() + "\n")
     else:
         sc = result.scenario
-        out = [f"Scenario: {sc.name or sc.path}", f"Plan: {' '.join(m.plan)} (cost {m.plan_cost:.2f})",
-               m.summary()]  # fmt: skip
-        for flag, path in (("Animation", args.animate), ("Picture", args.plot), ("Log", args.log),
-                           ("Bag", args.bag)):  # fmt: skip
+        out = [
+            f"Scenario: {sc.name or sc.path}",
+            f"Plan: {' '.join(m.plan)} (cost {m.plan_cost:.2f})",
+            m.summary(),
+        ]
+        for flag, path in (
+            ("Animation", args.animate),
+            ("Picture", args.plot),
+            ("Log", args.log),
+            ("Bag", args.bag),
+        ):
             if path:
                 out.append(f"{flag}: {path}")
         write_stdout("\n".join(out) + "\n")

@@ -62,20 +62,29 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--generations", type=integer, metavar="N", help="generations (ga; default: the preset's)"
     )
     p.add_argument(
-        "--population", type=integer, metavar="N",
+        "--population",
+        type=integer,
+        metavar="N",
         help="population size (ga; default: the preset's; 1 = local search alone)",
-    )  # fmt: skip
+    )
     p.add_argument("--preset", choices=["default", "paper"], help="GA preset (default: default)")
     p.add_argument(
-        "--genome-length", type=integer, metavar="N",
+        "--genome-length",
+        type=integer,
+        metavar="N",
         help="genome length (ga; 0 or default: the number of distinct sites the mission names)",
-    )  # fmt: skip
+    )
     p.add_argument(
-        "--no-improvement", type=integer, metavar="N",
+        "--no-improvement",
+        type=integer,
+        metavar="N",
         help="stop after N generations without improvement (ga)",
-    )  # fmt: skip
+    )
     p.add_argument(
-        "--max-states", type=integer, metavar="N", help="give up after storing N states (exact, ucs)"
+        "--max-states",
+        type=integer,
+        metavar="N",
+        help="give up after storing N states (exact, ucs)",
     )
     p.add_argument(
         "--threads",

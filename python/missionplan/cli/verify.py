@@ -23,9 +23,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("problem", metavar="PROBLEM.json", help="problem file (missionplan.problem/1)")
     p.add_argument("sites", metavar="SITE", nargs="+", help="the plan: site names in order")
     p.add_argument(
-        "--json", action="store_true",
+        "--json",
+        action="store_true",
         help="print the verification JSON (valid, cost, tasks_completed, completion, plan)",
-    )  # fmt: skip
+    )
     p.set_defaults(run=run)
 
 

@@ -87,8 +87,11 @@ def export(planned: Any, format: str, path: str | os.PathLike[str], **options: A
         write_plan_bag(planned, path)
         return
     if format != "problem" and not planned.valid:
-        raise InputError.of("mission", "no valid plan was found, so there is nothing to export",
-                            planned.scenario.path)  # fmt: skip
+        raise InputError.of(
+            "mission",
+            "no valid plan was found, so there is nothing to export",
+            planned.scenario.path,
+        )
     write_text(path, export_text(planned, format, **options))
 
 

@@ -56,8 +56,9 @@ def atomic_file(path: str | os.PathLike[str], field: str = "output") -> Iterator
             raise _os_error(p, e, field) from None
         return
     try:
-        fd, tmp = tempfile.mkstemp(dir=p.parent if str(p.parent) else ".", prefix=f".{p.name}.",
-                                   suffix=".tmp")  # fmt: skip
+        fd, tmp = tempfile.mkstemp(
+            dir=p.parent if str(p.parent) else ".", prefix=f".{p.name}.", suffix=".tmp"
+        )
         os.close(fd)
     except OSError as e:
         raise _os_error(p, e, field) from None

@@ -40,8 +40,9 @@ def route_graph(planned: Any, workspace: Any) -> dict[str, Any]:
     :class:`~missionplan._core.Workspace` (for the keep-out regions)."""
     sc = planned.scenario
     if not planned.valid:
-        raise InputError.of("mission", "no valid plan was found, so there is nothing to export",
-                            sc.path)  # fmt: skip
+        raise InputError.of(
+            "mission", "no valid plan was found, so there is nothing to export", sc.path
+        )
     rm = planned.roadmap
     vertices = np.asarray(rm.vertices, dtype=float).reshape(-1, 2)
     edges = np.asarray(rm.edges, dtype=np.int64).reshape(-1, 2)
@@ -76,10 +77,15 @@ def route_graph(planned: Any, workspace: Any) -> dict[str, Any]:
             p = [round(float(x), _DIGITS), round(float(y), _DIGITS)]
             if p != route[-1]:
                 route.append(p)
-    features.append(_feature(
-        {"name": "route", "frame": frame, "plan": planned.plan, "cost": planned.cost},
-        {"type": "GeometryCollection", "geometries": [{"type": "LineString", "coordinates": route}]},
-    ))  # fmt: skip
+    features.append(
+        _feature(
+            {"name": "route", "frame": frame, "plan": planned.plan, "cost": planned.cost},
+            {
+                "type": "GeometryCollection",
+                "geometries": [{"type": "LineString", "coordinates": route}],
+            },
+        )
+    )
     name = os.path.splitext(os.path.basename(sc.path or "scenario"))[0]
     return {"type": "FeatureCollection", "name": f"{name}_graph", "crs": _CRS, "features": features}
 
@@ -166,8 +172,12 @@ def read_route_graph(path: str | os.PathLike[str]) -> RouteGraph:
             coords = f["geometry"].get("coordinates") or []
             if len(coords) < 2 or not all(isinstance(c, int | float) for c in coords[:2]):
                 raise InputError.of(f"features[{i}].geometry.coordinates", "expected [x, y]", where)
-            g.nodes[nid] = (float(coords[0]), float(coords[1]), str(props.get("frame", "")),
-                            props.get("metadata") or {})  # fmt: skip
+            g.nodes[nid] = (
+                float(coords[0]),
+                float(coords[1]),
+                str(props.get("frame", "")),
+                props.get("metadata") or {},
+            )
         elif kind in ("MultiLineString", "LineString"):
             edges.append((i, f))
         else:
@@ -176,16 +186,23 @@ def read_route_graph(path: str | os.PathLike[str]) -> RouteGraph:
         raise InputError.of("features", "the graph has no nodes or no edges", where)
     for i, f in edges:
         props = f.get("properties") or {}
-        ids = [_uint(props.get(k), f"features[{i}].properties.{k}", where)
-               for k in ("id", "startid", "endid")]  # fmt: skip
+        ids = [
+            _uint(props.get(k), f"features[{i}].properties.{k}", where)
+            for k in ("id", "startid", "endid")
+        ]
         for k, nid in zip(("startid", "endid"), ids[1:], strict=True):
             if nid not in g.nodes:
                 raise InputError.of(f"features[{i}].properties.{k}", f"no node has id {nid}", where)
         cost = props.get("cost")
         if cost is not None and not (isinstance(cost, int | float) and math.isfinite(cost)):
             raise InputError.of(f"features[{i}].properties.cost", "expected a number", where)
-        g.edges[ids[0]] = (ids[1], ids[2], None if cost is None else float(cost),
-                           props.get("metadata") or {}, props.get("operations") or {})  # fmt: skip
+        g.edges[ids[0]] = (
+            ids[1],
+            ids[2],
+            None if cost is None else float(cost),
+            props.get("metadata") or {},
+            props.get("operations") or {},
+        )
     return g
 
 

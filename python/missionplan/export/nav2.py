@@ -157,6 +157,7 @@ def _numbers(v: Any, n: int) -> bool:
 def _require_valid(planned: Any) -> None:
     if not planned.valid:
         raise InputError.of(
-            "mission", "no valid plan was found, so there is nothing to export",
+            "mission",
+            "no valid plan was found, so there is nothing to export",
             planned.scenario.path,
-        )  # fmt: skip
+        )

@@ -45,8 +45,7 @@ from ..errors import InputError
 from ..poses import arrival_yaw, leg_poses, normalize_angle, quaternion_from_yaw
 from .files import check_writable, file_mode
 
-__all__ = ["ExportUnavailable", "read_bag", "require_rosbags", "write_plan_bag",
-           "write_run_bag"]  # fmt: skip
+__all__ = ["ExportUnavailable", "read_bag", "require_rosbags", "write_plan_bag", "write_run_bag"]
 
 INSTALL = "pip install 'missionplan[ros]'"
 # Marker types and actions (visualization_msgs/msg/Marker).
@@ -109,8 +108,9 @@ class _Messages:
         return self.make("std_msgs/msg/Header", stamp=self.time(t_ns), frame_id=frame)
 
     def time(self, t_ns: int) -> Any:
-        return self.make("builtin_interfaces/msg/Time", sec=int(t_ns // 10**9),
-                         nanosec=int(t_ns % 10**9))  # fmt: skip
+        return self.make(
+            "builtin_interfaces/msg/Time", sec=int(t_ns // 10**9), nanosec=int(t_ns % 10**9)
+        )
 
     def pose(self, x: float, y: float, yaw: float) -> Any:
         qx, qy, qz, qw = quaternion_from_yaw(yaw)
@@ -122,43 +122,74 @@ class _Messages:
 
     def path(self, frame: str, poses: np.ndarray, t_ns: int = 0) -> Any:
         h = self.header(frame, t_ns)
-        stamped = [self.make("geometry_msgs/msg/PoseStamped", header=h, pose=self.pose(*p))
-                   for p in poses]  # fmt: skip
+        stamped = [
+            self.make("geometry_msgs/msg/PoseStamped", header=h, pose=self.pose(*p)) for p in poses
+        ]
         return self.make("nav_msgs/msg/Path", header=h, poses=stamped)
 
-    def marker(self, frame: str, ns: str, mid: int, kind: int, x: float, y: float,
-               scale: tuple[float, float, float], rgba: tuple[float, float, float, float],
-               text: str = "", t_ns: int = 0, z: float = 0.0) -> Any:  # fmt: skip
+    def marker(
+        self,
+        frame: str,
+        ns: str,
+        mid: int,
+        kind: int,
+        x: float,
+        y: float,
+        scale: tuple[float, float, float],
+        rgba: tuple[float, float, float, float],
+        text: str = "",
+        t_ns: int = 0,
+        z: float = 0.0,
+    ) -> Any:
         p = self.pose(x, y, 0.0)
         p.position.z = float(z)
         return self.make(
-            "visualization_msgs/msg/Marker", header=self.header(frame, t_ns), ns=ns, id=int(mid),
-            type=kind, action=0, pose=p,
+            "visualization_msgs/msg/Marker",
+            header=self.header(frame, t_ns),
+            ns=ns,
+            id=int(mid),
+            type=kind,
+            action=0,
+            pose=p,
             scale=self.make("geometry_msgs/msg/Vector3", x=scale[0], y=scale[1], z=scale[2]),
             color=self.make("std_msgs/msg/ColorRGBA", r=rgba[0], g=rgba[1], b=rgba[2], a=rgba[3]),
             text=text,
-        )  # fmt: skip
+        )
 
     def markers(self, items: list[Any]) -> Any:
         return self.make("visualization_msgs/msg/MarkerArray", markers=items)
 
-    def grid(self, frame: str, cells: np.ndarray, resolution: float,
-             origin: tuple[float, float]) -> Any:  # fmt: skip
+    def grid(
+        self, frame: str, cells: np.ndarray, resolution: float, origin: tuple[float, float]
+    ) -> Any:
         rows, cols = cells.shape
         info = self.make(
-            "nav_msgs/msg/MapMetaData", resolution=float(resolution), width=int(cols),
-            height=int(rows), origin=self.pose(origin[0], origin[1], 0.0),
-        )  # fmt: skip
+            "nav_msgs/msg/MapMetaData",
+            resolution=float(resolution),
+            width=int(cols),
+            height=int(rows),
+            origin=self.pose(origin[0], origin[1], 0.0),
+        )
         data = np.ascontiguousarray(cells, dtype=np.int8).reshape(-1)
-        return self.make("nav_msgs/msg/OccupancyGrid", header=self.header(frame), info=info,
-                         data=data)  # fmt: skip
+        return self.make(
+            "nav_msgs/msg/OccupancyGrid", header=self.header(frame), info=info, data=data
+        )
 
 
 _NUMPY = {
-    "int8": "int8", "uint8": "uint8", "byte": "uint8", "char": "uint8", "int16": "int16",
-    "uint16": "uint16", "int32": "int32", "uint32": "uint32", "int64": "int64",
-    "uint64": "uint64", "float32": "float32", "float64": "float64",
-}  # fmt: skip
+    "int8": "int8",
+    "uint8": "uint8",
+    "byte": "uint8",
+    "char": "uint8",
+    "int16": "int16",
+    "uint16": "uint16",
+    "int32": "int32",
+    "uint32": "uint32",
+    "int64": "int64",
+    "uint64": "uint64",
+    "float32": "float32",
+    "float64": "float64",
+}
 
 # -- what the bags hold --------------------------------------------------------------
 
@@ -183,7 +214,7 @@ def scenario_grid(sc: Any) -> tuple[np.ndarray, float, tuple[float, float]]:
         cy = origin[1] + (np.arange(rows) + 0.5) * res
         X, Y = np.meshgrid(cx, cy)
         for b in sc.boxes:
-            cells[(X >= b.xmin) & (X <= b.xmax) & (Y >= b.ymin) & (Y <= b.ymax)] = 100
+            cells[(b.xmin <= X) & (b.xmax >= X) & (b.ymin <= Y) & (b.ymax >= Y)] = 100
         for poly in sc.polygons:
             cells[_inside(np.asarray(poly.points, dtype=float), X, Y)] = 100
     return cells, res, origin
@@ -196,14 +227,16 @@ def _inside(poly: np.ndarray, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
         crosses = (y1 > Y) != (y2 > Y)
         with np.errstate(divide="ignore", invalid="ignore"):
             xs = x1 + (Y - y1) * (x2 - x1) / (y2 - y1)
-        inside ^= crosses & (X < xs)
+        inside ^= crosses & (xs > X)
     return inside
 
 
 def _site_yaws(sc: Any, visits: Iterable[Any]) -> dict[str, float]:
     yaws = {v.site: v.pose.yaw for v in visits}
-    return {s.name: normalize_angle(s.heading) if s.heading is not None else yaws.get(s.name, 0.0)
-            for s in sc.sites}  # fmt: skip
+    return {
+        s.name: normalize_angle(s.heading) if s.heading is not None else yaws.get(s.name, 0.0)
+        for s in sc.sites
+    }
 
 
 def _static_messages(m: _Messages, sc: Any, frame: str, visits: list[Any]):
@@ -228,15 +261,33 @@ def _static_messages(m: _Messages, sc: Any, frame: str, visits: list[Any]):
     for i, s in enumerate(sc.sites):
         avoided = s.name in sc.avoid
         label = s.name + (f" ({s.action})" if s.action else "") + (" (avoid)" if avoided else "")
-        items.append(m.marker(frame, "site_labels", i, TEXT, s.x, s.y, (0.0, 0.0, 0.5),
-                              (1.0, 1.0, 1.0, 1.0), label, z=0.6))  # fmt: skip
+        items.append(
+            m.marker(
+                frame,
+                "site_labels",
+                i,
+                TEXT,
+                s.x,
+                s.y,
+                (0.0, 0.0, 0.5),
+                (1.0, 1.0, 1.0, 1.0),
+                label,
+                z=0.6,
+            )
+        )
     for i, name in enumerate(sc.avoid):
         s = sc.site(name)
-        items.append(m.marker(frame, "avoided", i, CYLINDER, s.x, s.y, (0.4, 0.4, 0.4),
-                              (0.9, 0.1, 0.1, 1.0), name))  # fmt: skip
+        items.append(
+            m.marker(
+                frame, "avoided", i, CYLINDER, s.x, s.y, (0.4, 0.4, 0.4), (0.9, 0.1, 0.1, 1.0), name
+            )
+        )
         d = 2.0 * sc.keepout_radius
-        items.append(m.marker(frame, "keepout", i, CYLINDER, s.x, s.y, (d, d, 0.05),
-                              (0.9, 0.1, 0.1, 0.3), name))  # fmt: skip
+        items.append(
+            m.marker(
+                frame, "keepout", i, CYLINDER, s.x, s.y, (d, d, 0.05), (0.9, 0.1, 0.1, 0.3), name
+            )
+        )
     yield "/markers", "visualization_msgs/msg/MarkerArray", m.markers(items)
 
 
@@ -269,8 +320,9 @@ class _Bag:
     def write(self, topic: str, typename: str, msg: Any, t_ns: int = 0) -> None:
         conn = self.connections.get(topic)
         if conn is None:
-            conn = self.writer.add_connection(topic, typename, typestore=self.ts,
-                                              offered_qos_profiles=_qos(topic in self.LATCHED))  # fmt: skip
+            conn = self.writer.add_connection(
+                topic, typename, typestore=self.ts, offered_qos_profiles=_qos(topic in self.LATCHED)
+            )
             self.connections[topic] = conn
         self.writer.write(conn, int(t_ns), self.ts.serialize_cdr(msg, typename))
 
@@ -286,8 +338,10 @@ def _open_bag(path: str | os.PathLike[str], field: str) -> Iterator[_Bag]:
     target = check_writable(path, field)
     single = target.suffix.lower() == ".mcap"
     if not single and target.exists():
-        raise InputError.of(field, f"cannot write {target}: it exists already (a rosbag2 folder "
-                            "is never overwritten)")  # fmt: skip
+        raise InputError.of(
+            field,
+            f"cannot write {target}: it exists already (a rosbag2 folder is never overwritten)",
+        )
     parent = target.parent if str(target.parent) else Path(".")
     try:
         staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{target.name}.", suffix=".tmp"))
@@ -323,20 +377,31 @@ def _qos(latched: bool) -> list[Any]:
         QosLiveliness,
         QosReliability,
         QosTime,
-    )  # fmt: skip
+    )
 
     zero = QosTime(0, 0)
-    return [Qos(QosHistory.KEEP_LAST, 1 if latched else 10, QosReliability.RELIABLE,
-                QosDurability.TRANSIENT_LOCAL if latched else QosDurability.VOLATILE, zero, zero,
-                QosLiveliness.AUTOMATIC, zero, False)]  # fmt: skip
+    return [
+        Qos(
+            QosHistory.KEEP_LAST,
+            1 if latched else 10,
+            QosReliability.RELIABLE,
+            QosDurability.TRANSIENT_LOCAL if latched else QosDurability.VOLATILE,
+            zero,
+            zero,
+            QosLiveliness.AUTOMATIC,
+            zero,
+            False,
+        )
+    ]
 
 
 def write_plan_bag(planned: Any, path: str | os.PathLike[str], field: str = "output") -> None:
     """The plan's bag at ``path`` (see the module's text)."""
     sc = planned.scenario
     if not planned.valid:
-        raise InputError.of("mission", "no valid plan was found, so there is nothing to export",
-                            sc.path)  # fmt: skip
+        raise InputError.of(
+            "mission", "no valid plan was found, so there is nothing to export", sc.path
+        )
     check_writable(path, field)
     frame = planned.frame_id
     with _open_bag(path, field) as bag:
@@ -377,20 +442,29 @@ def write_run_bag(result: Any, path: str | os.PathLike[str], field: str = "--bag
         for k, (t, x, y, theta, _v, _w) in enumerate(traj):
             tn = _ns(t)
             h = m.header(frame, tn)
-            bag.write("/robot_pose", "geometry_msgs/msg/PoseStamped",
-                      m.make("geometry_msgs/msg/PoseStamped", header=h, pose=m.pose(x, y, theta)),
-                      tn)  # fmt: skip
+            bag.write(
+                "/robot_pose",
+                "geometry_msgs/msg/PoseStamped",
+                m.make("geometry_msgs/msg/PoseStamped", header=h, pose=m.pose(x, y, theta)),
+                tn,
+            )
             q = m.pose(x, y, theta)
             tf = m.make(
-                "geometry_msgs/msg/TransformStamped", header=h, child_frame_id="base_link",
+                "geometry_msgs/msg/TransformStamped",
+                header=h,
+                child_frame_id="base_link",
                 transform=m.make(
                     "geometry_msgs/msg/Transform",
                     translation=m.make("geometry_msgs/msg/Vector3", x=float(x), y=float(y), z=0.0),
                     rotation=q.orientation,
                 ),
-            )  # fmt: skip
-            bag.write("/tf", "tf2_msgs/msg/TFMessage", m.make("tf2_msgs/msg/TFMessage",
-                                                              transforms=[tf]), tn)  # fmt: skip
+            )
+            bag.write(
+                "/tf",
+                "tf2_msgs/msg/TFMessage",
+                m.make("tf2_msgs/msg/TFMessage", transforms=[tf]),
+                tn,
+            )
             if len(labels):
                 items = []
                 for i, label in enumerate(labels):
@@ -398,24 +472,60 @@ def write_run_bag(result: Any, path: str | os.PathLike[str], field: str = "--bag
                     d = 2.0 * float(radii[i])
                     robot = label.startswith("robot")
                     rgba = (0.2, 0.4, 0.9, 0.9) if robot else (1.0, 0.6, 0.1, 0.9)
-                    items.append(m.marker(frame, "robots" if robot else "people", i, CYLINDER,
-                                          ax, ay, (d, d, 1.0 if robot else 1.7), rgba, label,
-                                          tn))  # fmt: skip
+                    items.append(
+                        m.marker(
+                            frame,
+                            "robots" if robot else "people",
+                            i,
+                            CYLINDER,
+                            ax,
+                            ay,
+                            (d, d, 1.0 if robot else 1.7),
+                            rgba,
+                            label,
+                            tn,
+                        )
+                    )
                 bag.write("/agents", "visualization_msgs/msg/MarkerArray", m.markers(items), tn)
             while pending and pending[0][1] <= t + 1e-9:
                 name, tv = pending.pop(0)
                 order += 1
                 s = sc.site(name)
                 items = [
-                    m.marker(frame, "visits", 2 * order, CYLINDER, s.x, s.y, (0.5, 0.5, 0.1),
-                             (0.1, 0.8, 0.2, 0.8), name, tn),
-                    m.marker(frame, "visits", 2 * order + 1, TEXT, s.x, s.y, (0.0, 0.0, 0.4),
-                             (0.1, 0.8, 0.2, 1.0), f"{order}. {name} at {tv:.1f} s", tn, z=1.0),
-                ]  # fmt: skip
+                    m.marker(
+                        frame,
+                        "visits",
+                        2 * order,
+                        CYLINDER,
+                        s.x,
+                        s.y,
+                        (0.5, 0.5, 0.1),
+                        (0.1, 0.8, 0.2, 0.8),
+                        name,
+                        tn,
+                    ),
+                    m.marker(
+                        frame,
+                        "visits",
+                        2 * order + 1,
+                        TEXT,
+                        s.x,
+                        s.y,
+                        (0.0, 0.0, 0.4),
+                        (0.1, 0.8, 0.2, 1.0),
+                        f"{order}. {name} at {tv:.1f} s",
+                        tn,
+                        z=1.0,
+                    ),
+                ]
                 bag.write("/visits", "visualization_msgs/msg/MarkerArray", m.markers(items), tn)
         end = _ns(traj[-1, 0]) if len(traj) else 0
-        bag.write("/trajectory", "nav_msgs/msg/Path",
-                  m.path(frame, traj[:, 1:4] if len(traj) else np.zeros((0, 3)), end), end)  # fmt: skip
+        bag.write(
+            "/trajectory",
+            "nav_msgs/msg/Path",
+            m.path(frame, traj[:, 1:4] if len(traj) else np.zeros((0, 3)), end),
+            end,
+        )
 
 
 def _ns(t: float) -> int:
@@ -450,8 +560,9 @@ def read_bag(path: str | os.PathLike[str]) -> dict[str, list[tuple[int, str, Any
         for conn in reader.connections:
             ts.register(_types(conn.msgtype, conn.msgdef.data, get_types_from_msg))
         for conn, t, raw in reader.messages(reader.connections):
-            out.setdefault(conn.topic, []).append((t, conn.msgtype,
-                                                   ts.deserialize_cdr(raw, conn.msgtype)))  # fmt: skip
+            out.setdefault(conn.topic, []).append(
+                (t, conn.msgtype, ts.deserialize_cdr(raw, conn.msgtype))
+            )
     finally:
         reader.close()
     return out

@@ -62,8 +62,9 @@ def order(
         )
     sc = planned.scenario
     if not planned.valid:
-        raise InputError.of("mission", "no valid plan was found, so there is nothing to export",
-                            sc.path)  # fmt: skip
+        raise InputError.of(
+            "mission", "no valid plan was found, so there is nothing to export", sc.path
+        )
     map_id = planned.map_name
     if not map_id:
         raise InputError.of(
@@ -80,8 +81,9 @@ def order(
     nodes: list[dict[str, Any]] = []
     edges: list[dict[str, Any]] = []
 
-    def add_node(node_id: str, x: float, y: float, yaw: float, text: str,
-                 actions: list[dict[str, Any]]) -> None:  # fmt: skip
+    def add_node(
+        node_id: str, x: float, y: float, yaw: float, text: str, actions: list[dict[str, Any]]
+    ) -> None:
         seq = 2 * len(nodes)
         if nodes:
             prev = nodes[-1]
@@ -96,14 +98,21 @@ def order(
             edge["length"] = float(np.hypot(x - px, y - py))
             edge["actions"] = []
             edges.append(edge)
-        nodes.append({
-            "nodeId": node_id,
-            "sequenceId": seq,
-            f"node{desc}": text,
-            "released": True,
-            "nodePosition": {"x": float(x), "y": float(y), "theta": float(yaw), "mapId": map_id},
-            "actions": actions,
-        })  # fmt: skip
+        nodes.append(
+            {
+                "nodeId": node_id,
+                "sequenceId": seq,
+                f"node{desc}": text,
+                "released": True,
+                "nodePosition": {
+                    "x": float(x),
+                    "y": float(y),
+                    "theta": float(yaw),
+                    "mapId": map_id,
+                },
+                "actions": actions,
+            }
+        )
 
     start = planned.start_pose
     add_node("start", start.x, start.y, start.yaw, "the start", [])
@@ -114,25 +123,30 @@ def order(
             if np.hypot(x - last[0], y - last[1]) <= _SAME_PLACE:
                 continue
             k += 1
-            add_node(f"leg{leg + 1}_p{k}", x, y, yaw,
-                     f"path point {k} on the way to {visit.site}", [])  # fmt: skip
+            add_node(
+                f"leg{leg + 1}_p{k}", x, y, yaw, f"path point {k} on the way to {visit.site}", []
+            )
             last = np.array([x, y])
         actions = []
         if visit.action:
-            actions.append({
-                "actionType": visit.action,
-                "actionId": f"visit{visit.order}_{visit.action}",
-                f"action{desc}": f"{visit.action} at site {visit.site}",
-                "blockingType": "HARD",
-            })  # fmt: skip
+            actions.append(
+                {
+                    "actionType": visit.action,
+                    "actionId": f"visit{visit.order}_{visit.action}",
+                    f"action{desc}": f"{visit.action} at site {visit.site}",
+                    "blockingType": "HARD",
+                }
+            )
         if visit.dwell > 0:
-            actions.append({
-                "actionType": "wait",
-                "actionId": f"visit{visit.order}_wait",
-                f"action{desc}": f"stay {visit.dwell:g} s at site {visit.site}",
-                "blockingType": "HARD",
-                "actionParameters": [{"key": "duration", "value": float(visit.dwell)}],
-            })  # fmt: skip
+            actions.append(
+                {
+                    "actionType": "wait",
+                    "actionId": f"visit{visit.order}_wait",
+                    f"action{desc}": f"stay {visit.dwell:g} s at site {visit.site}",
+                    "blockingType": "HARD",
+                    "actionParameters": [{"key": "duration", "value": float(visit.dwell)}],
+                }
+            )
         p = visit.pose
         add_node(visit.site, p.x, p.y, p.yaw, f"site {visit.site} (visit {visit.order})", actions)
     route = json.dumps([[n["nodeId"], n["nodePosition"]] for n in nodes], sort_keys=True)

@@ -34,26 +34,76 @@ __all__ = ["MAX_ERRORS", "load_scenario", "parse_scenario"]
 MAX_ERRORS = 20
 
 ENTRIES = (
-    "name", "map", "map name", "frame", "keepout", "bounds", "box", "polygon", "robot radius",
-    "start", "site", "avoid", "keepout radius", "mission",
-)  # fmt: skip
+    "name",
+    "map",
+    "map name",
+    "frame",
+    "keepout",
+    "bounds",
+    "box",
+    "polygon",
+    "robot radius",
+    "start",
+    "site",
+    "avoid",
+    "keepout radius",
+    "mission",
+)
 _ONCE = (
-    "name", "map", "map name", "frame", "keepout", "bounds", "robot radius", "start",
-    "keepout radius", "mission",
-)  # fmt: skip
+    "name",
+    "map",
+    "map name",
+    "frame",
+    "keepout",
+    "bounds",
+    "robot radius",
+    "start",
+    "keepout radius",
+    "mission",
+)
 # What may follow a site's point, in any order, each once.
 SITE_OPTIONS = ("heading", "dwell", "action")
 # A ROS frame id: no spaces, no leading '/' (tf2 rejects it).
 _FRAME_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_./-]*")
 PLANNER_ENTRIES = (
-    "milestones", "neighbors", "sampler", "seed", "expansion", "attach", "shortcut",
-)  # fmt: skip
+    "milestones",
+    "neighbors",
+    "sampler",
+    "seed",
+    "expansion",
+    "attach",
+    "shortcut",
+)
 _SAMPLERS = ("uniform", "bridge", "gaussian", "obstacle")
 _YES = ("yes", "on", "true")
 _NO = ("no", "off", "false")
 # A mission line ending in one of these goes on to the next line.
-_CONTINUES = ("&", "|", "&&", "||", "and", "or", "then", ";", ",", "!", "~", "not", "¬", "∧", "∨", "<>", "◇",
-              "->", "=>", "<->", "<=>", "implies", "iff", "[]")  # fmt: skip
+_CONTINUES = (
+    "&",
+    "|",
+    "&&",
+    "||",
+    "and",
+    "or",
+    "then",
+    ";",
+    ",",
+    "!",
+    "~",
+    "not",
+    "¬",
+    "∧",
+    "∨",
+    "<>",
+    "◇",
+    "->",
+    "=>",
+    "<->",
+    "<=>",
+    "implies",
+    "iff",
+    "[]",
+)
 _COLUMN_RE = re.compile(r"\bcolumn (\d+)")
 # The mission language has no ':', so a line "ENTRY ...:" is never a task.
 _ENTRY_LINE_RE = re.compile(
@@ -708,9 +758,12 @@ class _Parser:
 
 
 _WHAT = {
-    "name": "a title", "map": "the map's YAML file", "keepout": "the keepout mask's YAML file",
-    "map name": "the map's name (VDA 5050 mapId)", "frame": "a frame id such as map",
-}  # fmt: skip
+    "name": "a title",
+    "map": "the map's YAML file",
+    "keepout": "the keepout mask's YAML file",
+    "map name": "the map's name (VDA 5050 mapId)",
+    "frame": "a frame id such as map",
+}
 
 
 def _word_ends(text: str, end: int) -> bool:
@@ -812,7 +865,7 @@ def _errors_in_other_pieces(scenario, column: int | None) -> list[ScenarioError]
         except MissionSyntaxError as e:
             if "the mission has no task" in e.reason:
                 continue  # a piece of only 'G !a' is fine in the whole mission
-            reason = _COLUMN_RE.sub(lambda m: f"column {int(m.group(1)) + begin}", e.reason)
+            reason = _COLUMN_RE.sub(lambda m, b=begin: f"column {int(m.group(1)) + b}", e.reason)
             out.append(_located(scenario, reason, None))
         except InputError:
             continue

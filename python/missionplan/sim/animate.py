@@ -89,10 +89,14 @@ def _draw_static(ax: Any, result: Any) -> list[str]:
         from matplotlib.patches import Rectangle
 
         b = result.static.boxes
-        ax.add_collection(PatchCollection(
-            [Rectangle((x0, y0), x1 - x0, y1 - y0) for x0, y0, x1, y1 in b],
-            facecolor="0.15", edgecolor="none", zorder=1,
-        ))  # fmt: skip
+        ax.add_collection(
+            PatchCollection(
+                [Rectangle((x0, y0), x1 - x0, y1 - y0) for x0, y0, x1, y1 in b],
+                facecolor="0.15",
+                edgecolor="none",
+                zorder=1,
+            )
+        )
         for s in result.static.segments:
             ax.plot(s[[0, 2]], s[[1, 3]], color="0.15", linewidth=1.5, zorder=1)
     discs = result.keepout_discs if result.keepout_discs is not None else np.zeros((0, 3))
@@ -133,8 +137,16 @@ def _draw_guides(ax: Any, result: Any, alpha: float = 1.0) -> None:
         style = "-" if k == 0 else "--"
         for j, leg in enumerate(legs):
             p = np.asarray(leg.path)
-            ax.plot(p[:, 0], p[:, 1], style, color=_GUIDES[k % len(_GUIDES)], linewidth=1.6,
-                    alpha=0.6 * alpha, zorder=3, label=label if j == 0 else None)  # fmt: skip
+            ax.plot(
+                p[:, 0],
+                p[:, 1],
+                style,
+                color=_GUIDES[k % len(_GUIDES)],
+                linewidth=1.6,
+                alpha=0.6 * alpha,
+                zorder=3,
+                label=label if j == 0 else None,
+            )
 
 
 def _labels_and_marks(ax: Any, result: Any, plan_names: dict[str, str], size: float = 40):
@@ -144,8 +156,9 @@ def _labels_and_marks(ax: Any, result: Any, plan_names: dict[str, str], size: fl
     obstacles = []
     labels = []
     x, y = result.start
-    ax.scatter([x], [y], marker="*", s=150, color=START, edgecolors="white", linewidths=0.8,
-               zorder=6)  # fmt: skip
+    ax.scatter(
+        [x], [y], marker="*", s=150, color=START, edgecolors="white", linewidths=0.8, zorder=6
+    )
     obstacles.append(marker_box(ax, x, y, 150))
     labels.append(("start", (x, y), dict(START_LABEL, zorder=7)))
     for name, p in plan_sites.items():
@@ -176,8 +189,13 @@ def site_counter(result: Any) -> tuple[np.ndarray, np.ndarray]:
     return done.astype(int), total
 
 
-def plot_run(result: Any, path: str | os.PathLike[str] | None = None, *, dpi: int = 130,
-             title: str | None = None):  # fmt: skip
+def plot_run(
+    result: Any,
+    path: str | os.PathLike[str] | None = None,
+    *,
+    dpi: int = 130,
+    title: str | None = None,
+):
     """The map, the keep-outs, the plan's legs (and any replans, dashed), the
     driven trajectory coloured by speed, visits numbered, collisions and
     recoveries marked. Returns the Figure."""
@@ -186,34 +204,83 @@ def plot_run(result: Any, path: str | os.PathLike[str] | None = None, *, dpi: in
     entries = _draw_static(ax, result)
     _draw_guides(ax, result)
     tr = result.trajectory
-    sc = ax.scatter(tr[:, 1], tr[:, 2], c=tr[:, 4], s=2, cmap="viridis", zorder=4,
-                    vmin=min(0.0, float(tr[:, 4].min())), vmax=result.config.max_speed)  # fmt: skip
+    sc = ax.scatter(
+        tr[:, 1],
+        tr[:, 2],
+        c=tr[:, 4],
+        s=2,
+        cmap="viridis",
+        zorder=4,
+        vmin=min(0.0, float(tr[:, 4].min())),
+        vmax=result.config.max_speed,
+    )
     fig.colorbar(sc, ax=ax, fraction=0.03, pad=0.01, label="speed (m/s)")
     m = result.metrics
     visited = [n for n, _ in m.visits]
     plan_sites = _plan_sites(result)
     for name, (x, y) in plan_sites.items():
-        ax.scatter([x], [y], marker="o", s=40, zorder=6, color=DONE if name in visited else TODO,
-                   edgecolors="white", linewidths=0.6)  # fmt: skip
+        ax.scatter(
+            [x],
+            [y],
+            marker="o",
+            s=40,
+            zorder=6,
+            color=DONE if name in visited else TODO,
+            edgecolors="white",
+            linewidths=0.6,
+        )
     handles = [h for h in ax.get_lines() if not h.get_label().startswith("_")]
     if m.collisions:
         c = np.array([(c.x, c.y) for c in m.collisions])
-        handles.append(ax.scatter(c[:, 0], c[:, 1], marker="x", s=50, color="red", zorder=8,
-                                  label=f"collision ({len(c)})"))  # fmt: skip
+        handles.append(
+            ax.scatter(
+                c[:, 0],
+                c[:, 1],
+                marker="x",
+                s=50,
+                color="red",
+                zorder=8,
+                label=f"collision ({len(c)})",
+            )
+        )
     if m.recoveries:
         r = np.array([(e["x"], e["y"]) for e in m.recoveries])
-        handles.append(ax.scatter(r[:, 0], r[:, 1], marker="D", s=28, color=RECOVERY, zorder=8,
-                                  edgecolors="white", linewidths=0.5,
-                                  label=f"recovery ({len(r)})", gid="recovery"))  # fmt: skip
+        handles.append(
+            ax.scatter(
+                r[:, 0],
+                r[:, 1],
+                marker="D",
+                s=28,
+                color=RECOVERY,
+                zorder=8,
+                edgecolors="white",
+                linewidths=0.5,
+                label=f"recovery ({len(r)})",
+                gid="recovery",
+            )
+        )
     ax.set_title(title or _title(result), fontsize=9)
     kinds = [k for n, _, k in _other_sites(result, plan_sites)]
     todo = [_done_handle(False)] if set(plan_sites) - set(visited) else []
-    legend(ax, handles + [_done_handle(True)] + todo
-           + [legend_handle(k) for k in sorted(set(kinds), reverse=True)]
-           + [legend_handle(e) for e in ["start"] + entries], rows=2)  # fmt: skip
+    legend(
+        ax,
+        handles
+        + [_done_handle(True)]
+        + todo
+        + [legend_handle(k) for k in sorted(set(kinds), reverse=True)]
+        + [legend_handle(e) for e in ["start"] + entries],
+        rows=2,
+    )
     tight_layout(fig)
-    names = {n: n + (f" ({order})" if (order := ",".join(
-        str(i + 1) for i, v in enumerate(visited) if v == n)) else "") for n in plan_sites}  # fmt: skip
+    names = {
+        n: n
+        + (
+            f" ({order})"
+            if (order := ",".join(str(i + 1) for i, v in enumerate(visited) if v == n))
+            else ""
+        )
+        for n in plan_sites
+    }
     _labels_and_marks(ax, result, names)
     if path is not None:
         fig.savefig(os.fspath(path), dpi=dpi)
@@ -223,9 +290,16 @@ def plot_run(result: Any, path: str | os.PathLike[str] | None = None, *, dpi: in
 def _done_handle(done: bool) -> Any:
     from matplotlib.lines import Line2D
 
-    return Line2D([], [], linestyle="none", marker="o", markersize=6.5,
-                  markerfacecolor=DONE if done else TODO, markeredgecolor="white",
-                  label="site done" if done else "site to do")  # fmt: skip
+    return Line2D(
+        [],
+        [],
+        linestyle="none",
+        marker="o",
+        markersize=6.5,
+        markerfacecolor=DONE if done else TODO,
+        markeredgecolor="white",
+        label="site done" if done else "site to do",
+    )
 
 
 def _title(result: Any) -> str:
@@ -242,9 +316,16 @@ def _count(n: int, what: str) -> str:
     return f"{n} {what}" + ("" if n == 1 else "s")
 
 
-def animate_run(result: Any, path: str | os.PathLike[str], *, fps: int = 10,
-                frame_dt: float | None = None, max_frames: int = 200, width_px: int = 800,
-                dpi: int = 80) -> int:  # fmt: skip
+def animate_run(
+    result: Any,
+    path: str | os.PathLike[str],
+    *,
+    fps: int = 10,
+    frame_dt: float | None = None,
+    max_frames: int = 200,
+    width_px: int = 800,
+    dpi: int = 80,
+) -> int:
     """Writes a GIF ``width_px`` wide (at least 800); one frame every
     ``frame_dt`` simulated seconds (default: as many as fit in
     ``max_frames``, at least one per 0.5 s), plus one at the start of each
@@ -281,61 +362,91 @@ class Animation:
         plan_sites = _plan_sites(r)
         self.names = list(plan_sites)
         pts = np.array([plan_sites[n] for n in self.names]).reshape(-1, 2)
-        self.site_dots = ax.scatter(pts[:, 0], pts[:, 1], s=40, color=TODO, zorder=6,
-                                    edgecolors="white", linewidths=0.6)  # fmt: skip
+        self.site_dots = ax.scatter(
+            pts[:, 0], pts[:, 1], s=40, color=TODO, zorder=6, edgecolors="white", linewidths=0.6
+        )
         self.visit_times = {}
         for n, t in r.metrics.visits:
             self.visit_times.setdefault(n, t)
         (self.trail,) = ax.plot([], [], color="black", linewidth=1.0, zorder=5)
         self.radius = radius = r.robot_radius
-        self.cone = Polygon(np.zeros((3, 2)), closed=True, facecolor=CONE, alpha=CONE_ALPHA,
-                            zorder=4, linewidth=0)  # fmt: skip
+        self.cone = Polygon(
+            np.zeros((3, 2)), closed=True, facecolor=CONE, alpha=CONE_ALPHA, zorder=4, linewidth=0
+        )
         self.halo = Circle(r.start, radius, fill=False, edgecolor=ROBOT, linewidth=1.4, zorder=9)
-        self.body = Circle(r.start, radius, facecolor=ROBOT, edgecolor="white", linewidth=0.8,
-                           zorder=10)  # fmt: skip
-        (self.nose,) = ax.plot([], [], color=NOSE, linewidth=2.0, zorder=11,
-                               solid_capstyle="round")  # fmt: skip
+        self.body = Circle(
+            r.start, radius, facecolor=ROBOT, edgecolor="white", linewidth=0.8, zorder=10
+        )
+        (self.nose,) = ax.plot([], [], color=NOSE, linewidth=2.0, zorder=11, solid_capstyle="round")
         (self.goal,) = ax.plot([], [], "+", color=ROBOT, markersize=8, zorder=9)
         for a in (self.cone, self.halo, self.body):
             ax.add_patch(a)
-        kinds = np.array(r.agent_kinds if r.agent_kinds is not None
-                         else [lab.split()[0] for lab in r.agent_labels], dtype=object)  # fmt: skip
+        kinds = np.array(
+            r.agent_kinds
+            if r.agent_kinds is not None
+            else [lab.split()[0] for lab in r.agent_labels],
+            dtype=object,
+        )
         d = 2 * np.asarray(r.agent_radii, dtype=float)
         self.agents = EllipseCollection(
-            d, d, np.zeros(len(d)), units="x", offsets=np.zeros((len(d), 2)),
+            d,
+            d,
+            np.zeros(len(d)),
+            units="x",
+            offsets=np.zeros((len(d), 2)),
             offset_transform=ax.transData,
             facecolors=[PERSON if k == "person" else OTHER_ROBOT for k in kinds],
-            edgecolors="white", linewidths=0.4, zorder=8,
-        )  # fmt: skip
+            edgecolors="white",
+            linewidths=0.4,
+            zorder=8,
+        )
         if len(d):
             ax.add_collection(self.agents)
         m = r.metrics
         self.collisions = np.array([(c.time, c.x, c.y) for c in m.collisions]).reshape(-1, 3)
-        self.recoveries = np.array([(e["time"], e["x"], e["y"]) for e in m.recoveries],
-                                   dtype=float).reshape(-1, 3)  # fmt: skip
-        self.collision_marks = ax.scatter(np.zeros(0), np.zeros(0), marker="x", s=50, color="red",
-                                          zorder=7, linewidths=1.5)  # fmt: skip
-        self.recovery_marks = ax.scatter(np.zeros(0), np.zeros(0), marker="D", s=30,
-                                         color=RECOVERY, zorder=7, edgecolors="white",
-                                         linewidths=0.5)  # fmt: skip
+        self.recoveries = np.array(
+            [(e["time"], e["x"], e["y"]) for e in m.recoveries], dtype=float
+        ).reshape(-1, 3)
+        self.collision_marks = ax.scatter(
+            np.zeros(0), np.zeros(0), marker="x", s=50, color="red", zorder=7, linewidths=1.5
+        )
+        self.recovery_marks = ax.scatter(
+            np.zeros(0),
+            np.zeros(0),
+            marker="D",
+            s=30,
+            color=RECOVERY,
+            zorder=7,
+            edgecolors="white",
+            linewidths=0.5,
+        )
         self.done, self.total = site_counter(r)
         # Room for the captions above the axes; Pillow writes them per frame
         # (far cheaper than matplotlib's text), where these placeholders are.
         style = {"transform": ax.transAxes, "fontsize": 9, "va": "bottom"}
-        holders = [ax.text(0.0, 1.012, "t = 000.0 s   v = 0.00 m/s", ha="left", **style),
-                   ax.text(0.5, 1.012, "RECOVERY: BACK UP", ha="center", **style),
-                   ax.text(1.0, 1.012, "sites done: 00/00", ha="right", **style)]  # fmt: skip
+        holders = [
+            ax.text(0.0, 1.012, "t = 000.0 s   v = 0.00 m/s", ha="left", **style),
+            ax.text(0.5, 1.012, "RECOVERY: BACK UP", ha="center", **style),
+            ax.text(1.0, 1.012, "sites done: 00/00", ha="right", **style),
+        ]
         name = getattr(r.scenario, "name", None) or "run"
         who = ", ".join(f"{n} {w}" for n, w in ((m.people, "people"), (m.robots, "robots")) if n)
-        ax.set_title(f"{name}" + (f", among {who}" if who else "") + f", seed {m.seed}",
-                     fontsize=9, pad=20)  # fmt: skip
-        legend(ax, [_robot_handle(), _agent_handle("person", PERSON)]
-               + ([_agent_handle("other robot", OTHER_ROBOT)] if (kinds != "person").any() else [])
-               + [_done_handle(True), _done_handle(False)]
-               + [legend_handle(k) for k in sorted({k for _, _, k in _other_sites(r, plan_sites)},
-                                                    reverse=True)]
-               + [_recovery_handle(), _collision_handle()]
-               + [legend_handle(k) for k in ("start", *entries)], rows=2)  # fmt: skip
+        ax.set_title(
+            f"{name}" + (f", among {who}" if who else "") + f", seed {m.seed}", fontsize=9, pad=20
+        )
+        legend(
+            ax,
+            [_robot_handle(), _agent_handle("person", PERSON)]
+            + ([_agent_handle("other robot", OTHER_ROBOT)] if (kinds != "person").any() else [])
+            + [_done_handle(True), _done_handle(False)]
+            + [
+                legend_handle(k)
+                for k in sorted({k for _, _, k in _other_sites(r, plan_sites)}, reverse=True)
+            ]
+            + [_recovery_handle(), _collision_handle()]
+            + [legend_handle(k) for k in ("start", *entries)],
+            rows=2,
+        )
         tight_layout(fig, pad=1.0)
         _labels_and_marks(ax, r, {n: n for n in self.names})
         renderer = fig.canvas.get_renderer()
@@ -345,9 +456,17 @@ class Animation:
         self._places = (frame.x0, (frame.x0 + frame.x1) / 2, frame.x1, base)
         for h in holders:
             h.remove()
-        self.dynamic = [self.cone, self.trail, self.site_dots, self.goal, self.halo, self.body,
-                        self.nose, self.collision_marks, self.recovery_marks] + (
-                        [self.agents] if len(d) else [])  # fmt: skip
+        self.dynamic = [
+            self.cone,
+            self.trail,
+            self.site_dots,
+            self.goal,
+            self.halo,
+            self.body,
+            self.nose,
+            self.collision_marks,
+            self.recovery_marks,
+        ] + ([self.agents] if len(d) else [])
         for a in self.dynamic:
             a.set_animated(True)
         # The halo stands out at any zoom: at least 7 pixels beyond the body.
@@ -379,8 +498,18 @@ class Animation:
         both = np.vstack([still, coned]).round().astype(np.uint8)
         q = Image.fromarray(both, "RGB").quantize(colors=150, method=Image.Quantize.FASTOCTREE)
         base = np.array(q.getpalette()[: 3 * 150], dtype=int).reshape(-1, 3)
-        moving = [PERSON, OTHER_ROBOT, ROBOT, RECOVERY, DONE, TODO, "#ff0000", NOSE, "#000000",
-                  "#ffffff"]  # fmt: skip
+        moving = [
+            PERSON,
+            OTHER_ROBOT,
+            ROBOT,
+            RECOVERY,
+            DONE,
+            TODO,
+            "#ff0000",
+            NOSE,
+            "#000000",
+            "#ffffff",
+        ]
         return [tuple(c) for c in base] + blends(moving, ("#ffffff", "#9e9e9e", "#000000"))
 
     def frames(self, frame_dt: float | None = None, max_frames: int = 200) -> list[int]:
@@ -407,8 +536,9 @@ class Animation:
         t, x, y, th, v = tr[k, 0], tr[k, 1], tr[k, 2], tr[k, 3], tr[k, 4]
         self.trail.set_data(tr[: k + 1, 1], tr[: k + 1, 2])
         self.body.center = self.halo.center = (x, y)
-        self.nose.set_data([x, x + 1.6 * self.radius * math.cos(th)],
-                           [y, y + 1.6 * self.radius * math.sin(th)])  # fmt: skip
+        self.nose.set_data(
+            [x, x + 1.6 * self.radius * math.cos(th)], [y, y + 1.6 * self.radius * math.sin(th)]
+        )
         gx, gy = r.goals[k] if r.goals is not None else (x, y)
         self.goal.set_data([gx], [gy])
         scan = r.scans[k] if r.scans is not None else None
@@ -438,9 +568,11 @@ class Animation:
         w, h = self.size
         im = Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
         im = im.convert("RGB")
-        self.caption = {"clock": f"t = {t:5.1f} s   v = {v:.2f} m/s",
-                        "state": state.upper() if recovering else state,
-                        "counter": f"sites done: {self.done[k]}/{self.total[k]}"}  # fmt: skip
+        self.caption = {
+            "clock": f"t = {t:5.1f} s   v = {v:.2f} m/s",
+            "state": state.upper() if recovering else state,
+            "counter": f"sites done: {self.done[k]}/{self.total[k]}",
+        }
         left, middle, right, base = self._places
         regular, bold = self._fonts
         draw = ImageDraw.Draw(im)
@@ -448,10 +580,16 @@ class Animation:
         draw.text((right, base), self.caption["counter"], fill="black", font=bold, anchor="rs")
         if recovering:
             box = draw.textbbox((middle, base), self.caption["state"], font=bold, anchor="ms")
-            draw.rounded_rectangle((box[0] - 4, box[1] - 3, box[2] + 4, box[3] + 3), radius=3,
-                                   fill=RECOVERY)  # fmt: skip
-        draw.text((middle, base), self.caption["state"], font=bold, anchor="ms",
-                  fill="white" if recovering else "#404040")  # fmt: skip
+            draw.rounded_rectangle(
+                (box[0] - 4, box[1] - 3, box[2] + 4, box[3] + 3), radius=3, fill=RECOVERY
+            )
+        draw.text(
+            (middle, base),
+            self.caption["state"],
+            font=bold,
+            anchor="ms",
+            fill="white" if recovering else "#404040",
+        )
         return im
 
 
@@ -464,8 +602,9 @@ def _fonts(size_px: float) -> tuple[Any, Any]:
     out = []
     for weight in ("normal", "bold"):
         try:
-            path = font_manager.findfont(font_manager.FontProperties(family="DejaVu Sans",
-                                                                     weight=weight))  # fmt: skip
+            path = font_manager.findfont(
+                font_manager.FontProperties(family="DejaVu Sans", weight=weight)
+            )
             out.append(ImageFont.truetype(path, px))
         except OSError:  # pragma: no cover - matplotlib ships DejaVu Sans
             out.append(ImageFont.load_default())
@@ -475,26 +614,58 @@ def _fonts(size_px: float) -> tuple[Any, Any]:
 def _robot_handle() -> Any:
     from matplotlib.lines import Line2D
 
-    return Line2D([], [], linestyle="none", marker="o", markersize=9, markerfacecolor=ROBOT,
-                  markeredgecolor="white", label="robot (heading, sensor cone)")  # fmt: skip
+    return Line2D(
+        [],
+        [],
+        linestyle="none",
+        marker="o",
+        markersize=9,
+        markerfacecolor=ROBOT,
+        markeredgecolor="white",
+        label="robot (heading, sensor cone)",
+    )
 
 
 def _recovery_handle() -> Any:
     from matplotlib.lines import Line2D
 
-    return Line2D([], [], linestyle="none", marker="D", markersize=5.5, color=RECOVERY,
-                  markeredgecolor="white", label="recovery")  # fmt: skip
+    return Line2D(
+        [],
+        [],
+        linestyle="none",
+        marker="D",
+        markersize=5.5,
+        color=RECOVERY,
+        markeredgecolor="white",
+        label="recovery",
+    )
 
 
 def _agent_handle(label: str, colour: str) -> Any:
     from matplotlib.lines import Line2D
 
-    return Line2D([], [], linestyle="none", marker="o", markersize=6.5, markerfacecolor=colour,
-                  markeredgecolor="white", label=label)  # fmt: skip
+    return Line2D(
+        [],
+        [],
+        linestyle="none",
+        marker="o",
+        markersize=6.5,
+        markerfacecolor=colour,
+        markeredgecolor="white",
+        label=label,
+    )
 
 
 def _collision_handle() -> Any:
     from matplotlib.lines import Line2D
 
-    return Line2D([], [], linestyle="none", marker="x", markersize=6, color="red",
-                  markeredgewidth=1.5, label="collision")  # fmt: skip
+    return Line2D(
+        [],
+        [],
+        linestyle="none",
+        marker="x",
+        markersize=6,
+        color="red",
+        markeredgewidth=1.5,
+        label="collision",
+    )

@@ -66,7 +66,9 @@ class Route:
         try:
             self.waits = [float(w) for w in self.waits]
         except (TypeError, ValueError):
-            raise InputError.of("route.waits", "expected a list of seconds, one per point") from None
+            raise InputError.of(
+                "route.waits", "expected a list of seconds, one per point"
+            ) from None
         if len(self.waits) != len(self.points):
             raise InputError.of("route.waits", "expected one wait per point")
         if any(not math.isfinite(w) or w < 0 for w in self.waits):
@@ -83,9 +85,13 @@ class Route:
 
 
 def _check(
-    name: str, value: Any, *, minimum: float | None = None, positive: bool = False,
+    name: str,
+    value: Any,
+    *,
+    minimum: float | None = None,
+    positive: bool = False,
     maximum: float | None = None,
-) -> None:  # fmt: skip
+) -> None:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise InputError.of(name, f"expected a finite number (got {value!r})")
     if positive and value <= 0:
@@ -242,14 +248,36 @@ class SimConfig:
         if self.robot_radius is not None:
             _check("robot_radius", self.robot_radius, positive=True)
         for name in (
-            "max_speed", "max_angular_speed", "max_accel", "max_decel", "max_angular_accel", "dt",
-            "sensor_range", "clearance_threshold", "slow_distance", "heading_gain",
-            "site_tolerance", "lookahead", "block_timeout", "block_radius", "person_radius",
-            "other_robot_radius", "other_robot_speed", "react_distance", "react_wait",
-        ):  # fmt: skip
+            "max_speed",
+            "max_angular_speed",
+            "max_accel",
+            "max_decel",
+            "max_angular_accel",
+            "dt",
+            "sensor_range",
+            "clearance_threshold",
+            "slow_distance",
+            "heading_gain",
+            "site_tolerance",
+            "lookahead",
+            "block_timeout",
+            "block_radius",
+            "person_radius",
+            "other_robot_radius",
+            "other_robot_speed",
+            "react_distance",
+            "react_wait",
+        ):
             _check(name, getattr(self, name), positive=True)
-        for name in ("safety_margin", "stop_distance", "dwell_time", "person_pause",
-                     "min_start_distance", "predict_time", "destination_clearance"):  # fmt: skip
+        for name in (
+            "safety_margin",
+            "stop_distance",
+            "dwell_time",
+            "person_pause",
+            "min_start_distance",
+            "predict_time",
+            "destination_clearance",
+        ):
             _check(name, getattr(self, name), minimum=0.0)
         _check("dt", self.dt, maximum=1.0)
         _check("cone_angle", self.cone_angle, positive=True, maximum=2 * math.pi)
@@ -259,13 +287,29 @@ class SimConfig:
                 raise InputError.of(name, f"expected true or false (got {v!r})")
             setattr(self, name, bool(v))
         for name in (
-            "sf_tau", "sf_lambda", "sf_gamma", "sf_n", "sf_n_prime", "sf_wall_range",
-            "stall_time", "recovery_wait", "backup_speed", "reroute_radius", "social_distance",
+            "sf_tau",
+            "sf_lambda",
+            "sf_gamma",
+            "sf_n",
+            "sf_n_prime",
+            "sf_wall_range",
+            "stall_time",
+            "recovery_wait",
+            "backup_speed",
+            "reroute_radius",
+            "social_distance",
             "social_speed",
-        ):  # fmt: skip
+        ):
             _check(name, getattr(self, name), positive=True)
-        for name in ("sf_strength", "sf_robot_strength", "sf_wall_strength", "stall_progress",
-                     "backup_distance", "personal_space", "keepout_margin"):  # fmt: skip
+        for name in (
+            "sf_strength",
+            "sf_robot_strength",
+            "sf_wall_strength",
+            "stall_progress",
+            "backup_distance",
+            "personal_space",
+            "keepout_margin",
+        ):
             _check(name, getattr(self, name), minimum=0.0)
         _check("sf_max_speed", self.sf_max_speed, minimum=1.0, maximum=10.0)
         _check("inattentive", self.inattentive, minimum=0.0, maximum=1.0)
@@ -296,9 +340,7 @@ class SimConfig:
                 raise InputError.of(name, f"must be >= 0 (got {getattr(self, name)})")
         for name in ("num_rays", "people", "robots"):
             if getattr(self, name) > LIMITS[name]:
-                raise InputError.of(
-                    name, f"must be <= {LIMITS[name]} (got {getattr(self, name)})"
-                )
+                raise InputError.of(name, f"must be <= {LIMITS[name]} (got {getattr(self, name)})")
         if self.seed >= 2**64:
             raise InputError.of("seed", f"must be < 2^64 (got {self.seed})")
         if self.record_every < 1:
@@ -335,7 +377,9 @@ class SimConfig:
         if not isinstance(self.routes, list | tuple):
             raise InputError.of("routes", f"expected a list of routes (got {self.routes!r})")
         if len(self.routes) > LIMITS["routes"]:
-            raise InputError.of("routes", f"at most {LIMITS['routes']} routes (got {len(self.routes)})")
+            raise InputError.of(
+                "routes", f"at most {LIMITS['routes']} routes (got {len(self.routes)})"
+            )
         routes = []
         for k, r in enumerate(self.routes):
             if isinstance(r, Route):
@@ -346,7 +390,9 @@ class SimConfig:
                 except TypeError as e:
                     raise InputError.of(f"routes[{k}]", str(e)) from None
             else:
-                raise InputError.of(f"routes[{k}]", f"expected a table of route settings (got {r!r})")
+                raise InputError.of(
+                    f"routes[{k}]", f"expected a table of route settings (got {r!r})"
+                )
         self.routes = routes
 
     def check_sites(self, names: Any) -> None:

@@ -14,8 +14,9 @@ from typing import Any, Self
 __all__ = ["GifWriter", "blends"]
 
 
-def blends(colours: Sequence[str], unders: Sequence[str],
-           alphas: Sequence[float] = (0.35, 0.65, 1.0)) -> list[tuple[int, int, int]]:  # fmt: skip
+def blends(
+    colours: Sequence[str], unders: Sequence[str], alphas: Sequence[float] = (0.35, 0.65, 1.0)
+) -> list[tuple[int, int, int]]:
     """Each colour over each of ``unders`` at each alpha, as RGB bytes: the
     shades an antialiased edge of that colour takes."""
     from matplotlib.colors import to_rgb
@@ -38,8 +39,9 @@ class GifWriter:
     block. ``palette``: the 1 to 256 RGB colours every frame is mapped to
     (the nearest, no dithering)."""
 
-    def __init__(self, path: str | os.PathLike[str], fps: float,
-                 palette: Sequence[tuple[int, int, int]]) -> None:  # fmt: skip
+    def __init__(
+        self, path: str | os.PathLike[str], fps: float, palette: Sequence[tuple[int, int, int]]
+    ) -> None:
         from PIL import Image
 
         colours = list(dict.fromkeys(tuple(int(v) for v in c) for c in palette))
@@ -63,5 +65,11 @@ class GifWriter:
     def __exit__(self, kind: type[BaseException] | None, *_: object) -> None:
         if kind is None and self.images:
             first, *rest = self.images
-            first.save(self.path, save_all=True, append_images=rest, duration=self.duration,
-                       loop=0, optimize=False)  # fmt: skip
+            first.save(
+                self.path,
+                save_all=True,
+                append_images=rest,
+                duration=self.duration,
+                loop=0,
+                optimize=False,
+            )

@@ -31,8 +31,11 @@ class Collision:
 
     @property
     def robot_at_fault(self) -> bool:
-        return (abs(self.robot_speed) > 0.02 and self.robot_closing > 0.02
-                and self.robot_closing >= self.other_closing)
+        return (
+            abs(self.robot_speed) > 0.02
+            and self.robot_closing > 0.02
+            and self.robot_closing >= self.other_closing
+        )
 
 
 @dataclass
@@ -174,7 +177,8 @@ class Metrics:
                 + (f" (ratio {ratio:.2f})" if math.isfinite(ratio) else "")
             )
         used = ", ".join(
-            f"{r['behaviour']} at t={r['time']:.1f} s" + ("" if r["succeeded"] else " (no progress)")
+            f"{r['behaviour']} at t={r['time']:.1f} s"
+            + ("" if r["succeeded"] else " (no progress)")
             for r in self.recoveries[:8]
         )
         lines.append(

@@ -118,9 +118,15 @@ def direction_clearance(
     return np.clip(c, 0.0, max_range)
 
 
-def _inside(x: float, y: float, discs: np.ndarray, rects: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _inside(
+    x: float, y: float, discs: np.ndarray, rects: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """Which keep-out discs (K, 3) and rectangles (K, 4) contain (x, y)."""
-    in_d = np.hypot(discs[:, 0] - x, discs[:, 1] - y) < discs[:, 2] if len(discs) else np.zeros(0, bool)
+    in_d = (
+        np.hypot(discs[:, 0] - x, discs[:, 1] - y) < discs[:, 2]
+        if len(discs)
+        else np.zeros(0, bool)
+    )
     in_r = (
         (rects[:, 0] < x) & (x < rects[:, 2]) & (rects[:, 1] < y) & (y < rects[:, 3])
         if len(rects)
@@ -130,9 +136,13 @@ def _inside(x: float, y: float, discs: np.ndarray, rects: np.ndarray) -> tuple[n
 
 
 def keepout_clearance(
-    x: float, y: float, angles: np.ndarray, discs: np.ndarray, rects: np.ndarray,
+    x: float,
+    y: float,
+    angles: np.ndarray,
+    discs: np.ndarray,
+    rects: np.ndarray,
     max_range: float,
-) -> np.ndarray:  # fmt: skip
+) -> np.ndarray:
     """How far the robot's centre can go along each direction before it
     enters a keep-out disc or rectangle (already inflated by the margin).
     Shapes that contain the centre are left out, so that it can leave them."""
@@ -171,9 +181,11 @@ def segments_enter_keepouts(
         t1 = np.ones((len(b), len(r)))
         ok = np.ones((len(b), len(r)), dtype=bool)
         for p_, q_ in (
-            (-e[:, 0:1], a[0] - r[None, :, 0]), (e[:, 0:1], r[None, :, 2] - a[0]),
-            (-e[:, 1:2], a[1] - r[None, :, 1]), (e[:, 1:2], r[None, :, 3] - a[1]),
-        ):  # fmt: skip
+            (-e[:, 0:1], a[0] - r[None, :, 0]),
+            (e[:, 0:1], r[None, :, 2] - a[0]),
+            (-e[:, 1:2], a[1] - r[None, :, 1]),
+            (e[:, 1:2], r[None, :, 3] - a[1]),
+        ):
             p_ = np.broadcast_to(p_, t0.shape)
             q_ = np.broadcast_to(q_, t0.shape)
             par = np.abs(p_) < 1e-12
@@ -191,10 +203,15 @@ class Navigator:
     (v, w) command for one step and records visits."""
 
     def __init__(
-        self, static: StaticMap, config: SimConfig, robot: Robot, legs: list[Leg],
+        self,
+        static: StaticMap,
+        config: SimConfig,
+        robot: Robot,
+        legs: list[Leg],
         reguide: Callable[..., np.ndarray | None] | None = None,
-        keepout_discs: np.ndarray | None = None, keepout_rects: np.ndarray | None = None,
-    ) -> None:  # fmt: skip
+        keepout_discs: np.ndarray | None = None,
+        keepout_rects: np.ndarray | None = None,
+    ) -> None:
         self.static = static
         self.config = config
         self.robot = robot
@@ -291,8 +308,11 @@ class Navigator:
                 # Only a point beside the robot is in sight (pushed off the
                 # guide behind a corner or a door jamb): a new path to the
                 # site, at most every 2 s, unless the site itself is there.
-                if (j == last or math.hypot(pts[j, 0] - r.x, pts[j, 1] - r.y) > 0.5
-                        or not self._reguide(here_t)):  # fmt: skip
+                if (
+                    j == last
+                    or math.hypot(pts[j, 0] - r.x, pts[j, 1] - r.y) > 0.5
+                    or not self._reguide(here_t)
+                ):
                     return pts[j]
                 return self.points[min(1, len(self.points) - 1)]
         # Nothing ahead is in sight: a new path to the site, else head for
@@ -301,8 +321,9 @@ class Navigator:
             return self.points[min(1, len(self.points) - 1)]
         return pts[min(self.progress + 1, len(pts) - 1)]
 
-    def _reguide(self, here: tuple[float, float], extra: list | None = None,
-                 force: bool = False) -> bool:  # fmt: skip
+    def _reguide(
+        self, here: tuple[float, float], extra: list | None = None, force: bool = False
+    ) -> bool:
         """Asks for a new roadmap path from here to the current site (with
         the keep-outs, and ``extra`` discs kept out); True when one was set."""
         if self.reguide is None or self.target is None:
@@ -376,8 +397,9 @@ class Navigator:
         cmd.events = events + cmd.events
         return cmd
 
-    def _sensed(self, centers: np.ndarray, radii: np.ndarray,
-                velocities: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    def _sensed(
+        self, centers: np.ndarray, radii: np.ndarray, velocities: np.ndarray | None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """People and robots as the navigator sees them: where they are and,
         when tracked and moving, where they will be shortly."""
         cfg = self.config
@@ -408,8 +430,12 @@ class Navigator:
             # which the roadmap says it fits through): drop the margin.
             clear = direction_clearance(scan, dirs, r.radius + 0.005, cfg.sensor_range)
         if len(self.keepout_discs) or len(self.keepout_rects):
-            clear = np.minimum(clear, keepout_clearance(
-                r.x, r.y, dirs, self.keepout_discs, self.keepout_rects, cfg.sensor_range))  # fmt: skip
+            clear = np.minimum(
+                clear,
+                keepout_clearance(
+                    r.x, r.y, dirs, self.keepout_discs, self.keepout_rects, cfg.sensor_range
+                ),
+            )
         return clear
 
     def _speed(self, c_drive: float, err: float, centers: np.ndarray, radii: np.ndarray) -> float:
@@ -428,8 +454,15 @@ class Navigator:
                 v = min(v, cfg.social_speed)
         return v
 
-    def _drive(self, here: np.ndarray, goal: np.ndarray, leg: Leg, centers: np.ndarray,
-               radii: np.ndarray, velocities: np.ndarray | None) -> Command:  # fmt: skip
+    def _drive(
+        self,
+        here: np.ndarray,
+        goal: np.ndarray,
+        leg: Leg,
+        centers: np.ndarray,
+        radii: np.ndarray,
+        velocities: np.ndarray | None,
+    ) -> Command:
         cfg = self.config
         r = self.robot
         to_goal = goal - here
@@ -458,8 +491,14 @@ class Navigator:
         state = "driving" if v > 1e-3 or abs(err) > 0.05 else "waiting"
         return Command(v, w, heading, (float(goal[0]), float(goal[1])), c_heading, scan, state)
 
-    def _monitor(self, v: float, w: float, centers: np.ndarray, radii: np.ndarray,
-                 velocities: np.ndarray | None) -> float:  # fmt: skip
+    def _monitor(
+        self,
+        v: float,
+        w: float,
+        centers: np.ndarray,
+        radii: np.ndarray,
+        velocities: np.ndarray | None,
+    ) -> float:
         """A collision monitor (as Nav2's): 0 when driving at ``v`` for the
         next step would bring the robot's disc within 1 cm of someone, who
         keeps walking at their velocity."""
@@ -481,8 +520,9 @@ class Navigator:
             return 0.0
         return v
 
-    def _oncoming_cap(self, centers: np.ndarray, radii: np.ndarray,
-                      velocities: np.ndarray | None) -> float:  # fmt: skip
+    def _oncoming_cap(
+        self, centers: np.ndarray, radii: np.ndarray, velocities: np.ndarray | None
+    ) -> float:
         """The fastest the robot may go with someone on a collision course:
         it must be able to brake (at ``max_decel``) to a stop before they meet, while the other
         keeps coming (v^2 / 2a + v c / a <= gap - 0.3 m, c their closing
@@ -501,8 +541,12 @@ class Navigator:
         t_star = np.where(vv > 1e-9, -(rel * vrel).sum(axis=1) / np.maximum(vv, 1e-9), 0.0)
         miss = np.hypot(*(rel + np.maximum(t_star, 0.0)[:, None] * vrel).T)
         gap_now = dist - radii - r.radius
-        course = ((closing > 0.1) & (t_star > 0) & (miss < radii + r.radius + ONCOMING_MISS)
-                  & (gap_now < ONCOMING_TTC * (closing + max(r.v, 0.0))))  # fmt: skip
+        course = (
+            (closing > 0.1)
+            & (t_star > 0)
+            & (miss < radii + r.radius + ONCOMING_MISS)
+            & (gap_now < ONCOMING_TTC * (closing + max(r.v, 0.0)))
+        )
         if not course.any():
             return math.inf
         gap = np.maximum(gap_now[course] - ONCOMING_MARGIN, 0.0)
@@ -530,8 +574,9 @@ class Navigator:
 
     # -- recovery behaviours -----------------------------------------------------------
 
-    def _recover(self, t: float, here: np.ndarray, goal: np.ndarray, centers: np.ndarray,
-                 radii: np.ndarray) -> Command | None:  # fmt: skip
+    def _recover(
+        self, t: float, here: np.ndarray, goal: np.ndarray, centers: np.ndarray, radii: np.ndarray
+    ) -> Command | None:
         """One step of the running recovery behaviour, or None when it is
         over (the navigator then drives normally again)."""
         cfg = self.config
@@ -563,7 +608,9 @@ class Navigator:
             moved = math.hypot(r.x - rec.origin[0], r.y - rec.origin[1])
             if elapsed < 8.0 and moved < 0.5:
                 if abs(err) > 0.1:
-                    return Command(0.0, cfg.heading_gain * err, rec.heading, goal_t, 0.0, state=state)
+                    return Command(
+                        0.0, cfg.heading_gain * err, rec.heading, goal_t, 0.0, state=state
+                    )
                 scan = self.sensor.scan(r.x, r.y, rec.heading, *self._sensed(centers, radii, None))
                 c = float(self._clearances(scan, np.array([rec.heading, r.theta]))[0])
                 v = self._monitor(self._speed(c, err, centers, radii), 0.0, centers, radii, None)
@@ -583,10 +630,10 @@ class Navigator:
         back = (r.x - step * math.cos(r.theta), r.y - step * math.sin(r.theta))
         if not self.static.visible((r.x, r.y), back):
             return False
-        if len(self.keepout_discs) or len(self.keepout_rects):
-            if segments_enter_keepouts(np.array([r.x, r.y]), np.array([back]),
-                                       self.keepout_discs, self.keepout_rects)[0]:  # fmt: skip
-                return False
+        if (len(self.keepout_discs) or len(self.keepout_rects)) and segments_enter_keepouts(
+            np.array([r.x, r.y]), np.array([back]), self.keepout_discs, self.keepout_rects
+        )[0]:
+            return False
         if len(centers):
             a = np.array([r.x, r.y])
             e = np.array(back) - a
@@ -613,8 +660,9 @@ class Navigator:
         # Not the site itself: that is the blocked-site replanning's job.
         if math.hypot(*(p - self.legs[self.leg].point)) < cfg.reroute_radius + r.radius:
             return False
-        return self._reguide((r.x, r.y), [(float(p[0]), float(p[1]), cfg.reroute_radius)],
-                             force=True)  # fmt: skip
+        return self._reguide(
+            (r.x, r.y), [(float(p[0]), float(p[1]), cfg.reroute_radius)], force=True
+        )
 
     def _choose(self, best: np.ndarray) -> int:
         """The maximal direction closest to the goal direction (the cone's
@@ -641,8 +689,14 @@ class Navigator:
         self.recovery.progressed()
         self.stall_exhausted = False
 
-    def _update_blocked(self, t: float, leg: Leg, centers: np.ndarray, radii: np.ndarray,
-                        velocities: np.ndarray | None = None) -> None:  # fmt: skip
+    def _update_blocked(
+        self,
+        t: float,
+        leg: Leg,
+        centers: np.ndarray,
+        radii: np.ndarray,
+        velocities: np.ndarray | None = None,
+    ) -> None:
         cfg = self.config
         r = self.robot
         since = cfg.unavailable.get(leg.name)

@@ -83,8 +83,9 @@ class WallIndex:
                     np.maximum(boxes[None, :, 0] - (x0[:, None] + cell), 0.0),
                     x0[:, None] - boxes[None, :, 2],
                 )
-                dy = np.maximum(np.maximum(boxes[None, :, 1] - (y0 + cell), 0.0),
-                                y0 - boxes[None, :, 3])  # fmt: skip
+                dy = np.maximum(
+                    np.maximum(boxes[None, :, 1] - (y0 + cell), 0.0), y0 - boxes[None, :, 3]
+                )
                 near = dx * dx + dy * dy <= reach * reach
                 lists.extend(np.flatnonzero(row) for row in near)
         else:
@@ -161,11 +162,21 @@ def wall_distance(index: WallIndex, pos: np.ndarray) -> np.ndarray:
 
 
 def social_forces(
-    pos: np.ndarray, vel: np.ndarray, radius: np.ndarray, others_pos: np.ndarray,
-    others_vel: np.ndarray, others_radius: np.ndarray, strength: np.ndarray | float,
-    *, lam: float, gamma: float, n: float, n_prime: float, cutoff: float = 4.0,
+    pos: np.ndarray,
+    vel: np.ndarray,
+    radius: np.ndarray,
+    others_pos: np.ndarray,
+    others_vel: np.ndarray,
+    others_radius: np.ndarray,
+    strength: np.ndarray | float,
+    *,
+    lam: float,
+    gamma: float,
+    n: float,
+    n_prime: float,
+    cutoff: float = 4.0,
     same: bool = False,
-) -> np.ndarray:  # fmt: skip
+) -> np.ndarray:
     """Moussaïd et al. (2009) interaction forces on each of ``pos`` (N, 2)
     from each of ``others_pos`` (M, 2), summed over the others: (N, 2).
     ``strength`` A, scalar or (N, M) (0 where i does not see j). ``same``:

@@ -157,8 +157,15 @@ class Replanner:
     """Plans the rest of a scenario's mission from the robot's position,
     with the core's cost computation and solver, on the planner's roadmap."""
 
-    def __init__(self, planner: Any, problem: Problem, *, solver: str = "auto", seed: int = 1,
-                 **solve_kwargs: Any) -> None:  # fmt: skip
+    def __init__(
+        self,
+        planner: Any,
+        problem: Problem,
+        *,
+        solver: str = "auto",
+        seed: int = 1,
+        **solve_kwargs: Any,
+    ) -> None:
         self.planner = planner
         self.problem = problem
         self.solver = solver
@@ -171,17 +178,25 @@ class Replanner:
         for pos in positions:
             try:
                 return _core.compute_costs(
-                    self.planner.workspace, self.planner.roadmap, pos,
-                    [(s.name, s.point) for s in sc.sites], k_attach=sc.planner.attach,
-                    shortcut=sc.planner.shortcut, avoid=list(sc.avoid),
+                    self.planner.workspace,
+                    self.planner.roadmap,
+                    pos,
+                    [(s.name, s.point) for s in sc.sites],
+                    k_attach=sc.planner.attach,
+                    shortcut=sc.planner.shortcut,
+                    avoid=list(sc.avoid),
                     avoid_radius=sc.keepout_radius if sc.avoid else 0.0,
-                )  # fmt: skip
+                )
             except InputError as e:
                 last = e
         raise last or InputError.of("position", "no position to plan from")
 
-    def path_to(self, position: tuple[float, float], site: str,
-                keepout: list[tuple[float, float, float]] = ()) -> np.ndarray | None:  # fmt: skip
+    def path_to(
+        self,
+        position: tuple[float, float],
+        site: str,
+        keepout: list[tuple[float, float, float]] = (),
+    ) -> np.ndarray | None:
         """A roadmap path from ``position`` to ``site`` (None if none) that
         keeps out of the avoided sites' discs and the ``keepout`` discs
         (x, y, radius)."""
@@ -189,12 +204,16 @@ class Replanner:
         avoid = [a for a in sc.avoid if a != site]
         try:
             c = _core.compute_costs(
-                self.planner.workspace, self.planner.roadmap, position,
+                self.planner.workspace,
+                self.planner.roadmap,
+                position,
                 [(s.name, s.point) for s in sc.sites if s.name == site or s.name in avoid],
-                k_attach=sc.planner.attach, avoid=avoid,
+                k_attach=sc.planner.attach,
+                avoid=avoid,
                 avoid_radius=sc.keepout_radius if avoid else 0.0,
-                keepout_discs=[tuple(d) for d in keepout], threads=1,
-            )  # fmt: skip
+                keepout_discs=[tuple(d) for d in keepout],
+                threads=1,
+            )
         except InputError:
             return None
         names = [s.name for s in sc.sites if s.name == site or s.name in avoid]
@@ -204,15 +223,20 @@ class Replanner:
         return np.asarray(c.start_paths[i], dtype=float)
 
     def replan(
-        self, t: float, positions: list[tuple[float, float]], visits: list[str],
-        excluded: list[str], blocked: str,
-    ) -> ReplanOutcome:  # fmt: skip
+        self,
+        t: float,
+        positions: list[tuple[float, float]],
+        visits: list[str],
+        excluded: list[str],
+        blocked: str,
+    ) -> ReplanOutcome:
         """The rest of the mission after ``visits``, without the ``excluded``
         sites, from the first of ``positions`` the core accepts."""
         rest = rest_of_mission(self.problem, visits)
         if rest.impossible:
-            return ReplanOutcome(blocked, t, None, None, reason="the current task can no longer "
-                                 "be made true")  # fmt: skip
+            return ReplanOutcome(
+                blocked, t, None, None, reason="the current task can no longer be made true"
+            )
         if rest.text is None:
             return ReplanOutcome(blocked, t, None, [], reason="nothing left to do")
         try:
@@ -230,23 +254,42 @@ class Replanner:
         try:
             problem = Problem(names, start_costs, costs, rest.text, avoid)
         except InputError as e:
-            return ReplanOutcome(blocked, t, rest.text, None,
-                                 reason=f"the rest cannot be done without {blocked}: {e.reason}")  # fmt: skip
+            return ReplanOutcome(
+                blocked,
+                t,
+                rest.text,
+                None,
+                reason=f"the rest cannot be done without {blocked}: {e.reason}",
+            )
         bad = problem.mission.first_unsatisfiable_task
         if bad is not None:
             task = problem.mission.task(bad).text
-            return ReplanOutcome(blocked, t, rest.text, None,
-                                 reason=f"the rest cannot be done without {', '.join(excluded)}: "
-                                 f"task {task!r} cannot be made true")  # fmt: skip
+            return ReplanOutcome(
+                blocked,
+                t,
+                rest.text,
+                None,
+                reason=f"the rest cannot be done without {', '.join(excluded)}: "
+                f"task {task!r} cannot be made true",
+            )
         try:
             result = solve(problem, solver=self.solver, seed=self.seed, **self.solve_kwargs)
         except InputError as e:
-            return ReplanOutcome(blocked, t, rest.text, None,
-                                 reason=f"the rest cannot be done without {blocked}: {e.reason}")  # fmt: skip
+            return ReplanOutcome(
+                blocked,
+                t,
+                rest.text,
+                None,
+                reason=f"the rest cannot be done without {blocked}: {e.reason}",
+            )
         if not result.valid:
-            return ReplanOutcome(blocked, t, rest.text, None,
-                                 reason=f"the rest cannot be done without {blocked}: no valid plan "
-                                 "found")  # fmt: skip
+            return ReplanOutcome(
+                blocked,
+                t,
+                rest.text,
+                None,
+                reason=f"the rest cannot be done without {blocked}: no valid plan found",
+            )
         legs = []
         prev = None
         for i in result.plan_indices:

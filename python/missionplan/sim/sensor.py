@@ -78,9 +78,12 @@ def cast_segments(
 
 
 def cast_bounds(
-    ox: float, oy: float, angles: np.ndarray, bounds: tuple[float, float, float, float],
+    ox: float,
+    oy: float,
+    angles: np.ndarray,
+    bounds: tuple[float, float, float, float],
     max_range: float,
-) -> np.ndarray:  # fmt: skip
+) -> np.ndarray:
     """Distance along each ray from a point inside ``bounds`` to its edge."""
     c, s = _directions(angles)
     xmin, ymin, xmax, ymax = bounds
@@ -91,9 +94,13 @@ def cast_bounds(
 
 
 def cast_discs(
-    ox: float, oy: float, angles: np.ndarray, centers: np.ndarray, radii: np.ndarray,
+    ox: float,
+    oy: float,
+    angles: np.ndarray,
+    centers: np.ndarray,
+    radii: np.ndarray,
     max_range: float,
-) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+) -> tuple[np.ndarray, np.ndarray]:
     """Distance along each ray to the first disc and the disc's index (-1
     when none is hit)."""
     out = np.full(angles.shape, max_range)

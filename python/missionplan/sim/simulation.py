@@ -24,10 +24,24 @@ from .world import Agents, StaticMap
 __all__ = ["SimResult", "Simulation", "simulate"]
 
 LOG_FIELDS = [
-    "t", "x", "y", "theta", "v", "w", "target", "goal_x", "goal_y", "heading",
-    "clearance_walls", "clearance_agents", "in_personal_space", "keepout_depth", "sites_done",
-    "state", "event",
-]  # fmt: skip
+    "t",
+    "x",
+    "y",
+    "theta",
+    "v",
+    "w",
+    "target",
+    "goal_x",
+    "goal_y",
+    "heading",
+    "clearance_walls",
+    "clearance_agents",
+    "in_personal_space",
+    "keepout_depth",
+    "sites_done",
+    "state",
+    "event",
+]
 
 
 MAX_RECORD_BYTES = 4 * 2**30  # the most a run's per-step record may take
@@ -114,11 +128,19 @@ class Simulation:
     ``roadmap`` is what random walkers walk on."""
 
     def __init__(
-        self, static: StaticMap, legs: list[Leg], config: SimConfig | None = None, *,
-        start: tuple[float, float, float], robot_radius: float, problem: Any = None,
-        replanner: Any = None, roadmap: Any = None, scenario: Any = None,
+        self,
+        static: StaticMap,
+        legs: list[Leg],
+        config: SimConfig | None = None,
+        *,
+        start: tuple[float, float, float],
+        robot_radius: float,
+        problem: Any = None,
+        replanner: Any = None,
+        roadmap: Any = None,
+        scenario: Any = None,
         avoid_discs: dict[str, tuple[float, float, float]] | None = None,
-    ) -> None:  # fmt: skip
+    ) -> None:
         self.config = config = config or SimConfig()
         self.static = static
         self.problem = problem
@@ -145,32 +167,44 @@ class Simulation:
                 )
         self.legs = list(legs)
         self.rng = np.random.default_rng(config.seed)
-        self.robot = Robot(x, y, th, self.radius, config.max_speed, config.max_angular_speed,
-                           config.max_accel, config.max_angular_accel,
-                           max_reverse=config.backup_speed, max_decel=config.max_decel)  # fmt: skip
+        self.robot = Robot(
+            x,
+            y,
+            th,
+            self.radius,
+            config.max_speed,
+            config.max_angular_speed,
+            config.max_accel,
+            config.max_angular_accel,
+            max_reverse=config.backup_speed,
+            max_decel=config.max_decel,
+        )
         self.agents = Agents(static, config, self.rng, roadmap, (x, y))
         reguide = replanner.path_to if replanner is not None else None
         # The keep-outs bind the robot's centre: the workspace's regions and
         # the discs of avoided sites.
         ws = static.workspace
-        self.keepout_rects = np.asarray(getattr(ws, "keepout_rects", np.zeros((0, 4))),
-                                        dtype=float).reshape(-1, 4)  # fmt: skip
+        self.keepout_rects = np.asarray(
+            getattr(ws, "keepout_rects", np.zeros((0, 4))), dtype=float
+        ).reshape(-1, 4)
         own = np.asarray(getattr(ws, "keepout_discs", np.zeros((0, 3))), dtype=float).reshape(-1, 3)
         avoid_discs = avoid_discs or {}
-        self.keepout_discs = np.vstack([own, np.asarray(list(avoid_discs.values()),
-                                                        dtype=float).reshape(-1, 3)])  # fmt: skip
+        self.keepout_discs = np.vstack(
+            [own, np.asarray(list(avoid_discs.values()), dtype=float).reshape(-1, 3)]
+        )
         self.keepout_names = [f"keep-out disc at ({d[0]:.2f}, {d[1]:.2f})" for d in own] + [
             f"the keep-out disc of avoided site {name}" for name in avoid_discs
         ]
-        self.navigator = Navigator(static, config, self.robot, self.legs, reguide,
-                                   self.keepout_discs, self.keepout_rects)  # fmt: skip
+        self.navigator = Navigator(
+            static, config, self.robot, self.legs, reguide, self.keepout_discs, self.keepout_rects
+        )
         if scenario is not None:
-            self.navigator.site_dwell = {s.name: float(getattr(s, "dwell", 0.0) or 0.0)
-                                         for s in scenario.sites}  # fmt: skip
+            self.navigator.site_dwell = {
+                s.name: float(getattr(s, "dwell", 0.0) or 0.0) for s in scenario.sites
+            }
         self.start = (x, y)
 
-    def run(self, max_time: float | None = None,
-            progress: Any = None) -> SimResult:  # fmt: skip
+    def run(self, max_time: float | None = None, progress: Any = None) -> SimResult:
         """Runs to the end of the mission or the time limit. ``progress``,
         when given, is called every 100 steps as ``progress(t, max_time,
         sites_done, sites_planned)`` (a long run shows how far it is)."""
@@ -191,7 +225,7 @@ class Simulation:
                 "max_time" if cfg.max_time is not None else "dt",
                 f"{max_time:g} s at a time step of {dt:g} s is {n_steps:,} steps "
                 f"(at most {LIMITS['steps']:,})",
-            )  # fmt: skip
+            )
         # What is kept per step grows with the run (doubling), so a long
         # time limit costs memory only if the run lasts; the worst case is
         # bounded before the start.
@@ -202,10 +236,16 @@ class Simulation:
                 f"{n_steps:,} steps with {len(agents)} people and robots and {cfg.num_rays} rays "
                 f"would keep up to {(n_steps + 1) * per_step / 2**30:.1f} GiB of trajectory "
                 f"(at most {MAX_RECORD_BYTES / 2**30:.0f} GiB): shorten max_time or raise dt",
-            )  # fmt: skip
+            )
         rec = _Record(min(n_steps + 1, 4096), n_steps + 1, len(agents), cfg.num_rays)
         traj, headings, goals, scans, agent_pos, done_counts = (
-            rec.traj, rec.headings, rec.goals, rec.scans, rec.agent_pos, rec.done_counts)
+            rec.traj,
+            rec.headings,
+            rec.goals,
+            rec.scans,
+            rec.agent_pos,
+            rec.done_counts,
+        )
         states: list[str] = ["driving"]
         log: list[dict[str, Any]] = []
         guides: list[tuple[float, list[Leg]]] = [(0.0, list(self.legs))]
@@ -251,13 +291,17 @@ class Simulation:
                         if stall:
                             nav.recovery.restart()
                         else:
-                            stop_reason = (f"{site} stayed blocked for {cfg.block_timeout:g} s "
-                                           "and replanning is off")  # fmt: skip
+                            stop_reason = (
+                                f"{site} stayed blocked for {cfg.block_timeout:g} s "
+                                "and replanning is off"
+                            )
                             break
                     else:
                         positions = [(robot.x, robot.y)] + recent[::-1]
                         visits = [n for n, _ in nav.visits]
-                        outcome = self.replanner.replan(t, positions, visits, excluded + [site], site)
+                        outcome = self.replanner.replan(
+                            t, positions, visits, excluded + [site], site
+                        )
                         why = "stuck on the way" if stall else "blocked"
                         replans.append(outcome.describe().replace(" blocked;", f" {why};", 1))
                         event = (event + "; " if event else "") + f"replan ({site} {why})"
@@ -304,24 +348,33 @@ class Simulation:
                         u = rel[i] / max(dist[i], 1e-9)  # robot -> agent
                         closing = (float(rv @ u), float(-(agents.intent_vel[i] @ u)))
                         touching[agents.label[int(i)]] = closing
-                    close = set(np.flatnonzero((gaps < cfg.personal_space)
-                                               & (agents.kind == "person")).tolist())  # fmt: skip
+                    close = set(
+                        np.flatnonzero(
+                            (gaps < cfg.personal_space) & (agents.kind == "person")
+                        ).tolist()
+                    )
                     intrusions += len(close - intruding)
                     if close:
                         intrusion_time += dt
                     intruding = close
                 min_agents = min(min_agents, ca)
                 for other in sorted(set(touching) - in_contact):
-                    collisions.append(Collision(t, other, robot.x, robot.y, robot.v,
-                                                *touching[other]))  # fmt: skip
+                    collisions.append(
+                        Collision(t, other, robot.x, robot.y, robot.v, *touching[other])
+                    )
                     event = (event + "; " if event else "") + f"collision with {other}"
                 in_contact = set(touching)
                 event = self._keepouts(t, dt, entries, inside_now, event)
                 if k >= len(traj):
                     rec.grow()
                     traj, headings, goals, scans, agent_pos, done_counts = (
-                        rec.traj, rec.headings, rec.goals, rec.scans, rec.agent_pos,
-                        rec.done_counts)  # fmt: skip
+                        rec.traj,
+                        rec.headings,
+                        rec.goals,
+                        rec.scans,
+                        rec.agent_pos,
+                        rec.done_counts,
+                    )
                 traj[k] = (t, robot.x, robot.y, robot.theta, robot.v, robot.w)
                 headings[k] = cmd.heading
                 goals[k] = cmd.goal
@@ -338,8 +391,9 @@ class Simulation:
                     depth = max((e.depth for e in inside_now.values()), default=0.0)
                     self._log_row(log, t, cmd, event, cw, ca, k, len(intruding), depth)
                 if progress is not None and k % 100 == 0:
-                    progress(t, max_time, len(nav.visits),
-                             len(nav.visits) + len(nav.legs) - nav.leg)  # fmt: skip
+                    progress(
+                        t, max_time, len(nav.visits), len(nav.visits) + len(nav.legs) - nav.leg
+                    )
         except KeyboardInterrupt:
             interrupted = True
             stop_reason = "interrupted (Ctrl-C)"
@@ -355,9 +409,8 @@ class Simulation:
         if not success and not interrupted and stop_reason == "time limit reached":
             target = nav.target.name if nav.target is not None else "-"
             stuck = nav.recovery.events and not nav.recovery.events[-1].succeeded
-            stop_reason = (
-                f"time limit {max_time:.0f} s reached on the way to {target}"
-                + (" (stuck: the recoveries did not get the robot going)" if stuck else "")
+            stop_reason = f"time limit {max_time:.0f} s reached on the way to {target}" + (
+                " (stuck: the recoveries did not get the robot going)" if stuck else ""
             )
         if entries:
             e = max(entries, key=lambda e: e.depth)
@@ -368,26 +421,64 @@ class Simulation:
                 )
             success = False
         metrics = Metrics(
-            success=success, stop_reason=stop_reason, time=t, wall_time=wall, steps=k,
-            distance=distance, plan=[leg.name for leg in self.legs], plan_cost=plan_cost,
-            guide_length=guide_length, visits=visits, verified=verified, collisions=collisions,
-            min_clearance_walls=min_walls, min_clearance_agents=min_agents, replans=replans,
-            people=cfg.people, robots=cfg.robots, seed=cfg.seed, people_model=cfg.people_model,
-            intrusions=intrusions, intrusion_time=intrusion_time,
-            personal_space=cfg.personal_space, stalls=nav.recovery.stalls,
+            success=success,
+            stop_reason=stop_reason,
+            time=t,
+            wall_time=wall,
+            steps=k,
+            distance=distance,
+            plan=[leg.name for leg in self.legs],
+            plan_cost=plan_cost,
+            guide_length=guide_length,
+            visits=visits,
+            verified=verified,
+            collisions=collisions,
+            min_clearance_walls=min_walls,
+            min_clearance_agents=min_agents,
+            replans=replans,
+            people=cfg.people,
+            robots=cfg.robots,
+            seed=cfg.seed,
+            people_model=cfg.people_model,
+            intrusions=intrusions,
+            intrusion_time=intrusion_time,
+            personal_space=cfg.personal_space,
+            stalls=nav.recovery.stalls,
             recoveries=[dataclasses.asdict(e) for e in nav.recovery.events],
             keepout_entries=entries,
-        )  # fmt: skip
+        )
         result = SimResult(
-            metrics, traj[: k + 1], agent_pos[: k + 1], list(agents.label), agents.radius.copy(),
-            log, guides, static, cfg, self.start, self.scenario, headings[: k + 1],
-            goals[: k + 1], self.radius, scans[: k + 1], states[: k + 1], done_counts[: k + 1],
-            self.keepout_discs, self.keepout_rects, list(agents.kind),
-        )  # fmt: skip
+            metrics,
+            traj[: k + 1],
+            agent_pos[: k + 1],
+            list(agents.label),
+            agents.radius.copy(),
+            log,
+            guides,
+            static,
+            cfg,
+            self.start,
+            self.scenario,
+            headings[: k + 1],
+            goals[: k + 1],
+            self.radius,
+            scans[: k + 1],
+            states[: k + 1],
+            done_counts[: k + 1],
+            self.keepout_discs,
+            self.keepout_rects,
+            list(agents.kind),
+        )
         return result
 
-    def _keepouts(self, t: float, dt: float, entries: list[KeepoutEntry],
-                  inside_now: dict[int, KeepoutEntry], event: str) -> str:  # fmt: skip
+    def _keepouts(
+        self,
+        t: float,
+        dt: float,
+        entries: list[KeepoutEntry],
+        inside_now: dict[int, KeepoutEntry],
+        event: str,
+    ) -> str:
         """Records the robot's centre inside a keep-out (disc k, or rect
         len(discs) + k): one entry per episode with its depth."""
         r = self.robot
@@ -398,15 +489,15 @@ class Simulation:
             for i in np.flatnonzero(depth > 1e-6):
                 now[int(i)] = float(depth[i])
         if len(rects):
-            depth = np.minimum.reduce([r.x - rects[:, 0], rects[:, 2] - r.x,
-                                       r.y - rects[:, 1], rects[:, 3] - r.y])  # fmt: skip
+            depth = np.minimum.reduce(
+                [r.x - rects[:, 0], rects[:, 2] - r.x, r.y - rects[:, 1], rects[:, 3] - r.y]
+            )
             for i in np.flatnonzero(depth > 1e-6):
                 now[len(discs) + int(i)] = float(depth[i])
         for key, depth in now.items():
             entry = inside_now.get(key)
             if entry is None:
-                name = (self.keepout_names[key] if key < len(discs)
-                        else "a keep-out region")  # fmt: skip
+                name = self.keepout_names[key] if key < len(discs) else "a keep-out region"
                 entry = KeepoutEntry(t, name, r.x, r.y, depth, 0.0)
                 inside_now[key] = entry
                 entries.append(entry)
@@ -417,17 +508,41 @@ class Simulation:
             del inside_now[key]
         return event
 
-    def _log_row(self, log: list, t: float, cmd: Any, event: str, cw: float, ca: float,
-                 k: int, close: int = 0, depth: float = 0.0) -> None:  # fmt: skip
+    def _log_row(
+        self,
+        log: list,
+        t: float,
+        cmd: Any,
+        event: str,
+        cw: float,
+        ca: float,
+        k: int,
+        close: int = 0,
+        depth: float = 0.0,
+    ) -> None:
         r = self.robot
         target = self.navigator.target
-        log.append({
-            "t": round(t, 6), "x": r.x, "y": r.y, "theta": r.theta, "v": r.v, "w": r.w,
-            "target": target.name if target is not None else "", "goal_x": cmd.goal[0],
-            "goal_y": cmd.goal[1], "heading": cmd.heading, "clearance_walls": cw,
-            "clearance_agents": ca, "in_personal_space": close, "keepout_depth": depth,
-            "sites_done": len(self.navigator.visits), "state": cmd.state, "event": event,
-        })  # fmt: skip
+        log.append(
+            {
+                "t": round(t, 6),
+                "x": r.x,
+                "y": r.y,
+                "theta": r.theta,
+                "v": r.v,
+                "w": r.w,
+                "target": target.name if target is not None else "",
+                "goal_x": cmd.goal[0],
+                "goal_y": cmd.goal[1],
+                "heading": cmd.heading,
+                "clearance_walls": cw,
+                "clearance_agents": ca,
+                "in_personal_space": close,
+                "keepout_depth": depth,
+                "sites_done": len(self.navigator.visits),
+                "state": cmd.state,
+                "event": event,
+            }
+        )
 
 
 def _check_matplotlib(flag: str) -> None:
@@ -440,12 +555,24 @@ def _check_matplotlib(flag: str) -> None:
 
 
 def simulate(
-    scenario: Any, config: SimConfig | None = None, *, people: int | None = None,
-    robots: int | None = None, seed: int | None = None, solver: str = "auto", plan_seed: int = 1,
-    cache: Any = None, roadmap_seed: int | None = None, animate: str | os.PathLike[str] | None = None,
-    plot: str | os.PathLike[str] | None = None, log: str | os.PathLike[str] | None = None,
-    planned: Any = None, baseline: bool = True, progress: Any = None, **solve_kwargs: Any,
-) -> SimResult:  # fmt: skip
+    scenario: Any,
+    config: SimConfig | None = None,
+    *,
+    people: int | None = None,
+    robots: int | None = None,
+    seed: int | None = None,
+    solver: str = "auto",
+    plan_seed: int = 1,
+    cache: Any = None,
+    roadmap_seed: int | None = None,
+    animate: str | os.PathLike[str] | None = None,
+    plot: str | os.PathLike[str] | None = None,
+    log: str | os.PathLike[str] | None = None,
+    planned: Any = None,
+    baseline: bool = True,
+    progress: Any = None,
+    **solve_kwargs: Any,
+) -> SimResult:
     """Plans a scenario (a file name or a :class:`~missionplan.scenario.Scenario`)
     and simulates the robot carrying the plan out.
 
@@ -464,8 +591,9 @@ def simulate(
     from .replan import Replanner
 
     config = config or SimConfig()
-    overrides = {k: v for k, v in (("people", people), ("robots", robots), ("seed", seed))
-                 if v is not None}  # fmt: skip
+    overrides = {
+        k: v for k, v in (("people", people), ("robots", robots), ("seed", seed)) if v is not None
+    }
     if overrides:
         config = dataclasses.replace(config, **overrides)
     if animate:
@@ -491,15 +619,17 @@ def simulate(
         except InputError as e:
             if radius_override:
                 raise InputError.of(
-                    "robot_radius", f"a robot of radius {config.robot_radius:g} m cannot do this "
-                    f"scenario: {e}",
-                ) from None  # fmt: skip
+                    "robot_radius",
+                    f"a robot of radius {config.robot_radius:g} m cannot do this scenario: {e}",
+                ) from None
             raise
     if not planned.valid:
         raise InputError.of("mission", "the planner found no valid plan to simulate")
     static = StaticMap.from_workspace(planner.workspace, [p.points for p in sc.polygons])
-    legs = [Leg(name, np.asarray(path, dtype=float)) for name, path in
-            zip(planned.plan, planned.legs, strict=True)]  # fmt: skip
+    legs = [
+        Leg(name, np.asarray(path, dtype=float))
+        for name, path in zip(planned.plan, planned.legs, strict=True)
+    ]
     heading = sc.start_heading
     if heading is None:
         first = next((leg.path for leg in legs if len(leg.path) > 1), None)
@@ -508,13 +638,21 @@ def simulate(
     avoid_discs = {name: (*sc.site(name).point, sc.keepout_radius) for name in sc.avoid}
 
     def run(cfg: SimConfig, progress: Any = None) -> SimResult:
-        replanner = Replanner(planner, planned.problem, solver=solver, seed=cfg.seed,
-                              **solve_kwargs)  # fmt: skip
+        replanner = Replanner(
+            planner, planned.problem, solver=solver, seed=cfg.seed, **solve_kwargs
+        )
         sim = Simulation(
-            static, legs, cfg, start=(sc.start[0], sc.start[1], heading),
-            robot_radius=sc.robot_radius, problem=planned.problem, replanner=replanner,
-            roadmap=planner.roadmap, scenario=sc, avoid_discs=avoid_discs,
-        )  # fmt: skip
+            static,
+            legs,
+            cfg,
+            start=(sc.start[0], sc.start[1], heading),
+            robot_radius=sc.robot_radius,
+            problem=planned.problem,
+            replanner=replanner,
+            roadmap=planner.roadmap,
+            scenario=sc,
+            avoid_discs=avoid_discs,
+        )
         return sim.run(progress=progress)
 
     result = run(config, progress)

@@ -75,9 +75,11 @@ class StaticMap:
             segs.extend(np.hstack([pts, np.roll(pts, -1, axis=0)]))
         boxes = np.asarray(workspace.obstacle_boxes, dtype=float).reshape(-1, 4)
         return cls(
-            tuple(float(b) for b in workspace.bounds), boxes,
-            np.asarray(segs, dtype=float).reshape(-1, 4), workspace,
-        )  # fmt: skip
+            tuple(float(b) for b in workspace.bounds),
+            boxes,
+            np.asarray(segs, dtype=float).reshape(-1, 4),
+            workspace,
+        )
 
     @classmethod
     def from_boxes(
@@ -141,9 +143,13 @@ class Agents:
     """
 
     def __init__(
-        self, static: StaticMap, config: SimConfig, rng: np.random.Generator,
-        roadmap: Any = None, robot_start: tuple[float, float] = (0.0, 0.0),
-    ) -> None:  # fmt: skip
+        self,
+        static: StaticMap,
+        config: SimConfig,
+        rng: np.random.Generator,
+        roadmap: Any = None,
+        robot_start: tuple[float, float] = (0.0, 0.0),
+    ) -> None:
         self.static = static
         self.config = config
         self.rng = rng
@@ -261,8 +267,13 @@ class Agents:
         self.index[i] = nxt
         self.target[i] = r.points[nxt]
 
-    def _search(self, i: int, here: tuple[float, float], goal: tuple[float, float],
-                away_from: tuple[float, float, float] | None = None) -> np.ndarray | None:  # fmt: skip
+    def _search(
+        self,
+        i: int,
+        here: tuple[float, float],
+        goal: tuple[float, float],
+        away_from: tuple[float, float, float] | None = None,
+    ) -> np.ndarray | None:
         """The core's roadmap path from where walker i stands to goal (from
         the nearest vertex, outside ``away_from`` if given, when the robot's
         disc would not fit here)."""
@@ -273,8 +284,14 @@ class Agents:
         for start, prefix in ((here, None), (tuple(v[d.argmin()]), self.pos[i])):
             self.path_requests += 1
             try:
-                c = _core.compute_costs(self.static.workspace, self.roadmap, start,
-                                        [("goal", goal)], k_attach=4, threads=1)  # fmt: skip
+                c = _core.compute_costs(
+                    self.static.workspace,
+                    self.roadmap,
+                    start,
+                    [("goal", goal)],
+                    k_attach=4,
+                    threads=1,
+                )
             except InputError:
                 continue
             if not np.isfinite(c.start_costs[0]):
@@ -309,9 +326,13 @@ class Agents:
         self.path_requests += 1
         try:
             c = _core.compute_costs(
-                self.static.workspace, self.roadmap, tuple(self.dest[0]),
-                [(f"d{j}", tuple(p)) for j, p in enumerate(self.dest)], k_attach=4, threads=1,
-            )  # fmt: skip
+                self.static.workspace,
+                self.roadmap,
+                tuple(self.dest[0]),
+                [(f"d{j}", tuple(p)) for j, p in enumerate(self.dest)],
+                k_attach=4,
+                threads=1,
+            )
         except InputError:
             self.dest = np.zeros((0, 2))
             return
@@ -370,9 +391,13 @@ class Agents:
         self.target[i] = self.pos[i]
 
     def step(
-        self, t: float, dt: float, robot_xy: tuple[float, float], robot_radius: float,
+        self,
+        t: float,
+        dt: float,
+        robot_xy: tuple[float, float],
+        robot_radius: float,
         robot_vel: tuple[float, float] = (0.0, 0.0),
-    ) -> None:  # fmt: skip
+    ) -> None:
         """Moves everyone by one time step (vectorised; only those who reach
         a waypoint are handled one by one), then makes the bodies solid."""
         n = len(self.pos)
@@ -384,16 +409,23 @@ class Agents:
         if cfg.people_model == "walkers":
             self._walk(t, dt, moving, robot_xy, robot_radius)
         else:
-            self._social_force(t, dt, moving, np.asarray(robot_xy, dtype=float), robot_radius,
-                               np.asarray(robot_vel, dtype=float))  # fmt: skip
+            self._social_force(
+                t,
+                dt,
+                moving,
+                np.asarray(robot_xy, dtype=float),
+                robot_radius,
+                np.asarray(robot_vel, dtype=float),
+            )
         self.intent_vel = (self.pos - before) / dt
         self._solid(np.asarray(robot_xy, dtype=float), robot_radius)
         self._robot_xy, self._robot_radius = np.asarray(robot_xy, dtype=float), robot_radius
         self.vel = (self.pos - before) / dt
         self._unstick(t, moving)
 
-    def _walk(self, t: float, dt: float, moving: np.ndarray, robot_xy: Any,
-              robot_radius: float) -> None:  # fmt: skip
+    def _walk(
+        self, t: float, dt: float, moving: np.ndarray, robot_xy: Any, robot_radius: float
+    ) -> None:
         """The walkers model: straight to the waypoint at the person's speed."""
         if self.react.any():
             d = np.asarray(robot_xy) - self.pos
@@ -414,16 +446,18 @@ class Agents:
         go = moving & ~arrive & (dist > 0)
         if go.any():
             step = delta[go] / dist[go, None] * stride[go, None]
-            step = self._slide(np.flatnonzero(go), step, np.asarray(robot_xy, dtype=float),
-                               robot_radius)  # fmt: skip
+            step = self._slide(
+                np.flatnonzero(go), step, np.asarray(robot_xy, dtype=float), robot_radius
+            )
             self.pos[go] += step
             self.heading[go] = np.arctan2(step[:, 1], step[:, 0])
         for i in np.flatnonzero(arrive):
             self.pos[i] = self.target[i]
             self._arrived(int(i), t)
 
-    def _slide(self, idx: np.ndarray, step: np.ndarray, robot_xy: np.ndarray,
-               robot_radius: float) -> np.ndarray:  # fmt: skip
+    def _slide(
+        self, idx: np.ndarray, step: np.ndarray, robot_xy: np.ndarray, robot_radius: float
+    ) -> np.ndarray:
         """Walkers do not see the robot or each other, but one who bumps
         into a body (touching it, the step going into it) walks around it:
         the step round the body's edge at the same speed, on the side of
@@ -458,18 +492,27 @@ class Agents:
             out[row] = centers[j] + moved / max(float(np.hypot(*moved)), 1e-9) * reach - self.pos[i]
         return out
 
-    def _social_force(self, t: float, dt: float, moving: np.ndarray, robot_xy: np.ndarray,
-                      robot_radius: float, robot_vel: np.ndarray) -> None:  # fmt: skip
+    def _social_force(
+        self,
+        t: float,
+        dt: float,
+        moving: np.ndarray,
+        robot_xy: np.ndarray,
+        robot_radius: float,
+        robot_vel: np.ndarray,
+    ) -> None:
         """One step of the social force model (see :mod:`missionplan.sim.people`)."""
         cfg = self.config
         # Waypoints reached: within a stride of a route's point or a walk's
         # end, within 0.5 m of a point on the way.
         delta = self.target - self.pos
         dist = np.hypot(delta[:, 0], delta[:, 1])
-        last = np.array([
-            self.routes[i] is not None or int(self.index[i]) + 1 >= len(self.paths[i])
-            for i in range(len(self.pos))
-        ])  # fmt: skip
+        last = np.array(
+            [
+                self.routes[i] is not None or int(self.index[i]) + 1 >= len(self.paths[i])
+                for i in range(len(self.pos))
+            ]
+        )
         reach = np.where(last, np.maximum(self.speed * dt, 0.15), 0.5)
         if len(self.pos) > 1 and last.any():
             # Someone already stands at a walker's final point: near it is
@@ -486,20 +529,41 @@ class Agents:
         dist = np.hypot(delta[:, 0], delta[:, 1])
         e = delta / np.maximum(dist, 1e-9)[:, None]
         # Slow down into a final point rather than overshoot it.
-        v0 = np.where(moving, np.minimum(self.speed, np.where(last, dist / cfg.sf_tau, np.inf)), 0.0)
+        v0 = np.where(
+            moving, np.minimum(self.speed, np.where(last, dist / cfg.sf_tau, np.inf)), 0.0
+        )
         force = (v0[:, None] * e - self.vel) / cfg.sf_tau
         kw = dict(lam=cfg.sf_lambda, gamma=cfg.sf_gamma, n=cfg.sf_n, n_prime=cfg.sf_n_prime)
-        force += social_forces(self.pos, self.vel, self.radius, self.pos, self.vel, self.radius,
-                               cfg.sf_strength, same=True, **kw)  # fmt: skip
+        force += social_forces(
+            self.pos,
+            self.vel,
+            self.radius,
+            self.pos,
+            self.vel,
+            self.radius,
+            cfg.sf_strength,
+            same=True,
+            **kw,
+        )
         if self.attentive.any() and cfg.sf_robot_strength > 0:
             a = np.where(self.attentive, cfg.sf_robot_strength, 0.0)[:, None]
-            force += social_forces(self.pos, self.vel, self.radius, robot_xy[None, :],
-                                   robot_vel[None, :], np.array([robot_radius]), a, **kw)  # fmt: skip
+            force += social_forces(
+                self.pos,
+                self.vel,
+                self.radius,
+                robot_xy[None, :],
+                robot_vel[None, :],
+                np.array([robot_radius]),
+                a,
+                **kw,
+            )
         if self._walls_cache is None:
             self._walls_cache = self.walls.nearest(self.pos)
         d_w, n_w = self._walls_cache  # where everyone stands now (from _solid)
         gap = d_w - self.radius
-        force += (cfg.sf_wall_strength * np.exp(-np.maximum(gap, 0.0) / cfg.sf_wall_range))[:, None] * n_w
+        force += (cfg.sf_wall_strength * np.exp(-np.maximum(gap, 0.0) / cfg.sf_wall_range))[
+            :, None
+        ] * n_w
         if self.attentive.any():
             # The robot is also an obstacle: the wall force from its edge.
             rel = self.pos - robot_xy
@@ -572,8 +636,11 @@ class Agents:
             self.best_dist[i] = np.inf
             if self.routes[i] is None:
                 self.at_dest[i] = self.to_dest[i] = -1
-                away = ((*self._robot_xy, self._robot_radius + self.radius[i] - 0.02)
-                        if pressed[i] else None)  # fmt: skip
+                away = (
+                    (*self._robot_xy, self._robot_radius + self.radius[i] - 0.02)
+                    if pressed[i]
+                    else None
+                )
                 self._new_goal(int(i), away)
 
     def _arrived(self, i: int, t: float) -> None:
