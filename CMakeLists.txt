@@ -14,6 +14,16 @@ option(MISSIONPLAN_BUILD_CLI "Build the missionplan-cli binary" ON)
 option(MISSIONPLAN_BUILD_TESTS "Build the C++ unit tests" ON)
 option(MISSIONPLAN_BUILD_BENCHMARKS "Build the C++ benchmark programs in benchmarks/cpp" OFF)
 option(MISSIONPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MISSIONPLAN_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
+
+# The warnings every target of ours is built with (the libraries, the module,
+# the CLI, the tests, the benchmarks); errors with MISSIONPLAN_WERROR.
+function(missionplan_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(MISSIONPLAN_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
 
 if(MISSIONPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -34,7 +44,7 @@ file(GLOB MISSIONPLAN_CORE_SOURCES CONFIGURE_DEPENDS
 add_library(missionplan_core STATIC ${MISSIONPLAN_CORE_SOURCES})
 target_include_directories(missionplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_link_libraries(missionplan_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_options(missionplan_core PRIVATE -Wall -Wextra -Wpedantic)
+missionplan_warnings(missionplan_core)
 target_compile_definitions(missionplan_core PUBLIC MISSIONPLAN_VERSION="${PROJECT_VERSION}")
 
 # ---------------------------------------------------------------------------
@@ -54,7 +64,7 @@ endif()
 file(GLOB MISSIONPLAN_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/geometry/*.cpp)
 add_library(missionplan_geometry STATIC ${MISSIONPLAN_GEOMETRY_SOURCES})
 target_link_libraries(missionplan_geometry PUBLIC missionplan_core PRIVATE ompl::ompl fcl Eigen3::Eigen)
-target_compile_options(missionplan_geometry PRIVATE -Wall -Wextra -Wpedantic)
+missionplan_warnings(missionplan_geometry)
 
 # ---------------------------------------------------------------------------
 if(MISSIONPLAN_BUILD_PYTHON)
@@ -63,6 +73,7 @@ if(MISSIONPLAN_BUILD_PYTHON)
   file(GLOB MISSIONPLAN_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
   pybind11_add_module(_core ${MISSIONPLAN_BINDING_SOURCES})
   target_link_libraries(_core PRIVATE missionplan_core missionplan_geometry)
+  missionplan_warnings(_core)
   install(TARGETS _core LIBRARY DESTINATION missionplan COMPONENT python)
 endif()
 
@@ -71,6 +82,7 @@ if(MISSIONPLAN_BUILD_CLI)
   file(GLOB MISSIONPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/cli/*.cpp)
   add_executable(missionplan-cli ${MISSIONPLAN_CLI_SOURCES})
   target_link_libraries(missionplan-cli PRIVATE missionplan_core CLI11::CLI11)
+  missionplan_warnings(missionplan-cli)
   if(SKBUILD)
     # Into the environment's scripts directory (the venv's bin/), beside `missionplan`.
     install(TARGETS missionplan-cli RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR} COMPONENT python)

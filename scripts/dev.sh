@@ -50,7 +50,7 @@ run_ctest() {
   log "building and running the C++ tests"
   local cm=.venv/bin/cmake
   "$cm" -S . -B build/ctest -G Ninja -DCMAKE_BUILD_TYPE=Release -DMISSIONPLAN_BUILD_PYTHON=OFF \
-    -DCMAKE_MAKE_PROGRAM="$PWD/.venv/bin/ninja" >/dev/null
+    -DMISSIONPLAN_WERROR="${MISSIONPLAN_WERROR:-OFF}" -DCMAKE_MAKE_PROGRAM="$PWD/.venv/bin/ninja" >/dev/null
   "$cm" --build build/ctest -j "$(nproc)"
   .venv/bin/ctest --test-dir build/ctest --output-on-failure -j "$(nproc)"
 }

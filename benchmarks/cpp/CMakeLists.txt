@@ -5,5 +5,5 @@
 foreach(name bench_verifier bench_ga bench_exact)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE missionplan_core)
-  target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
+  missionplan_warnings(${name})
 endforeach()

@@ -8,6 +8,7 @@ foreach(src ${MISSIONPLAN_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE missionplan_core GTest::gtest GTest::gtest_main)
+  missionplan_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 

@@ -11,6 +11,8 @@ import difflib
 import math
 import os
 import re
+from collections.abc import Callable
+from typing import Any
 
 from .. import _core
 from ..errors import InputError
@@ -189,7 +191,8 @@ class _Values:
 
     def integer(self, what: str, minimum: int, maximum: int | None = None) -> int:
         t = self.peek()
-        value = self.number(what)
+        value = self.number(what)  # raises when there is no token
+        assert t is not None
         if not value.is_integer():
             raise self.error(f"expected a whole number ({what}), found '{t.text}'", t.column)
         if value < minimum:
@@ -204,7 +207,8 @@ class _Values:
 
     def positive(self, what: str, allow_zero: bool = False) -> float:
         t = self.peek()
-        value = self.number(what)
+        value = self.number(what)  # raises when there is no token
+        assert t is not None
         if value < 0 or (value == 0 and not allow_zero):
             bound = ">= 0" if allow_zero else "> 0"
             raise self.error(f"{what} must be {bound}, found {t.text}", t.column)
@@ -264,7 +268,7 @@ class _Parser:
         self.boxes: list[Box] = []
         self.polygons: list[Polygon] = []
         self.avoid: list[tuple[str, Location]] = []
-        self.values: dict[str, object] = {}
+        self.values: dict[str, Any] = {}  # entry -> its value (of the entry's own type)
         self.planner = PlannerSettings()
         self.planner_seen: dict[str, Location] = {}
         self.task_lines: list[TaskLine] = []
@@ -481,7 +485,7 @@ class _Parser:
         v.entry = f"site {t.text}"
         v.accept(":")
         point = v.point(f"site {t.text}")
-        options: dict[str, object] = {}
+        options: dict[str, Any] = {}
         while (opt := v.peek()) is not None:
             word = opt.text.lower() if opt.kind == "name" else ""
             if word not in SITE_OPTIONS:
@@ -520,7 +524,8 @@ class _Parser:
             if t.text not in (n for n, _ in self.avoid):
                 self.avoid.append((t.text, v.line.location(t.column)))
             first = False
-            if not v.accept(",") and v.peek() is not None and v.peek().kind != "name":
+            nxt = v.peek()
+            if not v.accept(",") and nxt is not None and nxt.kind != "name":
                 raise v.error(f"expected ',' or another site name, found {v.found()}")
 
     # -- the mission ------------------------------------------------------------
@@ -593,6 +598,7 @@ class _Parser:
             first = self.planner_seen[word]
             raise line.error(col0, f"duplicate '{word}' (first given at line {first.line})", word)
         self.planner_seen[word] = line.location()
+        assert m is not None  # no name: an unknown setting, raised above
         rest = m.end()
         while rest < len(line.text) and line.text[rest].isspace():
             rest += 1
@@ -634,9 +640,10 @@ class _Parser:
                 )
             weights[kind] = v.positive(f"{kind} weight", allow_zero=True)
             if not v.accept(","):
-                if v.peek() is None:
+                nxt = v.peek()
+                if nxt is None:
                     break
-                if v.peek().kind != "name":
+                if nxt.kind != "name":
                     raise v.error(f"expected ',' and another sampler, found {v.found()}")
         if sum(weights.values()) <= 0:
             raise v.error("at least one sampler weight must be positive", v.tokens[0].column)
@@ -700,7 +707,9 @@ class _Parser:
         if "bounds" in self.values:
             bounds = self.values["bounds"]
         else:
+            assert occ_map is not None  # a map or bounds is given (checked above)
             bounds = occ_map.bounds
+        xmin, ymin, xmax, ymax = (float(b) for b in bounds)
 
         (start, start_heading) = self.values["start"]
         warnings, avoid = mission
@@ -711,7 +720,7 @@ class _Parser:
             start_heading=start_heading,
             sites=self.sites,
             mission=self.mission_text,
-            bounds=tuple(float(b) for b in bounds),
+            bounds=(xmin, ymin, xmax, ymax),
             name=self.values["name"][0] if "name" in self.values else None,
             map_path=map_path,
             map=occ_map,
@@ -865,11 +874,21 @@ def _errors_in_other_pieces(scenario, column: int | None) -> list[ScenarioError]
         except MissionSyntaxError as e:
             if "the mission has no task" in e.reason:
                 continue  # a piece of only 'G !a' is fine in the whole mission
-            reason = _COLUMN_RE.sub(lambda m, b=begin: f"column {int(m.group(1)) + b}", e.reason)
+            reason = _COLUMN_RE.sub(_shift_columns(begin), e.reason)
             out.append(_located(scenario, reason, None))
         except InputError:
             continue
     return out
+
+
+def _shift_columns(by: int) -> Callable[[re.Match[str]], str]:
+    """A re.sub replacement: 'column N' of a piece of the mission becomes
+    the column in the whole mission (the piece starts at ``by``)."""
+
+    def shift(m: re.Match[str]) -> str:
+        return f"column {int(m.group(1)) + by}"
+
+    return shift
 
 
 def _located(scenario: Scenario, reason: str, column: int | None) -> ScenarioError:
