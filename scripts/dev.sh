@@ -14,8 +14,14 @@ APT_PACKAGES=(
   libompl-dev libfcl-dev libeigen3-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev
+  chromium chromium-driver
 )
-PY_PACKAGES=(scikit-build-core pybind11 numpy pytest hypothesis cmake ninja pillow pyyaml matplotlib jsonschema rosbags)
+# chromium and chromium-driver: the web page's end-to-end tests (Selenium
+# drives Debian's headless Chromium through /usr/bin/chromedriver). The page's
+# Leaflet and CodeMirror are vendored (scripts/vendor_web.sh refreshes them
+# from libjs-leaflet and libjs-codemirror), so those are not needed here.
+PY_PACKAGES=(scikit-build-core pybind11 numpy pytest hypothesis cmake ninja pillow pyyaml matplotlib jsonschema rosbags
+             starlette uvicorn httpx2 selenium)
 
 log() { printf '== %s\n' "$*" >&2; }
 

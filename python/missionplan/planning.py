@@ -653,39 +653,50 @@ def check_points(scenario: Scenario, ws: _core.Workspace) -> None:
     """The start and every site must be where the robot can stand (and,
     unless avoided, outside keepout regions)."""
     sc = scenario
-    r = sc.robot_radius
     entries = [("the start", "start", sc.start, sc.locations.get("start"))]
     entries += [(f"site {s.name}", f"site {s.name}", s.point, s.location) for s in sc.sites]
-    for what, field_name, (x, y), loc in entries:
-        where = f"{what} at ({x:g}, {y:g})"
-        xmin, ymin, xmax, ymax = ws.bounds
-        if not (xmin + r <= x <= xmax - r and ymin + r <= y <= ymax - r):
-            raise ScenarioError.at(
-                loc,
-                f"{where} is off the map: the robot (radius {r:g} m) must fit in "
-                f"x {xmin:g}..{xmax:g}, y {ymin:g}..{ymax:g}",
-                field_name,
-            )
-        if not ws.is_valid(x, y):
-            if sc.map is not None and sc.map.value_at(x, y) == UNKNOWN:
-                reason = (
-                    f"{where} is on an unknown cell of the map (unknown space is not traversable)"
-                )
-            else:
-                clearance = ws.clearance(x, y)
-                if clearance <= 0:
-                    reason = f"{where} is inside an obstacle"
-                else:
-                    reason = (
-                        f"{where} is too close to an obstacle: clearance {clearance:.2f} m < "
-                        f"robot radius {r:g} m"
-                    )
+    for what, field_name, point, loc in entries:
+        reason = point_problem(sc, ws, what, field_name, point)
+        if reason:
             raise ScenarioError.at(loc, reason, field_name)
-        avoided = field_name.startswith("site ") and field_name[5:] in sc.avoid
-        if not avoided and ws.in_keepout(x, y):
-            raise ScenarioError.at(
-                loc, f"{where} is inside a keepout region of the mask", field_name
-            )
+
+
+def point_problem(
+    scenario: Scenario,
+    ws: _core.Workspace,
+    what: str,
+    field_name: str,
+    point: tuple[float, float],
+) -> str | None:
+    """Why the robot cannot stand at ``point`` (the start, or the site
+    ``field_name`` = ``"site NAME"``): off the map, on an unknown cell,
+    inside an obstacle, too close to one, or inside a keepout region; None
+    when it can. ``what`` names it in the reason (``"site A"``). Shared by
+    :func:`check_points` and the web page (missionplan.web)."""
+    sc = scenario
+    r = sc.robot_radius
+    x, y = point
+    where = f"{what} at ({x:g}, {y:g})"
+    xmin, ymin, xmax, ymax = ws.bounds
+    if not (xmin + r <= x <= xmax - r and ymin + r <= y <= ymax - r):
+        return (
+            f"{where} is off the map: the robot (radius {r:g} m) must fit in "
+            f"x {xmin:g}..{xmax:g}, y {ymin:g}..{ymax:g}"
+        )
+    if not ws.is_valid(x, y):
+        if sc.map is not None and sc.map.value_at(x, y) == UNKNOWN:
+            return f"{where} is on an unknown cell of the map (unknown space is not traversable)"
+        clearance = ws.clearance(x, y)
+        if clearance <= 0:
+            return f"{where} is inside an obstacle"
+        return (
+            f"{where} is too close to an obstacle: clearance {clearance:.2f} m < "
+            f"robot radius {r:g} m"
+        )
+    avoided = field_name.startswith("site ") and field_name[5:] in sc.avoid
+    if not avoided and ws.in_keepout(x, y):
+        return f"{where} is inside a keepout region of the mask"
+    return None
 
 
 def _relocate(sc: Scenario, e: InputError, names: list[str]) -> ScenarioError:

@@ -21,6 +21,7 @@ from . import bench as bench_command
 from . import export as export_command
 from . import generate as generate_command
 from . import plan as plan_command
+from . import serve as serve_command
 from . import simulate as simulate_command
 from . import solve as solve_command
 from . import verify as verify_command
@@ -56,6 +57,7 @@ def build_parser() -> argparse.ArgumentParser:
     plan_command.add_parser(sub)
     export_command.add_parser(sub)
     simulate_command.add_parser(sub)
+    serve_command.add_parser(sub)
     return parser
 
 

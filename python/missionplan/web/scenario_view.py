@@ -1,0 +1,230 @@
+"""What the page shows of a scenario's text: the parser's errors (located, and
+placed in the mission editor when they are in the mission), its warnings,
+the map, the sites and the start with the same position checks as
+``missionplan plan`` (:func:`missionplan.planning.point_problem`), and the
+mission's tasks as the core compiled them."""
+
+from __future__ import annotations
+
+import io
+import math
+import os
+import re
+import threading
+from collections import OrderedDict
+from typing import Any
+
+from ..errors import InputError
+from ..maps import FREE, OCCUPIED, OccupancyMap, load_map
+from ..mission import compile_mission
+from ..planning import RoadmapCache, ScenarioPlanner, build_workspace, point_problem
+from ..scenario import Scenario, ScenarioError, parse_scenario
+from . import edit
+from .files import relative, resolve
+
+__all__ = ["check_text", "load_scenario_text", "map_png", "reach"]
+
+_lock = threading.Lock()
+_maps: OrderedDict[tuple[str, float], OccupancyMap] = OrderedDict()
+_workspaces: OrderedDict[tuple, Any] = OrderedDict()
+_CACHED = 4
+
+
+def _remember(cache: OrderedDict, key: Any, make) -> Any:
+    with _lock:
+        if key in cache:
+            cache.move_to_end(key)
+            return cache[key]
+    value = make()
+    with _lock:
+        cache[key] = value
+        while len(cache) > _CACHED:
+            cache.popitem(last=False)
+    return value
+
+
+def cached_map(full: str) -> OccupancyMap:
+    return _remember(_maps, (full, os.path.getmtime(full)), lambda: load_map(full))
+
+
+def load_scenario_text(text: str, name: str, root: str) -> Scenario:
+    """Parses ``text`` as the scenario file ``name`` (relative to ``root``,
+    which map paths are relative to as well: the scenario's folder)."""
+    if not isinstance(text, str):
+        raise InputError.of("text", "expected the scenario's text")
+    base = os.path.dirname(resolve(root, name, "path"))
+    return parse_scenario(text, name, base_dir=base)
+
+
+def _workspace(sc: Scenario):
+    key = (
+        sc.map_path, os.path.getmtime(sc.map_path) if sc.map_path else 0,
+        sc.keepout_path, os.path.getmtime(sc.keepout_path) if sc.keepout_path else 0,
+        tuple(sc.bounds), sc.robot_radius,
+        tuple((b.xmin, b.ymin, b.xmax, b.ymax) for b in sc.boxes),
+        tuple(p.points for p in sc.polygons),
+    )  # fmt: skip
+    return _remember(_workspaces, key, lambda: build_workspace(sc))
+
+
+def _error(e: ScenarioError, block: edit.MissionBlock | None, name: str) -> dict[str, Any]:
+    d: dict[str, Any] = {
+        "message": str(e),
+        "reason": e.reason,
+        "field": e.field,
+        "line": e.line,
+        "column": e.column,
+    }
+    if block is not None and e.line is not None and e.path == name and e.field == "mission":
+        pos = block.editor_position(e.line, e.column or 1)
+        if pos is not None:
+            d["editor"] = {"line": pos[0], "ch": pos[1]}
+    return d
+
+
+def _map_info(root: str, full: str | None, kind: str) -> dict[str, Any] | None:
+    if not full:
+        return None
+    m = cached_map(full)
+    rel = relative(root, full)
+    return {"path": rel, "kind": kind, "bounds": list(m.bounds), "resolution": m.resolution}
+
+
+def _lenient_map(text: str, name: str, root: str) -> dict[str, Any] | None:
+    """The map named on a ``map:`` line, for drawing while the file has
+    errors (None when it cannot be read)."""
+    m = re.search(r"(?im)^\s*map\s*:\s*([^#\r\n]+?)\s*(?:#.*)?$", text)
+    if not m:
+        return None
+    try:
+        base = os.path.dirname(resolve(root, name, "path"))
+        full = os.path.realpath(os.path.join(base, m.group(1)))
+        resolve(root, relative(root, full))
+        if not os.path.isfile(full):
+            return None
+        return _map_info(root, full, "map")
+    except (InputError, OSError, ValueError):
+        return None
+
+
+def render_tasks(sc: Scenario) -> list[dict[str, Any]]:
+    """The core's tasks: its text of each, the sites it names, and whether
+    it is done with nothing visited."""
+    mission = compile_mission(sc.mission, sc.site_names, sc.avoid)
+    return [
+        {
+            "index": t.index + 1,
+            "text": t.text,
+            "atoms": list(t.atoms),
+            "done_at_once": bool(t.true_on_empty),
+        }
+        for t in mission.tasks
+    ]
+
+
+def check_text(text: str, name: str, root: str) -> dict[str, Any]:
+    """Everything the page draws and lists for the scenario text."""
+    block = edit.mission_block(text)
+    out: dict[str, Any] = {
+        "text": text,
+        "path": name,
+        "preview": edit.preview(text),
+        "mission": None
+        if block is None
+        else {"lines": block.lines, "head_line": block.head_line, "first_line": block.first_line},
+        "errors": [],
+        "warnings": [],
+        "scenario": None,
+        "points": {},
+        "map": None,
+        "keepout": None,
+    }
+    try:
+        sc = load_scenario_text(text, name, root)
+    except ScenarioError as e:
+        errors = getattr(e, "errors", [e])
+        out["errors"] = [_error(x, block, name) for x in errors]
+        if getattr(e, "more", 0):
+            out["errors"].append({"message": f"... and {e.more} more errors (fix these first)"})
+        out["map"] = _lenient_map(text, name, root)
+        return out
+    out["warnings"] = list(sc.warnings)
+    out["map"] = _map_info(root, sc.map_path, "map")
+    out["keepout"] = _map_info(root, sc.keepout_path, "keepout")
+    try:
+        ws = _workspace(sc)
+    except ScenarioError as e:
+        out["errors"] = [_error(e, block, name)]
+        return out
+    points = {"start": point_problem(sc, ws, "the start", "start", sc.start)}
+    for s in sc.sites:
+        points[f"site {s.name}"] = point_problem(sc, ws, f"site {s.name}", f"site {s.name}", s.point)
+    out["points"] = {k: v for k, v in points.items() if v}
+    out["scenario"] = describe(sc)
+    out["scenario"]["tasks"] = render_tasks(sc)
+    return out
+
+
+def _deg(h: float | None) -> float | None:
+    return None if h is None else math.degrees(h)
+
+
+def describe(sc: Scenario) -> dict[str, Any]:
+    """The scenario as JSON for the page (headings in degrees)."""
+    return {
+        "name": sc.name,
+        "bounds": list(sc.bounds),
+        "robot_radius": sc.robot_radius,
+        "start": {"x": sc.start[0], "y": sc.start[1], "heading": _deg(sc.start_heading)},
+        "sites": [
+            {
+                "name": s.name, "x": s.x, "y": s.y, "heading": _deg(s.heading),
+                "avoided": s.name in sc.avoid, "dwell": s.dwell, "action": s.action,
+                "line": s.location.line if s.location else None,
+            }
+            for s in sc.sites
+        ],  # fmt: skip
+        "avoid": list(sc.avoid),
+        "keepout_radius": sc.keepout_radius,
+        "boxes": [[b.xmin, b.ymin, b.xmax, b.ymax] for b in sc.boxes],
+        "polygons": [[list(p) for p in poly.points] for poly in sc.polygons],
+        "mission": sc.mission,
+    }
+
+
+def reach(text: str, name: str, root: str, cache_dir: str | None = None) -> dict[str, Any]:
+    """Whether every site is reachable from the start, decided as ``plan``
+    decides it (the roadmap, then the grid search for a site it misses);
+    the error's words are plan's."""
+    sc = load_scenario_text(text, name, root)
+    planner = ScenarioPlanner(sc, cache=RoadmapCache(cache_dir, enabled=cache_dir is not None))
+    try:
+        _ = planner.costs
+    except ScenarioError as e:
+        return {"reachable": False, "field": e.field, "message": str(e), "reason": e.reason}
+    return {"reachable": True}
+
+
+def map_png(full: str, kind: str) -> bytes:
+    """The occupancy grid as a PNG (free white, occupied black, unknown
+    grey; a keepout mask's marked cells red and the rest transparent), image
+    row 0 at the top as in the map file."""
+    import numpy as np
+    from PIL import Image
+
+    m = cached_map(full)
+    cells = m.cells[::-1]
+
+    if kind == "keepout":
+        rgba = np.zeros((*cells.shape, 4), dtype=np.uint8)
+        rgba[cells == OCCUPIED] = (220, 40, 40, 110)
+        img = Image.fromarray(rgba, "RGBA")
+    else:
+        grey = np.full(cells.shape, 205, dtype=np.uint8)
+        grey[cells == FREE] = 254
+        grey[cells == OCCUPIED] = 30
+        img = Image.fromarray(grey, "L")
+    buf = io.BytesIO()
+    img.save(buf, "PNG")
+    return buf.getvalue()
+
