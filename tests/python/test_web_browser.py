@@ -1,0 +1,236 @@
+"""The web page in a real browser: ``missionplan serve`` started as a user
+starts it, driven in headless Chromium through Selenium (Debian's chromium
+and chromium-driver; nothing is downloaded). Open a scenario, add a site by
+clicking the map, type a mission with an error and see it underlined, fix
+it, plan and check the cost shown is ``missionplan plan``'s, play the
+simulation, save and re-open the file."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("starlette", reason="the web extra is not installed: pip install 'missionplan[web]'")
+pytest.importorskip("uvicorn", reason="the web extra is not installed: pip install 'missionplan[web]'")
+selenium = pytest.importorskip("selenium", reason="selenium is not installed: pip install selenium")
+
+from selenium import webdriver  # noqa: E402
+from selenium.common.exceptions import WebDriverException  # noqa: E402
+from selenium.webdriver.chrome.service import Service  # noqa: E402
+from selenium.webdriver.common.action_chains import ActionChains  # noqa: E402
+from selenium.webdriver.common.by import By  # noqa: E402
+from selenium.webdriver.common.keys import Keys  # noqa: E402
+from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+CHROMEDRIVER = "/usr/bin/chromedriver"
+CHROMIUM = next((p for p in ("/usr/lib/chromium/chromium", "/usr/bin/chromium") if os.path.exists(p)), None)
+
+pytestmark = pytest.mark.skipif(
+    CHROMIUM is None or not os.path.exists(CHROMEDRIVER),
+    reason="no headless browser: apt-get install chromium chromium-driver (scripts/dev.sh does)",
+)
+
+
+@pytest.fixture
+def served(tmp_path):
+    """``missionplan serve office.mission --port 0 --no-browser`` on a copy
+    of the office example; yields (url, folder, env)."""
+    root = tmp_path / "served"
+    root.mkdir()
+    shutil.copytree(EXAMPLES / "maps", root / "maps")
+    shutil.copy(EXAMPLES / "office_mission9.mission", root / "office.mission")
+    env = dict(os.environ, MISSIONPLAN_CACHE_DIR=str(tmp_path / "cache"), PYTHONUNBUFFERED="1")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "missionplan", "serve", str(root / "office.mission"), "--port", "0",
+         "--no-browser"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+    )  # fmt: skip
+    line = proc.stdout.readline()
+    m = re.search(r"at (http://\S+)", line)
+    if not m:
+        proc.kill()
+        proc.communicate()
+        pytest.fail(f"serve printed {line!r}; stderr: {proc.stderr.read()}")
+    try:
+        yield m.group(1), root, env
+    finally:
+        proc.send_signal(2)  # Ctrl-C
+        try:
+            _, err = proc.communicate(timeout=20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.communicate()
+            raise
+        assert proc.returncode == 130 and "Traceback" not in err, err
+        assert err.rstrip().endswith("missionplan: stopped"), err
+
+
+@pytest.fixture
+def browser():
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = CHROMIUM
+    for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
+              "--window-size=1400,900"):  # fmt: skip
+        opts.add_argument(a)
+    try:
+        driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
+    except WebDriverException as e:
+        pytest.skip(f"headless Chromium would not start: {e.msg}")
+    driver.set_script_timeout(30)
+    yield driver
+    driver.quit()
+
+
+def wait_for(driver, check, timeout=60, what="the page"):
+    def cond(_):
+        try:
+            return check()
+        except WebDriverException:
+            return False
+
+    try:
+        return WebDriverWait(driver, timeout, poll_frequency=0.1).until(cond)
+    except Exception:
+        problems = driver.find_element(By.ID, "problems").text
+        pytest.fail(f"timed out waiting for {what}; problems shown: {problems!r}")
+
+
+def labels(driver):
+    """The site labels drawn on the map."""
+    return driver.execute_script(
+        "return [...document.querySelectorAll('.mp-site .label')].map((e) => e.textContent)"
+    )
+
+
+def click_map_at(driver, x, y):
+    """Clicks the map at (x, y) metres."""
+    px = driver.execute_script(
+        "const p = map.latLngToContainerPoint(L.latLng(arguments[1], arguments[0]));"
+        "const s = map.getSize(); return [p.x - s.x / 2, p.y - s.y / 2];", x, y)  # fmt: skip
+    el = driver.find_element(By.ID, "map")
+    ActionChains(driver).move_to_element_with_offset(el, int(px[0]), int(px[1])).click().perform()
+
+
+def type_mission(driver, text):
+    cm = driver.find_element(By.CSS_SELECTOR, "#editor .CodeMirror")
+    chain = ActionChains(driver).click(cm).key_down(Keys.CONTROL).send_keys("a").key_up(Keys.CONTROL)
+    chain.send_keys(Keys.DELETE)
+    for i, line in enumerate(text.split("\n")):
+        if i:
+            chain.send_keys(Keys.ENTER)
+        chain.send_keys(line)
+    chain.perform()
+
+
+def editor_text(driver):
+    return driver.execute_script("return cm.getValue()")
+
+
+def test_open_edit_plan_simulate_save_reopen(served, browser):
+    url, root, env = served
+    d = browser
+    d.get(url)
+    wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
+             what="the scenario to load")  # fmt: skip
+    # the map is in metres: the office map's image spans 0..40 x 0..26
+    b = d.execute_script("const b = layers.image.getBounds(); return [b.getWest(), b.getSouth(), b.getEast(), b.getNorth()]")
+    assert b == pytest.approx([0, 0, 40, 26])
+    before = labels(d)
+    assert "R1" in before and "H" in before
+
+    # add a site by clicking the map (in the west corridor)
+    d.find_element(By.CSS_SELECTOR, "#tools [data-mode=site]").click()
+    click_map_at(d, 6.0, 12.25)
+    wait_for(d, lambda: len(labels(d)) == len(before) + 1, what="the new site")
+    (new,) = set(labels(d)) - set(before)
+    d.find_element(By.CSS_SELECTOR, "#tools [data-mode=select]").click()
+    site = next(s for s in d.execute_script("return S.view.scenario.sites") if s["name"] == new)
+    assert site["x"] == pytest.approx(6.0, abs=0.2) and site["y"] == pytest.approx(12.25, abs=0.2)
+    assert d.execute_script("return S.view.points") == {}
+
+    # a mission with an error: underlined at the unknown site, with the message
+    type_mission(d, "atleast(2, A1, A2, A3) & (R1 | R2)\nC & Q7\nH")
+    mark = wait_for(d, lambda: d.find_element(By.CSS_SELECTOR, ".cm-mp-error"), what="the underline")
+    assert mark.text == "Q7"
+    assert "unknown site 'Q7'" in mark.get_attribute("title")
+    assert "underline" in mark.value_of_css_property("text-decoration-line")
+    assert "unknown site 'Q7'" in d.find_element(By.ID, "mission-errors").text
+    assert d.find_element(By.ID, "plan").get_property("disabled")
+
+    # fixed: the underline goes, the tasks are listed
+    mission = f"atleast(2, A1, A2, A3) & (R1 | R2)\nC & {new}\nH"
+    type_mission(d, mission)
+    wait_for(d, lambda: not d.find_elements(By.CSS_SELECTOR, ".cm-mp-error")
+             and d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes"
+             and len(d.find_elements(By.CSS_SELECTOR, "#tasks li")) >= 3, what="the fix")  # fmt: skip
+    assert new in d.find_element(By.ID, "tasks").text
+
+    # plan with the GA, seed 1
+    d.find_element(By.CSS_SELECTOR, "#solver option[value=ga]").click()
+    seed = d.find_element(By.ID, "seed")
+    seed.clear()
+    seed.send_keys("1")
+    d.find_element(By.ID, "plan").click()
+    total = wait_for(d, lambda: d.find_element(By.ID, "plan-total"), what="the plan")
+    shown = float(total.get_attribute("data-cost"))
+    n_visits = len(d.find_elements(By.CSS_SELECTOR, ".mp-order:not(.previous)"))
+    assert n_visits == len(d.execute_script("return S.plan.visits")) >= 4
+
+    # save, and plan the saved file on the command line: same cost
+    path = d.find_element(By.ID, "save-path")
+    path.clear()
+    path.send_keys("edited.mission")
+    d.find_element(By.ID, "save").click()
+    wait_for(d, lambda: "saved edited.mission" in d.find_element(By.ID, "save-status").text,
+             what="the save")  # fmt: skip
+    saved = (root / "edited.mission").read_text()
+    original = (root / "office.mission").read_text()
+    assert f"site {new}:" in saved and f"C & {new}" in saved
+    assert saved.count("#") == original.count("#")  # the comments are kept
+    out = subprocess.run(
+        [sys.executable, "-m", "missionplan", "plan", str(root / "edited.mission"), "--json",
+         "--solver", "ga", "--seed", "1"],
+        capture_output=True, text=True, env=env, timeout=300,
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    assert shown == pytest.approx(json.loads(out.stdout)["cost"], rel=1e-12)
+
+    # plan again with another seed: both costs shown, the previous one dashed
+    seed.clear()
+    seed.send_keys("2")
+    d.find_element(By.ID, "plan").click()
+    wait_for(d, lambda: "previous plan" in d.find_element(By.ID, "plan-compare").text, what="the comparison")
+    assert d.execute_script("return layers.previous.getLayers().length") > 0
+
+    # simulate and play the run
+    people = d.find_element(By.ID, "people")
+    people.clear()
+    people.send_keys("3")
+    d.find_element(By.ID, "simulate").click()
+    wait_for(d, lambda: d.find_element(By.ID, "player").is_displayed(), timeout=240, what="the run")
+    assert "success" in d.find_element(By.ID, "metrics").text.lower()
+    d.execute_script("document.getElementById('speed').value = '64'")
+    d.find_element(By.ID, "play").click()
+    wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-played") == "yes",
+             timeout=120, what="the playback to end")  # fmt: skip
+    assert d.execute_script("return layers.sim.getLayers().length") >= 4  # cone, robot, heading, trail
+    frames = d.execute_script("return S.run.frames.t.length")
+    assert int(d.find_element(By.ID, "frame").get_attribute("value")) == frames - 1
+
+    # re-open the saved file
+    d.find_element(By.CSS_SELECTOR, "#file-picker option[value='edited.mission']").click()
+    d.find_element(By.ID, "open-file").click()
+    wait_for(d, lambda: d.execute_script("return S.path") == "edited.mission"
+             and d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
+             what="the saved file")  # fmt: skip
+    assert new in labels(d)
+    assert editor_text(d) == mission
