@@ -132,13 +132,14 @@ def run(args: argparse.Namespace) -> int:
             webbrowser.open(url)
         except webbrowser.Error:
             pass
+    interrupted = False
     try:
         server.run(sockets=[sock])
     except KeyboardInterrupt:
-        pass
+        interrupted = True
     finally:
         sock.close()
-    if not server.started:
+    if not (interrupted or server.started):
         print(f"{PROG}: error: the server did not start", file=sys.stderr, flush=True)
         return EXIT_INTERNAL
     print(f"{PROG}: stopped", file=sys.stderr, flush=True)

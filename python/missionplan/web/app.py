@@ -244,8 +244,12 @@ def create_app(
                             headers=headers)  # fmt: skip
         return Response(planned.export(fmt), media_type=media, headers=headers)
 
+    async def favicon(request: Request) -> Response:
+        return Response(status_code=204)
+
     routes = [
         Route("/", index),
+        Route("/favicon.ico", favicon),
         Route("/api/files", guarded(api_files)),
         Route("/api/file", guarded(api_file)),
         Route("/api/check", guarded(api_check), methods=["POST"]),
