@@ -94,6 +94,7 @@ def test_file_gives_the_scenario_checked(client):
     assert v["map"]["path"] == "maps/office.yaml"
     assert v["map"]["bounds"] == pytest.approx([0, 0, 40, 26])
     assert [t["index"] for t in sc["tasks"]] == [1, 2, 3]
+    assert [t["words"] for t in sc["tasks"]] == ["at least 2 of A1, A2, A3 and (R1 or R2)", "C", "H"]
     assert v["points"] == {}
 
 

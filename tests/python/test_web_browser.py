@@ -234,3 +234,34 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
              what="the saved file")  # fmt: skip
     assert new in labels(d)
     assert editor_text(d) == mission
+
+
+def test_a_site_dragged_into_a_wall_is_flagged_with_plans_words(served, browser):
+    url, root, env = served
+    d = browser
+    d.get(url)
+    wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
+             what="the scenario to load")  # fmt: skip
+    marker = next(m for m in d.find_elements(By.CSS_SELECTOR, ".mp-site")
+                  if m.find_element(By.CLASS_NAME, "label").text == "A2")  # fmt: skip
+    # A2 is at (24, 8.6); the corridor's south wall is along y = 11 there (make_office.py)
+    target = d.execute_script(
+        "const a = map.latLngToContainerPoint(L.latLng(8.6, 24));"
+        "const b = map.latLngToContainerPoint(L.latLng(11.0, 24)); return [b.x - a.x, b.y - a.y];")  # fmt: skip
+    ActionChains(d).click_and_hold(marker).move_by_offset(0, -5).move_by_offset(
+        int(target[0]), int(target[1]) + 5).release().perform()  # fmt: skip
+    wait_for(d, lambda: "site A2 at" in d.find_element(By.ID, "problems").text, what="the check")
+    text = d.find_element(By.ID, "problems").text
+    assert re.search(r"site A2 at \([\d.]+, 1[01](\.\d+)?\) is (inside an obstacle|too close to an obstacle)",
+                     text), text  # fmt: skip
+    assert d.find_element(By.ID, "plan").get_property("disabled")
+    assert "bad" in d.execute_script(
+        "return [...document.querySelectorAll('.mp-site')].find((e) => e.textContent === 'A2').className")
+    # plan says the same about the same position
+    sc = d.execute_script("return S.text")
+    (root / "moved.mission").write_text(sc)
+    out = subprocess.run([sys.executable, "-m", "missionplan", "plan", str(root / "moved.mission")],
+                         capture_output=True, text=True, env=env, timeout=300)  # fmt: skip
+    assert out.returncode == 2
+    message = re.search(r"site A2 at .*", text).group(0)
+    assert message in out.stderr

@@ -188,9 +188,9 @@ def create_app(
 
     async def api_reach(request: Request) -> Response:
         body = await _json(request)
-        return JSONResponse(await run_in_threadpool(
-            reach, _text(body), _name(body, default_name), root, cache_dir if use_cache else None
-        ))  # fmt: skip
+        return JSONResponse(
+            await run_in_threadpool(reach, _text(body), _name(body, default_name), root)
+        )
 
     async def api_plan(request: Request) -> Response:
         body = await _json(request)

@@ -108,18 +108,51 @@ def _lenient_map(text: str, name: str, root: str) -> dict[str, Any] | None:
 
 
 def render_tasks(sc: Scenario) -> list[dict[str, Any]]:
-    """The core's tasks: its text of each, the sites it names, and whether
-    it is done with nothing visited."""
+    """The core's tasks: its text of each, the same in words (read off the
+    core's compiled program), the sites it names, and whether it is done
+    with nothing visited."""
     mission = compile_mission(sc.mission, sc.site_names, sc.avoid)
     return [
         {
             "index": t.index + 1,
             "text": t.text,
+            "words": in_words(t.postfix) or t.text,
             "atoms": list(t.atoms),
             "done_at_once": bool(t.true_on_empty),
         }
         for t in mission.tasks
     ]
+
+
+_ATLEAST_RE = re.compile(r"atleast\((\d+),(\d+)\)")
+
+
+def in_words(postfix: str) -> str | None:
+    """A task's compiled program (postfix: sites, ``!``, ``&``, ``|``,
+    ``atleast(k,m)``) in words: ``at least 2 of A1, A2, A3 and (R1 or R2)
+    and not L``; None for a program with anything else."""
+    stack: list[tuple[str, int]] = []  # text, binding (1 or, 2 and, 3 not/atleast, 4 site)
+
+    def wrap(item: tuple[str, int], need: int) -> str:
+        return item[0] if item[1] >= need else f"({item[0]})"
+
+    for tok in postfix.split():
+        if tok == "!" and stack:
+            stack.append((f"not {wrap(stack.pop(), 3)}", 3))
+        elif tok in ("&", "|") and len(stack) >= 2:
+            b, a = stack.pop(), stack.pop()
+            need, word = (2, "and") if tok == "&" else (1, "or")
+            stack.append((f"{wrap(a, need)} {word} {wrap(b, need)}", need))
+        elif (m := _ATLEAST_RE.fullmatch(tok)) and len(stack) >= int(m.group(2)) > 0:
+            k, n = int(m.group(1)), int(m.group(2))
+            args = [wrap(x, 3) for x in stack[-n:]]
+            del stack[-n:]
+            stack.append((f"at least {k} of {', '.join(args)}", 3))
+        elif re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", tok):
+            stack.append((tok, 4))
+        else:
+            return None
+    return stack[0][0] if len(stack) == 1 else None
 
 
 def check_text(text: str, name: str, root: str) -> dict[str, Any]:
@@ -192,12 +225,13 @@ def describe(sc: Scenario) -> dict[str, Any]:
     }
 
 
-def reach(text: str, name: str, root: str, cache_dir: str | None = None) -> dict[str, Any]:
+def reach(text: str, name: str, root: str) -> dict[str, Any]:
     """Whether every site is reachable from the start, decided as ``plan``
     decides it (the roadmap, then the grid search for a site it misses);
-    the error's words are plan's."""
+    the error's words are plan's. The roadmap is not stored in the disk
+    cache (points being dragged would fill it)."""
     sc = load_scenario_text(text, name, root)
-    planner = ScenarioPlanner(sc, cache=RoadmapCache(cache_dir, enabled=cache_dir is not None))
+    planner = ScenarioPlanner(sc, cache=RoadmapCache(enabled=False))
     try:
         _ = planner.costs
     except ScenarioError as e:

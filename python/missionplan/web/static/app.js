@@ -44,7 +44,7 @@ function enqueue(fn) {
 function edit(op) {
   return enqueue(async () => {
     const view = await api("/api/edit", { text: S.text, path: S.path, op });
-    applyView(view, op.kind !== "mission");
+    applyView(view, false);  // the editor keeps what is typed in it
     if (op.kind !== "mission") scheduleReach();
   });
 }
@@ -162,7 +162,7 @@ function drawPoints() {
       S.selected = "start";
       edit({ kind: "start", x: +p.lng.toFixed(3), y: +p.lat.toFixed(3) });
     });
-    m.getElement && layers.points.addLayer(m);
+    layers.points.addLayer(m);
   }
   const done = doneSites();
   for (const s of currentSites()) {
@@ -318,12 +318,12 @@ function showEditor(view, replace) {
   tasks.innerHTML = "";
   if (view.scenario) {
     for (const t of view.scenario.tasks) {
-      const li = addItem(tasks, t.text, "");
-      const note = t.done_at_once ? " (done at once: true with nothing visited)" :
-        ` — sites: ${t.atoms.join(", ")}`;
-      li.appendChild(document.createElement("small")).textContent = note;
+      const li = addItem(tasks, t.words, "");
+      li.title = t.text;
+      if (t.done_at_once) li.appendChild(document.createElement("small")).textContent =
+        " (done at once: true with nothing visited)";
     }
-    if (view.scenario.avoid.length) addItem(tasks, `never: ${view.scenario.avoid.join(", ")} (avoided)`, "").className = "note";
+    if (view.scenario.avoid.length) addItem(tasks, `never, in the whole mission: ${view.scenario.avoid.join(", ")}`, "").className = "note";
   }
 }
 
