@@ -151,6 +151,16 @@ def test_check_reports_mission_errors_in_the_editor(client):
     assert [s["name"] for s in v["preview"]["sites"]] == ["A", "B"]
 
 
+def test_warnings_are_placed_in_the_editor(client):
+    text = ROOM.replace("    B\n", "    B | A & B\n")
+    v = client.post("/api/check", json={"text": text, "path": "room.mission"}).json()
+    assert v["errors"] == []
+    (w,) = v["warnings"]
+    assert "'&' and '|' are mixed without parentheses" in w["reason"]
+    assert w["message"].startswith("room.mission:10:")
+    assert w["editor"]["line"] == 1
+
+
 def test_points_are_checked_with_plans_words(client):
     r = client.post("/api/edit", json={"text": ROOM, "path": "room.mission",
                                        "op": {"kind": "site", "name": "A", "x": 5, "y": 2}})  # fmt: skip
@@ -239,6 +249,34 @@ def test_new_scenario_on_a_map(client):
     assert any(e["field"] == "site" for e in v["errors"])  # no sites yet: it says so
     r = client.post("/api/new", json={"map": "../secret.txt"})
     assert r.status_code == 400 and r.json()["field"] == "map"
+
+
+def test_upload_a_map_then_plan_on_it(client, folder):
+    import base64
+
+    yaml_text = (EXAMPLES / "maps" / "office.yaml").read_text()
+    image = (EXAMPLES / "maps" / "office.pgm").read_bytes()
+    body = {"yaml_name": "floor.yaml", "yaml_text": yaml_text.replace("office.pgm", "floor.pgm"),
+            "image_name": "floor.pgm", "image_base64": base64.b64encode(image).decode()}  # fmt: skip
+    r = client.post("/api/upload-map", json=body)
+    assert r.status_code == 200, r.text
+    v = r.json()
+    assert v["map"]["path"] == "floor.yaml" and v["map"]["bounds"] == pytest.approx([0, 0, 40, 26])
+    assert (folder / "floor.pgm").read_bytes() == image
+    assert "map: floor.yaml" in v["text"]
+    # the same upload again is fine; a different file of that name is refused
+    assert client.post("/api/upload-map", json=body).status_code == 200
+    other = dict(body, image_base64=base64.b64encode(image[:-10] + b"\x7f" * 10).decode())
+    r = client.post("/api/upload-map", json=other)
+    assert r.status_code == 400 and r.json()["field"] == "image_name"
+    # a YAML naming another image, or a broken one, is refused with the map reader's words
+    r = client.post("/api/upload-map", json=dict(body, yaml_name="x.yaml", yaml_text=yaml_text))
+    assert r.status_code == 400 and r.json()["field"] == "yaml_text"
+    assert r.json()["error"].startswith("x.yaml:") and "office.pgm" in r.json()["error"]
+    r = client.post("/api/upload-map", json=dict(body, yaml_name="../x.yaml"))
+    assert r.status_code == 400 and r.json()["field"] == "yaml_name"
+    r = client.post("/api/upload-map", json=dict(body, image_base64="%%%"))
+    assert r.status_code == 400 and r.json()["field"] == "image_base64"
 
 
 def test_exports_of_a_plan(client):

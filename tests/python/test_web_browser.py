@@ -100,6 +100,9 @@ def wait_for(driver, check, timeout=60, what="the page"):
     try:
         return WebDriverWait(driver, timeout, poll_frequency=0.1).until(cond)
     except Exception:
+        shot = os.environ.get("MISSIONPLAN_WEB_SCREENSHOT")
+        if shot:
+            driver.save_screenshot(shot)
         problems = driver.find_element(By.ID, "problems").text
         pytest.fail(f"timed out waiting for {what}; problems shown: {problems!r}")
 
@@ -265,3 +268,42 @@ def test_a_site_dragged_into_a_wall_is_flagged_with_plans_words(served, browser)
     assert out.returncode == 2
     message = re.search(r"site A2 at .*", text).group(0)
     assert message in out.stderr
+
+
+def test_from_an_uploaded_map_to_a_plan(served, browser):
+    """Upload a map (YAML and image), place the start and two sites, type
+    the mission, plan: the whole scenario made on the page."""
+    url, root, env = served
+    d = browser
+    d.get(url)
+    wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
+             what="the scenario to load")  # fmt: skip
+    upload = root.parent / "upload"
+    upload.mkdir()
+    shutil.copy(EXAMPLES / "maps" / "tb3_sandbox.pgm", upload / "sandbox.pgm")
+    yaml = (EXAMPLES / "maps" / "tb3_sandbox.yaml").read_text().replace("tb3_sandbox.pgm", "sandbox.pgm")
+    (upload / "sandbox.yaml").write_text(yaml)
+    field = d.find_element(By.ID, "upload-map")
+    d.execute_script("arguments[0].hidden = false", field)
+    field.send_keys(f"{upload / 'sandbox.yaml'}\n{upload / 'sandbox.pgm'}")
+    wait_for(d, lambda: d.execute_script("return S.view && S.view.map && S.view.map.path") == "sandbox.yaml",
+             what="the uploaded map")  # fmt: skip
+    assert (root / "sandbox.pgm").read_bytes() == (upload / "sandbox.pgm").read_bytes()
+    sandbox = (EXAMPLES / "tb3_sandbox.mission").read_text()
+    start = re.search(r"(?m)^start:\s*([-\d.]+)[ ,]+([-\d.]+)", sandbox)
+    sites = re.findall(r"(?m)^site (\w+):\s*([-\d.]+)[ ,]+([-\d.]+)", sandbox)[:2]
+    d.find_element(By.CSS_SELECTOR, "#tools [data-mode=start]").click()
+    click_map_at(d, float(start.group(1)), float(start.group(2)))
+    d.find_element(By.CSS_SELECTOR, "#tools [data-mode=site]").click()
+    for _, x, y in sites:
+        n = len(labels(d))
+        click_map_at(d, float(x), float(y))
+        wait_for(d, lambda n=n: len(labels(d)) == n + 1, what="a new site")
+    assert labels(d) == ["S1", "S2"]
+    type_mission(d, "S1\nS2")
+    wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes"
+             and not d.find_element(By.ID, "plan").get_property("disabled"), what="a plannable scenario")  # fmt: skip
+    d.find_element(By.ID, "plan").click()
+    total = wait_for(d, lambda: d.find_element(By.ID, "plan-total"), what="the plan")
+    assert float(total.get_attribute("data-cost")) > 0
+    assert d.execute_script("return S.plan.plan") == ["S1", "S2"]

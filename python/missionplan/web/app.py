@@ -30,6 +30,7 @@ from .scenario_view import check_text, load_scenario_text, map_png, reach
 __all__ = ["MAX_BODY_BYTES", "TOKEN_COOKIE", "create_app"]
 
 MAX_BODY_BYTES = 2 * 2**20
+MAX_UPLOAD_BYTES = 24 * 2**20  # an uploaded map (its image, base64) may be larger
 TOKEN_COOKIE = "missionplan_token"
 TOKEN_HEADER = "x-missionplan-token"
 EXPORTS = {
@@ -60,15 +61,16 @@ def _bad(e: InputError | BadRequest, status: int = 400) -> JSONResponse:
     return JSONResponse(body, status_code=status)
 
 
-async def _json(request: Request) -> dict[str, Any]:
+async def _json(request: Request, limit: int = MAX_BODY_BYTES) -> dict[str, Any]:
+    too_big = BadRequest(413, f"request body larger than {limit // 2**20} MiB", "body")
     length = request.headers.get("content-length")
-    if length is not None and length.isdigit() and int(length) > MAX_BODY_BYTES:
-        raise BadRequest(413, f"request body larger than {MAX_BODY_BYTES // 2**20} MiB", "body")
+    if length is not None and length.isdigit() and int(length) > limit:
+        raise too_big
     data = b""
     async for chunk in request.stream():
         data += chunk
-        if len(data) > MAX_BODY_BYTES:
-            raise BadRequest(413, f"request body larger than {MAX_BODY_BYTES // 2**20} MiB", "body")
+        if len(data) > limit:
+            raise too_big
     try:
         body = json.loads(data or b"{}")
     except (ValueError, UnicodeDecodeError) as e:
@@ -156,15 +158,19 @@ def create_app(
 
     async def api_new(request: Request) -> Response:
         body = await _json(request)
-        map_rel = body.get("map")
+        return await api_new_on(body.get("map"), _name(body, "untitled.mission"))
+
+    async def api_new_on(map_rel: Any, name: str) -> Response:
         full = resolve(root, map_rel, "map")
         if not os.path.isfile(full):
             raise InputError.of("map", f"{map_rel}: no such file in the served folder")
         from .scenario_view import cached_map
 
-        m = cached_map(full)
+        try:
+            m = cached_map(full)
+        except InputError as e:
+            raise InputError.of("map", str(e)) from None
         x0, y0, x1, y1 = m.bounds
-        name = _name(body, "untitled.mission")
         base = os.path.dirname(resolve(root, name, "path"))
         rel = os.path.relpath(full, base).replace(os.sep, "/")
         text = (
@@ -175,6 +181,14 @@ def create_app(
             "mission:\n"
         )
         return JSONResponse(await run_in_threadpool(check_text, text, name, root))
+
+    async def api_upload_map(request: Request) -> Response:
+        body = await _json(request, MAX_UPLOAD_BYTES)
+        yaml_rel = await run_in_threadpool(
+            upload_map, root, body.get("yaml_name"), body.get("yaml_text"),
+            body.get("image_name"), body.get("image_base64"),
+        )  # fmt: skip
+        return await api_new_on(yaml_rel, _name(body, "untitled.mission"))
 
     async def api_map_image(request: Request) -> Response:
         rel = request.query_params.get("path")
@@ -256,6 +270,7 @@ def create_app(
         Route("/api/edit", guarded(api_edit), methods=["POST"]),
         Route("/api/new", guarded(api_new), methods=["POST"]),
         Route("/api/map-image", guarded(api_map_image)),
+        Route("/api/upload-map", guarded(api_upload_map), methods=["POST"]),
         Route("/api/reach", guarded(api_reach), methods=["POST"]),
         Route("/api/plan", guarded(api_plan), methods=["POST"]),
         Route("/api/simulate", guarded(api_simulate), methods=["POST"]),
@@ -268,6 +283,49 @@ def create_app(
     app.state.jobs = jobs
     app.state.root = root
     return _Guard(app, token, allowed_hosts)
+
+
+def upload_map(root: str, yaml_name: Any, yaml_text: Any, image_name: Any, image_b64: Any) -> str:
+    """Checks an uploaded map (the YAML text and its image) by reading it as
+    ``missionplan plan`` would, then writes both files into the served
+    folder (never over a different file); returns the YAML's path."""
+    import base64
+    import binascii
+
+    from ..maps import load_map
+
+    for field, name, suffixes in (("yaml_name", yaml_name, (".yaml", ".yml")),
+                                  ("image_name", image_name, (".pgm", ".png", ".bmp", ".jpg", ".jpeg"))):  # fmt: skip
+        if not isinstance(name, str) or os.path.basename(name) != name or not name.endswith(suffixes):
+            raise InputError.of(field, f"expected a file name ending in {' or '.join(suffixes)}, got {name!r}")
+    if not isinstance(yaml_text, str):
+        raise InputError.of("yaml_text", "expected the YAML file's text")
+    try:
+        image = base64.b64decode(image_b64 or "", validate=True)
+    except (binascii.Error, TypeError, ValueError):
+        raise InputError.of("image_base64", "expected the image's bytes in base64") from None
+    with tempfile.TemporaryDirectory() as tmp:
+        with open(os.path.join(tmp, yaml_name), "w", encoding="utf-8") as f:
+            f.write(yaml_text)
+        with open(os.path.join(tmp, image_name), "wb") as f:
+            f.write(image)
+        try:
+            load_map(os.path.join(tmp, yaml_name))
+        except InputError as e:  # MapError: FILE:LINE:COLUMN: reason, named as uploaded
+            message = str(e).replace(os.path.join(tmp, ""), "")
+            raise InputError(message, "yaml_text", message) from None
+    for name, data in ((yaml_name, yaml_text.encode("utf-8")), (image_name, image)):
+        full = resolve(root, name, "yaml_name" if name == yaml_name else "image_name")
+        if os.path.exists(full):
+            with open(full, "rb") as f:
+                if f.read() != data:
+                    raise InputError.of("yaml_name" if name == yaml_name else "image_name",
+                                        f"{name} already exists in the served folder (and differs): "
+                                        "rename the file before uploading it")  # fmt: skip
+    for name, data in ((yaml_name, yaml_text.encode("utf-8")), (image_name, image)):
+        with open(resolve(root, name), "wb") as f:
+            f.write(data)
+    return yaml_name
 
 
 def _bag(planned) -> bytes:

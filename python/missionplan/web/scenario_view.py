@@ -82,6 +82,23 @@ def _error(e: ScenarioError, block: edit.MissionBlock | None, name: str) -> dict
     return d
 
 
+_LOCATED_RE = re.compile(r"(?s)(.*?):(\d+):(\d+): (.*)")
+
+
+def _warning(text: str, block: edit.MissionBlock | None, name: str) -> dict[str, Any]:
+    """A located warning (``FILE:LINE:COLUMN: reason``), placed in the
+    editor when it is in the mission."""
+    d: dict[str, Any] = {"message": text, "reason": text}
+    m = _LOCATED_RE.fullmatch(text)
+    if m and m.group(1) == name:
+        line, column = int(m.group(2)), int(m.group(3))
+        d.update(reason=m.group(4), line=line, column=column)
+        pos = block.editor_position(line, column) if block is not None else None
+        if pos is not None:
+            d["editor"] = {"line": pos[0], "ch": pos[1]}
+    return d
+
+
 def _map_info(root: str, full: str | None, kind: str) -> dict[str, Any] | None:
     if not full:
         return None
@@ -181,7 +198,7 @@ def check_text(text: str, name: str, root: str) -> dict[str, Any]:
             out["errors"].append({"message": f"... and {e.more} more errors (fix these first)"})
         out["map"] = _lenient_map(text, name, root)
         return out
-    out["warnings"] = list(sc.warnings)
+    out["warnings"] = [_warning(w, block, name) for w in sc.warnings]
     out["map"] = _map_info(root, sc.map_path, "map")
     out["keepout"] = _map_info(root, sc.keepout_path, "keepout")
     try:

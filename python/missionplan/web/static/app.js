@@ -75,6 +75,13 @@ map.on("click", (e) => {
   } else if (S.mode === "start") {
     S.selected = "start";
     edit({ kind: "start", x, y });
+  } else if (S.mode === "heading") {
+    const f = S.selected;
+    const item = f === "start" ? currentStart() : currentSites().find((s) => "site " + s.name === f);
+    if (!item) { $("reach").textContent = "heading: select a site or the start first (Select / drag, then click it)"; return; }
+    const heading = +(Math.atan2(y - item.y, x - item.x) * 180 / Math.PI).toFixed(1);
+    if (f === "start") edit({ kind: "start", x: item.x, y: item.y, heading });
+    else edit({ kind: "site", name: item.name, x: item.x, y: item.y, heading });
   } else if (S.mode === "box") {
     if (!S.boxCorner) {
       S.boxCorner = [x, y];
@@ -302,18 +309,21 @@ function showEditor(view, replace) {
   for (let i = 0; i < cm.lineCount(); i++) cm.removeLineClass(i, "background", "cm-mp-error-line");
   const list = $("mission-errors");
   list.innerHTML = "";
-  for (const e of view.errors) {
-    if (!e.editor) continue;
+  const mark = (e, kind) => {
     const line = Math.min(e.editor.line, cm.lineCount() - 1);
     const text = cm.getLine(line) || "";
-    let ch = Math.min(e.editor.ch, Math.max(text.length - 1, 0));
+    const ch = Math.min(e.editor.ch, Math.max(text.length - 1, 0));
     const word = /^[A-Za-z0-9_]+/.exec(text.slice(ch));
     const end = Math.max(ch + (word ? word[0].length : 1), ch + 1);
-    cm.markText({ line, ch }, { line, ch: end }, { className: "cm-mp-error", attributes: { title: e.reason } });
-    cm.addLineClass(line, "background", "cm-mp-error-line");
-    addItem(list, `line ${line + 1}, column ${ch + 1}: ${e.reason}`, "error");
+    cm.markText({ line, ch }, { line, ch: end }, { className: `cm-mp-${kind}`, attributes: { title: e.reason } });
+    if (kind === "error") cm.addLineClass(line, "background", "cm-mp-error-line");
+    addItem(list, `line ${line + 1}, column ${ch + 1}: ${e.reason}`, kind);
+  };
+  for (const e of view.errors) if (e.editor) mark(e, "error");
+  for (const w of view.warnings) {
+    if (w.editor) mark(w, "warning");
+    else addItem(list, w.message, "warning");
   }
-  for (const w of view.warnings) addItem(list, w, "warning");
   const tasks = $("tasks");
   tasks.innerHTML = "";
   if (view.scenario) {
@@ -408,6 +418,30 @@ $("upload").onchange = async (ev) => {
   openView(api("/api/check", { text, path: file.name })).catch((e) => showProblem(e.message));
   ev.target.value = "";
 };
+$("upload-map").onchange = async (ev) => {
+  const files = [...ev.target.files];
+  ev.target.value = "";
+  const yaml = files.find((f) => /\.ya?ml$/i.test(f.name));
+  const image = files.find((f) => !/\.ya?ml$/i.test(f.name));
+  if (!yaml || !image) { showProblem("Upload map: choose the YAML file and its image together"); return; }
+  const dataUrl = await new Promise((ok, fail) => {
+    const r = new FileReader();
+    r.onload = () => ok(r.result);
+    r.onerror = () => fail(r.error);
+    r.readAsDataURL(image);
+  });
+  const body = { yaml_name: yaml.name, yaml_text: await yaml.text(), image_name: image.name,
+                 image_base64: String(dataUrl).split(",", 2)[1] || "", path: "untitled.mission" };
+  try {
+    await openView(api("/api/upload-map", body));
+    const f = await api("/api/files");
+    const sel = $("map-picker");
+    sel.innerHTML = "";
+    for (const p of f.maps) sel.appendChild(new Option(p, p));
+    sel.value = yaml.name;
+  } catch (e) { showProblem(e.message); }
+};
+
 $("save").onclick = () => enqueue(async () => {
   const path = $("save-path").value.trim();
   const view = await api("/api/save", { text: S.text, path });
