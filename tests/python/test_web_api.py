@@ -193,6 +193,19 @@ def test_edit_then_plan_gives_the_same_cost_as_plan_scenario(client, folder):
     assert len(res["legs"][0]["path"]) >= 2
 
 
+def test_a_running_plan_can_be_stopped_keeping_the_best_so_far(client):
+    job = client.post("/api/plan", json={"text": ROOM, "solver": "ga", "generations": 10**7}).json()
+    t0 = time.monotonic()
+    while not client.get(f"/api/jobs/{job['id']}").json()["progress"]:
+        time.sleep(0.02)  # solving
+    r = client.post(f"/api/jobs/{job['id']}/stop")
+    assert r.status_code == 200 and r.json()["stop_requested"] is True
+    j = wait(client, job, timeout=60)
+    assert j["state"] == "done" and time.monotonic() - t0 < 60
+    res = j["result"]
+    assert res["interrupted"] is True and res["valid"] is True and res["plan"] == ["A", "B"]
+
+
 def test_reach_says_unreachable_in_plans_words(client):
     closed = ROOM.replace("box: 4.8 0 5.2 4", "box: 4.8 0 5.2 6")
     r = client.post("/api/reach", json={"text": closed, "path": "room.mission"}).json()
@@ -211,6 +224,7 @@ def test_bad_input_names_the_field(client):
     assert post("/api/plan", {"text": ROOM, "seed": -1})["field"] == "seed"
     assert post("/api/plan", {"text": ROOM, "time_limit": "soon"})["field"] == "time_limit"
     assert post("/api/plan", {"text": ROOM, "time_limit": 0})["field"] == "time_limit"
+    assert post("/api/plan", {"text": ROOM, "generations": 0})["field"] == "generations"
     assert post("/api/plan", {"path": "room.mission"})["field"] == "text"
     assert post("/api/simulate", {"text": ROOM, "people": 10**6})["field"] == "people"
     assert post("/api/edit", {"text": ROOM, "op": {"kind": "fly"}})["field"] == "kind"

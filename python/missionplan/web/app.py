@@ -225,6 +225,11 @@ def create_app(
     async def api_job(request: Request) -> Response:
         return JSONResponse(jobs.get(request.path_params["job"]).to_dict())
 
+    async def api_job_stop(request: Request) -> Response:
+        job = jobs.get(request.path_params["job"])
+        job.stop.set()
+        return JSONResponse(job.to_dict())
+
     async def api_save(request: Request) -> Response:
         body = await _json(request)
         written = write_text(root, body.get("path"), _text(body))
@@ -275,6 +280,7 @@ def create_app(
         Route("/api/plan", guarded(api_plan), methods=["POST"]),
         Route("/api/simulate", guarded(api_simulate), methods=["POST"]),
         Route("/api/jobs/{job}", guarded(api_job)),
+        Route("/api/jobs/{job}/stop", guarded(api_job_stop), methods=["POST"]),
         Route("/api/save", guarded(api_save), methods=["POST"]),
         Route("/api/export", guarded(api_export), methods=["POST"]),
         Mount("/static", app=StaticFiles(directory=str(_STATIC)), name="static"),

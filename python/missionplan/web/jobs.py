@@ -40,12 +40,13 @@ class Job:
     error: dict[str, Any] | None = None
     planned: PlannedMission | None = None
     started: float = field(default_factory=time.monotonic)
+    stop: threading.Event = field(default_factory=threading.Event)
 
     def to_dict(self) -> dict[str, Any]:
         return {
             "id": self.id, "kind": self.kind, "state": self.state, "stage": self.stage,
             "progress": self.progress, "result": self.result, "error": self.error,
-            "elapsed": time.monotonic() - self.started,
+            "elapsed": time.monotonic() - self.started, "stop_requested": self.stop.is_set(),
         }  # fmt: skip
 
 
@@ -83,7 +84,10 @@ def plan_options(body: dict) -> dict[str, Any]:
             raise InputError.of(
                 "time_limit", f"must be more than 0 and at most {MAX_TIME_LIMIT:g} s, got {tl!r}"
             )
-    return {"solver": solver, "seed": seed, "time_limit": time_limit}
+    options = {"solver": solver, "seed": seed, "time_limit": time_limit}
+    if body.get("generations") not in (None, ""):
+        options["generations"] = _int(body, "generations", 150, 1, 10**7)
+    return options
 
 
 def sim_options(body: dict) -> dict[str, Any]:
@@ -160,7 +164,7 @@ class Jobs:
         _ = planner.costs
         job.stage = "solving"
 
-        def progress(p) -> None:
+        def progress(p) -> bool:
             job.progress = {
                 "generation": p.generation,
                 "evaluations": p.evaluations,
@@ -168,6 +172,7 @@ class Jobs:
                 "best_tasks_completed": p.best_tasks_completed,
                 "elapsed": p.elapsed,
             }
+            return not job.stop.is_set()  # False: stop, keeping the best plan so far
 
         return planner.plan(progress=progress, **options)
 
@@ -186,11 +191,14 @@ class Jobs:
 
             def progress(t: float, max_time: float, done: int, total: int) -> None:
                 job.progress = {"t": t, "max_time": max_time, "done": done, "planned": total}
+                if job.stop.is_set():
+                    raise KeyboardInterrupt  # the run ends here, its record so far kept
 
+            solve_kwargs = {k: v for k, v in options.items() if k not in ("solver", "seed")}
             run = simulate(sc, planned=p, people=sim["people"], seed=sim["seed"],
-                           solver=options["solver"], plan_seed=options["seed"],
-                           time_limit=options["time_limit"], baseline=False,
-                           progress=progress, cache=self.planner(sc).cache)  # fmt: skip
+                           solver=options["solver"], plan_seed=options["seed"], baseline=False,
+                           progress=progress, cache=self.planner(sc).cache,
+                           **solve_kwargs)  # fmt: skip
             return {"plan": plan_result(p, options), "run": run_record(run)}
 
         return self.start("simulate", work)

@@ -347,6 +347,11 @@ function addItem(list, text, cls) {
   return li;
 }
 
+function planReady() {
+  const v = S.view;
+  return !!(v && v.scenario) && Object.keys(v.points || {}).length === 0;
+}
+
 function showProblem(msg) {
   const li = addItem($("problems"), msg, "error");
   li.classList.add("transient");
@@ -366,7 +371,7 @@ function applyView(view, replaceEditor) {
   for (const e of view.errors) if (!e.editor) addItem(list, e.message, "error");
   for (const [field, msg] of Object.entries(view.points || {})) addItem(list, msg, "error");
   if (!list.children.length) addItem(list, view.scenario ? "none: the scenario is ready to plan" : "", "");
-  $("plan").disabled = !view.scenario || Object.keys(view.points || {}).length > 0;
+  $("plan").disabled = !planReady();
   document.body.dataset.ready = view.scenario ? "yes" : "no";
   drawPlans();
 }
@@ -462,7 +467,8 @@ async function loadFiles_list() {
 // -- planning ----------------------------------------------------------------------
 
 function planOptions() {
-  return { solver: $("solver").value, seed: $("seed").value.trim(), time_limit: $("time-limit").value.trim() };
+  return { solver: $("solver").value, seed: $("seed").value.trim(), time_limit: $("time-limit").value.trim(),
+           generations: $("generations").value.trim() };
 }
 
 async function poll(job, show) {
@@ -485,19 +491,37 @@ function progressText(j) {
   return s;
 }
 
-$("plan").onclick = () => enqueue(async () => {
+// Plans and runs wait for the edits sent before them, then run beside the
+// editing (which goes on while they do).
+async function runJob(kind, start, body, progressEl) {
+  const stopBtn = $(kind === "plan" ? "plan-stop" : "sim-stop");
+  const job = await api(start, body);
+  stopBtn.hidden = false;
+  stopBtn.onclick = () => api(`/api/jobs/${job.id}/stop`, {}).catch((e) => showProblem(e.message));
+  try {
+    const j = await poll(job, (x) => { progressEl.textContent = progressText(x); });
+    if (j.state === "error") {
+      progressEl.textContent = j.error.message; progressEl.className = "status bad"; return null;
+    }
+    progressEl.className = "status";
+    progressEl.textContent = `${kind === "plan" ? "planned" : "simulated"} in ${j.elapsed.toFixed(2)} s` +
+      (j.stop_requested ? " (stopped: the best found so far)" : "");
+    return j;
+  } finally { stopBtn.hidden = true; }
+}
+
+$("plan").onclick = async () => {
   $("plan").disabled = true;
   try {
-    const job = await api("/api/plan", { text: S.text, path: S.path, ...planOptions() });
-    const j = await poll(job, (x) => { $("plan-progress").textContent = progressText(x); });
-    if (j.state === "error") { $("plan-progress").textContent = j.error.message; $("plan-progress").className = "status bad"; return; }
-    $("plan-progress").className = "status";
-    $("plan-progress").textContent = `planned in ${j.elapsed.toFixed(2)} s`;
+    await S.queue;
+    const text = S.text;
+    const j = await runJob("plan", "/api/plan", { text, path: S.path, ...planOptions() }, $("plan-progress"));
+    if (!j) return;
     if (S.plan) S.previous = S.plan;
-    S.plan = j.result; S.planJob = j.id; S.planText = S.text;
+    S.plan = j.result; S.planJob = j.id; S.planText = text;
     showPlan();
-  } finally { $("plan").disabled = false; }
-});
+  } catch (e) { showProblem(e.message); } finally { $("plan").disabled = !planReady(); }
+};
 
 function fmt(x) { return x === null || x === undefined ? "—" : (+x.toPrecision(6)).toString(); }
 
@@ -564,27 +588,29 @@ function drawPlans() {
 
 // -- simulating ---------------------------------------------------------------------
 
-$("simulate").onclick = () => enqueue(async () => {
+$("simulate").onclick = async () => {
   $("simulate").disabled = true;
   try {
-    const body = { text: S.text, path: S.path, ...planOptions(), people: $("people").value.trim(),
+    await S.queue;
+    const text = S.text;
+    const body = { text, path: S.path, ...planOptions(), people: $("people").value.trim(),
                    sim_seed: $("sim-seed").value.trim() };
-    if (S.planJob && S.planText === S.text) body.job = S.planJob;
-    const job = await api("/api/simulate", body);
-    const j = await poll(job, (x) => { $("sim-progress").textContent = progressText(x); });
-    if (j.state === "error") { $("sim-progress").textContent = j.error.message; $("sim-progress").className = "status bad"; return; }
-    $("sim-progress").className = "status";
-    $("sim-progress").textContent = `simulated in ${j.elapsed.toFixed(1)} s`;
+    if (S.planJob && S.planText === text) body.job = S.planJob;
+    const j = await runJob("simulate", "/api/simulate", body, $("sim-progress"));
+    if (!j) return;
     S.run = j.result.run;
-    if (!S.plan || body.job === undefined) { if (S.plan) S.previous = S.plan; S.plan = j.result.plan; S.planJob = j.id; S.planText = S.text; showPlan(); }
+    if (body.job === undefined) {
+      if (S.plan) S.previous = S.plan;
+      S.plan = j.result.plan; S.planJob = j.id; S.planText = text; showPlan();
+    }
     $("metrics").textContent = S.run.summary;
     $("metrics").dataset.success = String(S.run.metrics.success);
     $("player").hidden = false;
     $("frame").max = S.run.frames.t.length - 1;
     $("frame").value = 0;
     showFrame(0);
-  } finally { $("simulate").disabled = false; }
-});
+  } catch (e) { showProblem(e.message); } finally { $("simulate").disabled = false; }
+};
 
 function doneSites() {
   const r = S.run;
