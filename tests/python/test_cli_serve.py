@@ -25,7 +25,7 @@ needs_web = pytest.mark.skipif(
 
 def test_without_the_web_extra_it_says_how_to_install_it(cli, monkeypatch):
     monkeypatch.setitem(sys.modules, "starlette", None)  # import starlette fails
-    status, out, err = cli("serve", SCENARIO, "--no-browser")
+    status, _, err = cli("serve", SCENARIO, "--no-browser")
     assert status == 2
     assert "pip install 'missionplan[web]'" in err and "starlette" in err
     assert "Traceback" not in err
@@ -34,7 +34,9 @@ def test_without_the_web_extra_it_says_how_to_install_it(cli, monkeypatch):
 def test_a_missing_scenario_is_bad_input(cli, tmp_path):
     status, _, err = cli("serve", tmp_path / "nope.mission", "--no-browser")
     assert status == 2
-    assert err.strip() == f"missionplan: error: {tmp_path / 'nope.mission'}: scenario file not found"
+    assert (
+        err.strip() == f"missionplan: error: {tmp_path / 'nope.mission'}: scenario file not found"
+    )
 
 
 @needs_web
@@ -57,8 +59,9 @@ def test_bad_port_number(cli):
 
 @needs_web
 def test_opens_the_browser_at_the_address_it_prints(cli, monkeypatch):
-    import uvicorn
     import webbrowser
+
+    import uvicorn
 
     opened = []
     monkeypatch.setattr(webbrowser, "open", lambda url: opened.append(url))
@@ -69,7 +72,9 @@ def test_opens_the_browser_at_the_address_it_prints(cli, monkeypatch):
     monkeypatch.setattr(uvicorn.Server, "run", interrupted)
     status, out, err = cli("serve", SCENARIO, "--port", "0")
     assert status == 130 and err.strip() == "missionplan: stopped"
-    (url,) = re.findall(r"at (http://127\.0\.0\.1:\d+/\?file=office_mission9\.mission)$", out, re.M)
+    (url,) = re.findall(
+        r"at (http://127\.0\.0\.1:\d+/\?file=office_mission9\.mission)$", out, re.MULTILINE
+    )
     assert opened == [url]
     assert "token" not in url  # loopback: no token
 

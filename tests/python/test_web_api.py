@@ -12,7 +12,9 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("starlette", reason="the web extra is not installed: pip install 'missionplan[web]'")
+pytest.importorskip(
+    "starlette", reason="the web extra is not installed: pip install 'missionplan[web]'"
+)
 with warnings.catch_warnings():
     # Starlette >= 1.10 wants httpx2 and only warns about httpx.
     warnings.simplefilter("ignore")
@@ -20,8 +22,8 @@ with warnings.catch_warnings():
         "starlette.testclient", reason="Starlette's TestClient needs httpx2 (or httpx)"
     ).TestClient
 
-from missionplan.planning import plan_scenario  # noqa: E402
-from missionplan.web.app import MAX_BODY_BYTES, create_app  # noqa: E402
+from missionplan.planning import plan_scenario
+from missionplan.web.app import MAX_BODY_BYTES, create_app
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
@@ -94,7 +96,11 @@ def test_file_gives_the_scenario_checked(client):
     assert v["map"]["path"] == "maps/office.yaml"
     assert v["map"]["bounds"] == pytest.approx([0, 0, 40, 26])
     assert [t["index"] for t in sc["tasks"]] == [1, 2, 3]
-    assert [t["words"] for t in sc["tasks"]] == ["at least 2 of A1, A2, A3 and (R1 or R2)", "C", "H"]
+    assert [t["words"] for t in sc["tasks"]] == [
+        "at least 2 of A1, A2, A3 and (R1 or R2)",
+        "C",
+        "H",
+    ]
     assert v["points"] == {}
 
 
@@ -113,7 +119,13 @@ def test_map_image_is_a_png_of_the_grid(client):
 
 @pytest.mark.parametrize(
     "path",
-    ["../secret.txt", "maps/../../secret.txt", "/etc/passwd", "..\\secret.txt", "%2e%2e/secret.txt"],
+    [
+        "../secret.txt",
+        "maps/../../secret.txt",
+        "/etc/passwd",
+        "..\\secret.txt",
+        "%2e%2e/secret.txt",
+    ],
 )
 def test_path_traversal_is_refused(client, path):
     for url in ("/api/file", "/api/map-image"):
@@ -166,11 +178,15 @@ def test_points_are_checked_with_plans_words(client):
                                        "op": {"kind": "site", "name": "A", "x": 5, "y": 2}})  # fmt: skip
     v = r.json()
     assert v["points"] == {"site A": "site A at (5, 2) is inside an obstacle"}
-    v = client.post("/api/edit", json={"text": ROOM, "op": {"kind": "site", "name": "A", "x": 4.6, "y": 2}}).json()
+    v = client.post(
+        "/api/edit", json={"text": ROOM, "op": {"kind": "site", "name": "A", "x": 4.6, "y": 2}}
+    ).json()
     assert v["points"]["site A"] == (
         "site A at (4.6, 2) is too close to an obstacle: clearance 0.20 m < robot radius 0.3 m"
     )
-    v = client.post("/api/edit", json={"text": ROOM, "op": {"kind": "start", "x": 9.9, "y": 1}}).json()
+    v = client.post(
+        "/api/edit", json={"text": ROOM, "op": {"kind": "start", "x": 9.9, "y": 1}}
+    ).json()
     assert "the start at (9.9, 1) is off the map" in v["points"]["start"]
 
 
@@ -228,14 +244,21 @@ def test_bad_input_names_the_field(client):
     assert post("/api/plan", {"path": "room.mission"})["field"] == "text"
     assert post("/api/simulate", {"text": ROOM, "people": 10**6})["field"] == "people"
     assert post("/api/edit", {"text": ROOM, "op": {"kind": "fly"}})["field"] == "kind"
-    assert post("/api/edit", {"text": ROOM, "op": {"kind": "site", "name": "A", "x": "left", "y": 1}})["field"] == "x"
+    assert (
+        post("/api/edit", {"text": ROOM, "op": {"kind": "site", "name": "A", "x": "left", "y": 1}})[
+            "field"
+        ]
+        == "x"
+    )
     assert post("/api/edit", {"text": ROOM, "op": "site"})["field"] == "op"
     assert post("/api/export", {"text": ROOM, "format": "pdf"})["field"] == "format"
     assert post("/api/export", {"text": ROOM, "format": "plan"})["field"] == "job"
     assert post("/api/save", {"text": ROOM, "path": "room.txt"})["field"] == "path"
     err = post("/api/plan", {"text": ROOM.replace("robot radius: 0.3", "robot radius: -1")})
     assert err["field"] == "robot radius" and err["error"].startswith("room.mission:3:")
-    r = client.post("/api/check", content=b"{not json", headers={"content-type": "application/json"})
+    r = client.post(
+        "/api/check", content=b"{not json", headers={"content-type": "application/json"}
+    )
     assert r.status_code == 400 and r.json()["field"] == "body"
     r = client.get("/api/jobs/plan-999")
     assert r.status_code == 400 and r.json()["field"] == "job"
@@ -294,7 +317,9 @@ def test_upload_a_map_then_plan_on_it(client, folder):
 
 
 def test_exports_of_a_plan(client):
-    job = client.post("/api/plan", json={"text": ROOM, "path": "room.mission", "solver": "exact"}).json()
+    job = client.post(
+        "/api/plan", json={"text": ROOM, "path": "room.mission", "solver": "exact"}
+    ).json()
     assert wait(client, job)["state"] == "done"
     r = client.post("/api/export", json={"text": ROOM, "path": "room.mission", "format": "problem"})
     assert r.status_code == 200 and json.loads(r.text)["schema"] == "missionplan.problem/1"

@@ -13,26 +13,31 @@ import re
 import shutil
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 
-pytest.importorskip("starlette", reason="the web extra is not installed: pip install 'missionplan[web]'")
-pytest.importorskip("uvicorn", reason="the web extra is not installed: pip install 'missionplan[web]'")
+pytest.importorskip(
+    "starlette", reason="the web extra is not installed: pip install 'missionplan[web]'"
+)
+pytest.importorskip(
+    "uvicorn", reason="the web extra is not installed: pip install 'missionplan[web]'"
+)
 selenium = pytest.importorskip("selenium", reason="selenium is not installed: pip install selenium")
 
-from selenium import webdriver  # noqa: E402
-from selenium.common.exceptions import WebDriverException  # noqa: E402
-from selenium.webdriver.chrome.service import Service  # noqa: E402
-from selenium.webdriver.common.action_chains import ActionChains  # noqa: E402
-from selenium.webdriver.common.by import By  # noqa: E402
-from selenium.webdriver.common.keys import Keys  # noqa: E402
-from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
+from selenium import webdriver
+from selenium.common.exceptions import TimeoutException, WebDriverException
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.support.ui import WebDriverWait
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 CHROMEDRIVER = "/usr/bin/chromedriver"
-CHROMIUM = next((p for p in ("/usr/lib/chromium/chromium", "/usr/bin/chromium") if os.path.exists(p)), None)
+CHROMIUM = next(
+    (p for p in ("/usr/lib/chromium/chromium", "/usr/bin/chromium") if os.path.exists(p)), None
+)
 
 pytestmark = pytest.mark.skipif(
     CHROMIUM is None or not os.path.exists(CHROMEDRIVER),
@@ -99,7 +104,7 @@ def wait_for(driver, check, timeout=60, what="the page"):
 
     try:
         return WebDriverWait(driver, timeout, poll_frequency=0.1).until(cond)
-    except Exception:
+    except TimeoutException:
         shot = os.environ.get("MISSIONPLAN_WEB_SCREENSHOT")
         if shot:
             driver.save_screenshot(shot)
@@ -125,7 +130,9 @@ def click_map_at(driver, x, y):
 
 def type_mission(driver, text):
     cm = driver.find_element(By.CSS_SELECTOR, "#editor .CodeMirror")
-    chain = ActionChains(driver).click(cm).key_down(Keys.CONTROL).send_keys("a").key_up(Keys.CONTROL)
+    chain = (
+        ActionChains(driver).click(cm).key_down(Keys.CONTROL).send_keys("a").key_up(Keys.CONTROL)
+    )
     chain.send_keys(Keys.DELETE)
     for i, line in enumerate(text.split("\n")):
         if i:
@@ -145,7 +152,9 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
     wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
              what="the scenario to load")  # fmt: skip
     # the map is in metres: the office map's image spans 0..40 x 0..26
-    b = d.execute_script("const b = layers.image.getBounds(); return [b.getWest(), b.getSouth(), b.getEast(), b.getNorth()]")
+    b = d.execute_script(
+        "const b = layers.image.getBounds(); return [b.getWest(), b.getSouth(), b.getEast(), b.getNorth()]"
+    )
     assert b == pytest.approx([0, 0, 40, 26])
     before = labels(d)
     assert "R1" in before and "H" in before
@@ -162,7 +171,9 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
 
     # a mission with an error: underlined at the unknown site, with the message
     type_mission(d, "atleast(2, A1, A2, A3) & (R1 | R2)\nC & Q7\nH")
-    mark = wait_for(d, lambda: d.find_element(By.CSS_SELECTOR, ".cm-mp-error"), what="the underline")
+    mark = wait_for(
+        d, lambda: d.find_element(By.CSS_SELECTOR, ".cm-mp-error"), what="the underline"
+    )
     assert mark.text == "Q7"
     assert "unknown site 'Q7'" in mark.get_attribute("title")
     assert "underline" in mark.value_of_css_property("text-decoration-line")
@@ -202,7 +213,7 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
     out = subprocess.run(
         [sys.executable, "-m", "missionplan", "plan", str(root / "edited.mission"), "--json",
          "--solver", "ga", "--seed", "1"],
-        capture_output=True, text=True, env=env, timeout=300,
+        capture_output=True, text=True, env=env, timeout=300, check=False,
     )  # fmt: skip
     assert out.returncode == 0, out.stderr
     assert shown == pytest.approx(json.loads(out.stdout)["cost"], rel=1e-12)
@@ -211,7 +222,11 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
     seed.clear()
     seed.send_keys("2")
     d.find_element(By.ID, "plan").click()
-    wait_for(d, lambda: "previous plan" in d.find_element(By.ID, "plan-compare").text, what="the comparison")
+    wait_for(
+        d,
+        lambda: "previous plan" in d.find_element(By.ID, "plan-compare").text,
+        what="the comparison",
+    )
     assert d.execute_script("return layers.previous.getLayers().length") > 0
 
     # simulate and play the run
@@ -225,7 +240,9 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
     d.find_element(By.ID, "play").click()
     wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-played") == "yes",
              timeout=120, what="the playback to end")  # fmt: skip
-    assert d.execute_script("return layers.sim.getLayers().length") >= 4  # cone, robot, heading, trail
+    assert (
+        d.execute_script("return layers.sim.getLayers().length") >= 4
+    )  # cone, robot, heading, trail
     frames = d.execute_script("return S.run.frames.t.length")
     assert int(d.find_element(By.ID, "frame").get_attribute("value")) == frames - 1
 
@@ -259,12 +276,13 @@ def test_a_site_dragged_into_a_wall_is_flagged_with_plans_words(served, browser)
                      text), text  # fmt: skip
     assert d.find_element(By.ID, "plan").get_property("disabled")
     assert "bad" in d.execute_script(
-        "return [...document.querySelectorAll('.mp-site')].find((e) => e.textContent === 'A2').className")
+        "return [...document.querySelectorAll('.mp-site')].find((e) => e.textContent === 'A2').className"
+    )
     # plan says the same about the same position
     sc = d.execute_script("return S.text")
     (root / "moved.mission").write_text(sc)
     out = subprocess.run([sys.executable, "-m", "missionplan", "plan", str(root / "moved.mission")],
-                         capture_output=True, text=True, env=env, timeout=300)  # fmt: skip
+                         capture_output=True, text=True, env=env, timeout=300, check=False)  # fmt: skip
     assert out.returncode == 2
     message = re.search(r"site A2 at .*", text).group(0)
     assert message in out.stderr
@@ -273,7 +291,7 @@ def test_a_site_dragged_into_a_wall_is_flagged_with_plans_words(served, browser)
 def test_from_an_uploaded_map_to_a_plan(served, browser):
     """Upload a map (YAML and image), place the start and two sites, type
     the mission, plan: the whole scenario made on the page."""
-    url, root, env = served
+    url, root, _env = served
     d = browser
     d.get(url)
     wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
@@ -281,7 +299,11 @@ def test_from_an_uploaded_map_to_a_plan(served, browser):
     upload = root.parent / "upload"
     upload.mkdir()
     shutil.copy(EXAMPLES / "maps" / "tb3_sandbox.pgm", upload / "sandbox.pgm")
-    yaml = (EXAMPLES / "maps" / "tb3_sandbox.yaml").read_text().replace("tb3_sandbox.pgm", "sandbox.pgm")
+    yaml = (
+        (EXAMPLES / "maps" / "tb3_sandbox.yaml")
+        .read_text()
+        .replace("tb3_sandbox.pgm", "sandbox.pgm")
+    )
     (upload / "sandbox.yaml").write_text(yaml)
     field = d.find_element(By.ID, "upload-map")
     d.execute_script("arguments[0].hidden = false", field)

@@ -7,7 +7,6 @@ import math
 from pathlib import Path
 
 import pytest
-
 from missionplan.errors import InputError
 from missionplan.scenario import parse_scenario
 from missionplan.web import edit

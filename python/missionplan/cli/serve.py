@@ -43,7 +43,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    "address requires the token printed in the page's address")  # fmt: skip
     p.add_argument("--no-browser", action="store_true", help="do not open the browser")
     p.add_argument("--cache-dir", metavar="DIR", help="roadmap cache (as for plan)")
-    p.add_argument("--no-cache", action="store_true", help="build roadmaps afresh, do not store them")
+    p.add_argument(
+        "--no-cache", action="store_true", help="build roadmaps afresh, do not store them"
+    )
     p.set_defaults(run=run)
 
 
@@ -126,7 +128,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"{PROG}: listening beyond this machine: every request needs the token in that "
               "address", flush=True)  # fmt: skip
     print(f"{PROG}: press Ctrl-C to stop", flush=True)
-    server = uvicorn.Server(uvicorn.Config(app, log_level="warning", access_log=False, lifespan="off"))
+    server = uvicorn.Server(
+        uvicorn.Config(app, log_level="warning", access_log=False, lifespan="off")
+    )
     if not args.no_browser:
         try:
             webbrowser.open(url)

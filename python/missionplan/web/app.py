@@ -15,8 +15,8 @@ from importlib import resources
 from typing import Any
 
 from starlette.applications import Starlette
-from starlette.requests import Request
 from starlette.concurrency import run_in_threadpool
+from starlette.requests import Request
 from starlette.responses import JSONResponse, Response
 from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
@@ -154,7 +154,9 @@ def create_app(
         if not isinstance(op, dict):
             raise InputError.of("op", "expected the edit as an object with a 'kind'")
         text = apply_edit(text, op)
-        return JSONResponse(await run_in_threadpool(check_text, text, _name(body, default_name), root))
+        return JSONResponse(
+            await run_in_threadpool(check_text, text, _name(body, default_name), root)
+        )
 
     async def api_new(request: Request) -> Response:
         body = await _json(request)
@@ -245,6 +247,7 @@ def create_app(
         stem = os.path.splitext(os.path.basename(_name(body, default_name)))[0] or "scenario"
         headers = {"content-disposition": f'attachment; filename="{stem}_{filename}"'}
         if fmt == "problem":
+
             def problem() -> str:
                 return jobs.planner(scenario_of(body)).problem.to_json() + "\n"
 
@@ -302,8 +305,14 @@ def upload_map(root: str, yaml_name: Any, yaml_text: Any, image_name: Any, image
 
     for field, name, suffixes in (("yaml_name", yaml_name, (".yaml", ".yml")),
                                   ("image_name", image_name, (".pgm", ".png", ".bmp", ".jpg", ".jpeg"))):  # fmt: skip
-        if not isinstance(name, str) or os.path.basename(name) != name or not name.endswith(suffixes):
-            raise InputError.of(field, f"expected a file name ending in {' or '.join(suffixes)}, got {name!r}")
+        if (
+            not isinstance(name, str)
+            or os.path.basename(name) != name
+            or not name.endswith(suffixes)
+        ):
+            raise InputError.of(
+                field, f"expected a file name ending in {' or '.join(suffixes)}, got {name!r}"
+            )
     if not isinstance(yaml_text, str):
         raise InputError.of("yaml_text", "expected the YAML file's text")
     try:
@@ -432,4 +441,3 @@ async def _send(send, status: int, message: str) -> None:
                 "headers": [(b"content-type", b"application/json"),
                             (b"content-length", str(len(body)).encode())]})  # fmt: skip
     await send({"type": "http.response.body", "body": body})
-

@@ -40,9 +40,8 @@ _AVOID_RE = re.compile(r"(?i)avoid\b\s*:?")
 _BOX_RE = re.compile(r"(?i)box\b\s*:?")
 _MISSION_RE = re.compile(r"(?i)mission\b\s*:?")
 _HEADING_RE = re.compile(r"(?i)\bheading\s+[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?")
-_POINT_RE = re.compile(
-    r"\s*\(?\s*(%s)\s*,?\s*(%s)\s*\)?" % (NUMBER_RE.pattern, NUMBER_RE.pattern)
-)
+_N = NUMBER_RE.pattern
+_POINT_RE = re.compile(rf"\s*\(?\s*({_N})\s*,?\s*({_N})\s*\)?")
 
 
 def num(v: float) -> str:
@@ -59,7 +58,8 @@ def _deg(radians: float) -> str:
 def _check_name(name: str) -> None:
     if not NAME_RE.fullmatch(name or ""):
         raise InputError.of(
-            "name", f"{name!r} is not a site name (letters, digits and '_', not starting with a digit)"
+            "name",
+            f"{name!r} is not a site name (letters, digits and '_', not starting with a digit)",
         )
 
 
@@ -281,9 +281,13 @@ def add_box(text: str, xmin: float, ymin: float, xmax: float, ymax: float) -> st
     x0, x1 = sorted((v[0], v[2]))
     y0, y1 = sorted((v[1], v[3]))
     if x1 - x0 <= 0 or y1 - y0 <= 0:
-        raise InputError.of("box", "a box needs a width and a height (drag from one corner to the other)")
+        raise InputError.of(
+            "box", "a box needs a width and a height (drag from one corner to the other)"
+        )
     t = _Text(text)
-    t.append_entry(f"box: {num(x0)} {num(y0)} {num(x1)} {num(y1)}", t.find(_BOX_RE) or t.find(_SITE_RE))
+    t.append_entry(
+        f"box: {num(x0)} {num(y0)} {num(x1)} {num(y1)}", t.find(_BOX_RE) or t.find(_SITE_RE)
+    )
     return t.text()
 
 

@@ -20,7 +20,7 @@ from ..errors import InputError
 from ..planning import PlannedMission, RoadmapCache, ScenarioPlanner
 from ..scenario import Scenario
 
-__all__ = ["Job", "Jobs", "SOLVERS", "plan_options", "sim_options"]
+__all__ = ["SOLVERS", "Job", "Jobs", "plan_options", "sim_options"]
 
 SOLVERS = ("auto", "ga", "exact", "ucs")
 MAX_TIME_LIMIT = 600.0
@@ -138,7 +138,7 @@ class Jobs:
                 job.error = {"message": str(e), "field": getattr(e, "field", ""),
                              "line": getattr(e, "line", None)}  # fmt: skip
                 job.state = "error"
-            except Exception as e:  # a bug: say so on the page, as the CLI would
+            except Exception as e:  # noqa: BLE001 - a bug: say so on the page, as the CLI would
                 job.error = {"message": f"internal error: {type(e).__name__}: {e}",
                              "traceback": traceback.format_exc()}  # fmt: skip
                 job.state = "error"

@@ -208,7 +208,9 @@ def check_text(text: str, name: str, root: str) -> dict[str, Any]:
         return out
     points = {"start": point_problem(sc, ws, "the start", "start", sc.start)}
     for s in sc.sites:
-        points[f"site {s.name}"] = point_problem(sc, ws, f"site {s.name}", f"site {s.name}", s.point)
+        points[f"site {s.name}"] = point_problem(
+            sc, ws, f"site {s.name}", f"site {s.name}", s.point
+        )
     out["points"] = {k: v for k, v in points.items() if v}
     out["scenario"] = describe(sc)
     out["scenario"]["tasks"] = render_tasks(sc)
@@ -228,12 +230,17 @@ def describe(sc: Scenario) -> dict[str, Any]:
         "start": {"x": sc.start[0], "y": sc.start[1], "heading": _deg(sc.start_heading)},
         "sites": [
             {
-                "name": s.name, "x": s.x, "y": s.y, "heading": _deg(s.heading),
-                "avoided": s.name in sc.avoid, "dwell": s.dwell, "action": s.action,
+                "name": s.name,
+                "x": s.x,
+                "y": s.y,
+                "heading": _deg(s.heading),
+                "avoided": s.name in sc.avoid,
+                "dwell": s.dwell,
+                "action": s.action,
                 "line": s.location.line if s.location else None,
             }
             for s in sc.sites
-        ],  # fmt: skip
+        ],
         "avoid": list(sc.avoid),
         "keepout_radius": sc.keepout_radius,
         "boxes": [[b.xmin, b.ymin, b.xmax, b.ymax] for b in sc.boxes],
@@ -278,4 +285,3 @@ def map_png(full: str, kind: str) -> bytes:
     buf = io.BytesIO()
     img.save(buf, "PNG")
     return buf.getvalue()
-
