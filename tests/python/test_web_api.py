@@ -137,6 +137,17 @@ def test_path_traversal_is_refused(client, path):
     assert r.status_code == 400
 
 
+def test_a_map_outside_the_folder_is_not_read(client, folder):
+    text = ROOM.replace("bounds: 0 0 10 6", "map: ../secret.txt")
+    v = client.post("/api/check", json={"text": text, "path": "room.mission"}).json()
+    (err,) = v["errors"]
+    assert err["field"] == "map" and err["line"] == 2 and err["column"] == 6
+    assert "outside the served folder" in err["message"] and "not yours" not in json.dumps(v)
+    text = ROOM.replace("bounds: 0 0 10 6", "map: /etc/hostname")
+    r = client.post("/api/plan", json={"text": text, "path": "room.mission"})
+    assert r.status_code == 400 and r.json()["field"] == "map"
+
+
 def test_symlink_out_of_the_folder_is_refused(client, folder):
     (folder / "link.mission").symlink_to(folder.parent / "secret.txt")
     r = client.get("/api/file", params={"path": "link.mission"})

@@ -53,7 +53,33 @@ def load_scenario_text(text: str, name: str, root: str) -> Scenario:
     if not isinstance(text, str):
         raise InputError.of("text", "expected the scenario's text")
     base = os.path.dirname(resolve(root, name, "path"))
+    _check_map_paths(text, name, base, root)
     return parse_scenario(text, name, base_dir=base)
+
+
+_MAP_LINE_RE = re.compile(r"(?i)(map|keepout)\s*:?\s*(?!name\b)(\S.*)")
+
+
+def _check_map_paths(text: str, name: str, base: str, root: str) -> None:
+    """The ``map:`` and ``keepout:`` files must be inside the served folder
+    (the page reads nothing else): a ScenarioError at the line otherwise,
+    before the parser opens them."""
+    from ..scenario.lexer import split_lines
+
+    for ln in split_lines(text, name):
+        m = _MAP_LINE_RE.fullmatch(ln.text)
+        if not m or ln.text.lower().startswith("map name"):
+            continue
+        value = m.group(2).strip()
+        full = os.path.realpath(os.path.join(base, value))
+        real_root = os.path.realpath(root)
+        if os.path.commonpath([real_root, full]) != real_root:
+            raise ScenarioError.at(
+                ln.location(ln.indent + 1 + m.start(2)),
+                f"{value} is outside the served folder ({real_root}): the page reads maps only "
+                "from there (serve a folder that holds both)",
+                m.group(1).lower(),
+            )
 
 
 def _workspace(sc: Scenario):
