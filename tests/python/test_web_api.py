@@ -184,6 +184,19 @@ def test_warnings_are_placed_in_the_editor(client):
     assert w["editor"]["line"] == 1
 
 
+def test_renaming_a_site_renames_it_in_the_mission(client):
+    text = ROOM.replace("    B\n", "    B | (A & !B)   # B again\n")
+    op = {"kind": "site", "name": "B", "new_name": "Dock", "x": 8, "y": 1}
+    v = client.post("/api/edit", json={"text": text, "path": "room.mission", "op": op}).json()
+    assert v["errors"] == [] and v["scenario"]["mission"] == "A ; Dock | (A & !Dock)"
+    assert "# B again" in v["text"] and "site Dock: 8 1 heading 180" in v["text"]
+    # a site called like an operator is renamed only where it is the site
+    text = ROOM.replace("site A:", "site G:").replace("    A\n", "    G & !B\n")
+    op = {"kind": "site", "name": "G", "new_name": "Gate", "x": 2, "y": 4}
+    v = client.post("/api/edit", json={"text": text, "path": "room.mission", "op": op}).json()
+    assert v["errors"] == [] and v["scenario"]["mission"].startswith("Gate & !B")
+
+
 def test_points_are_checked_with_plans_words(client):
     r = client.post("/api/edit", json={"text": ROOM, "path": "room.mission",
                                        "op": {"kind": "site", "name": "A", "x": 5, "y": 2}})  # fmt: skip

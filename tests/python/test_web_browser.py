@@ -329,3 +329,58 @@ def test_from_an_uploaded_map_to_a_plan(served, browser):
     total = wait_for(d, lambda: d.find_element(By.ID, "plan-total"), what="the plan")
     assert float(total.get_attribute("data-cost")) > 0
     assert d.execute_script("return S.plan.plan") == ["S1", "S2"]
+
+
+def test_rename_avoid_delete_and_draw_a_box(served, browser):
+    url, _root, _env = served
+    d = browser
+    d.get(url)
+
+    def ready():
+        return d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes"
+
+    def text():
+        return d.execute_script("return S.text")
+
+    wait_for(d, ready, what="the scenario to load")
+
+    def click_site(name):
+        d.execute_script(
+            "[...document.querySelectorAll('.mp-site')].find((e) => "
+            "e.querySelector('.label').textContent === arguments[0]).querySelector('.dot').click()",
+            name,
+        )
+
+    # rename A2 in the inspector: the mission follows
+    click_site("A2")
+    name = d.find_element(By.ID, "site-name")
+    name.clear()
+    name.send_keys("Desk")
+    d.find_element(By.ID, "site-apply").click()
+    wait_for(
+        d, lambda: "Desk" in labels(d) and "A2" not in labels(d) and ready(), what="the rename"
+    )
+    assert "atleast(2, A1, Desk, A3)" in editor_text(d)
+    assert "site Desk: 24 8.6" in text()
+
+    # mark M1 avoided: it joins the avoid line (after L)
+    click_site("M1")
+    d.find_element(By.ID, "site-avoided").click()
+    d.find_element(By.ID, "site-apply").click()
+    wait_for(d, lambda: re.search(r"(?m)^avoid: L, M1", text()), what="the avoid line")
+    assert "M1" in d.execute_script("return S.view.scenario.avoid")
+
+    # delete S1
+    click_site("S1")
+    d.find_element(By.ID, "site-delete").click()
+    wait_for(d, lambda: "S1" not in labels(d), what="the deletion")
+    assert "site S1:" not in text()
+
+    # draw a box (keep-out rectangle) across the west corridor
+    d.find_element(By.CSS_SELECTOR, "#tools [data-mode=box]").click()
+    click_map_at(d, 8.0, 11.5)
+    click_map_at(d, 8.5, 13.0)
+    wait_for(d, lambda: re.search(r"(?m)^box: ", text()), what="the box")
+    (box,) = d.execute_script("return S.view.scenario.boxes")
+    assert box == pytest.approx([8, 11.5, 8.5, 13], abs=0.1)
+    assert d.execute_script("return layers.boxes.getLayers().length") == 1

@@ -25,7 +25,7 @@ from ..errors import InputError
 from . import edit
 from .files import list_files, read_text, relative, resolve, write_text
 from .jobs import Jobs, plan_options, sim_options
-from .scenario_view import check_text, load_scenario_text, map_png, reach
+from .scenario_view import check_text, load_scenario_text, map_png, reach, rename_site
 
 __all__ = ["MAX_BODY_BYTES", "TOKEN_COOKIE", "create_app"]
 
@@ -153,7 +153,13 @@ def create_app(
         op = body.get("op")
         if not isinstance(op, dict):
             raise InputError.of("op", "expected the edit as an object with a 'kind'")
-        text = apply_edit(text, op)
+        if op.get("kind") == "site" and op.get("new_name") and op.get("new_name") != op.get("name"):
+            text = await run_in_threadpool(
+                rename_site, text, _name(body, default_name), root, op.get("name"),
+                op.get("new_name"), op.get("x"), op.get("y"), _heading(op.get("heading", True)),
+            )  # fmt: skip
+        else:
+            text = apply_edit(text, op)
         return JSONResponse(
             await run_in_threadpool(check_text, text, _name(body, default_name), root)
         )

@@ -406,6 +406,35 @@ def set_mission(text: str, lines: list[str]) -> tuple[str, MissionBlock]:
     return out, nb
 
 
+def rename_in_mission(text: str, old: str, new: str) -> str:
+    """The text with the site name ``old`` written ``new`` wherever it
+    stands as a whole word in the mission's lines (not in their comments).
+    The caller checks that the mission still means the same
+    (:func:`missionplan.web.scenario_view.rename_site`)."""
+    _check_name(old)
+    _check_name(new)
+    block = mission_block(text)
+    if block is None:
+        return text
+    t = _Text(text)
+    word = re.compile(rf"(?<![A-Za-z0-9_]){re.escape(old)}(?![A-Za-z0-9_])")
+    first = block.head_line
+    last = block.last_line if not block.inline else block.head_line
+    for number in range(first, last + 1):
+        raw = t.raw[number - 1]
+        body, hash_, comment = raw.partition("#")
+        if number == block.head_line and not block.inline:
+            continue
+        if number == block.head_line:
+            m = _MISSION_RE.match(body.lstrip())
+            cut = len(body) - len(body.lstrip()) + (m.end() if m else 0)
+            body = body[:cut] + word.sub(new, body[cut:])
+        else:
+            body = word.sub(new, body)
+        t.raw[number - 1] = body + hash_ + comment
+    return t.text()
+
+
 def preview(text: str) -> dict[str, object]:
     """Where the start and the sites are, read leniently for drawing while
     the file does not parse (its errors are shown beside): the start's and

@@ -275,6 +275,37 @@ def describe(sc: Scenario) -> dict[str, Any]:
     }
 
 
+def rename_site(text: str, name: str, root: str, old: str, new: str, x, y, heading) -> str:
+    """Renames site ``old`` (and moves it, as :func:`edit.set_site`), and
+    renames it in the mission too when the result compiles to the same
+    tasks with the new name (checked with the core's compiled programs);
+    otherwise the mission is left as it was and its error shows."""
+    renamed = edit.set_site(text, old, x, y, heading, new)
+    try:
+        before = load_scenario_text(text, name, root)
+    except (ScenarioError, InputError):
+        return renamed
+    candidate = edit.rename_in_mission(renamed, old, new)
+    try:
+        after = load_scenario_text(candidate, name, root)
+    except (ScenarioError, InputError):
+        return renamed
+
+    def programs(sc: Scenario, swap: bool) -> list[str]:
+        tasks = compile_mission(sc.mission, sc.site_names, sc.avoid).tasks
+        out = []
+        for t in tasks:
+            toks = t.postfix.split()
+            out.append(" ".join(new if swap and tok == old else tok for tok in toks))
+        return out
+
+    if programs(before, True) == programs(after, False) and [
+        new if a == old else a for a in before.avoid
+    ] == list(after.avoid):
+        return candidate
+    return renamed
+
+
 def reach(text: str, name: str, root: str) -> dict[str, Any]:
     """Whether every site is reachable from the start, decided as ``plan``
     decides it (the roadmap, then the grid search for a site it misses);

@@ -44,7 +44,10 @@ function enqueue(fn) {
 function edit(op) {
   return enqueue(async () => {
     const view = await api("/api/edit", { text: S.text, path: S.path, op });
-    applyView(view, false);  // the editor keeps what is typed in it
+    // The editor keeps what is typed in it; a rename may change the mission
+    // (the server renames the site there too), which is then shown.
+    const lines = view.mission ? view.mission.lines.join("\n") : "";
+    applyView(view, op.kind !== "mission" && missionTimer === null && cm.getValue() !== lines);
     if (op.kind !== "mission") scheduleReach();
   });
 }
@@ -295,7 +298,10 @@ let missionTimer = null;
 cm.on("change", () => {
   if (S.editorBusy) return;
   clearTimeout(missionTimer);
-  missionTimer = setTimeout(() => edit({ kind: "mission", lines: cm.getValue().split("\n") }), 250);
+  missionTimer = setTimeout(() => {
+    missionTimer = null;
+    edit({ kind: "mission", lines: cm.getValue().split("\n") });
+  }, 250);
 });
 
 function showEditor(view, replace) {
