@@ -25,6 +25,7 @@ from .files import relative, resolve
 __all__ = ["check_text", "load_scenario_text", "map_png", "reach"]
 
 _lock = threading.Lock()
+_ws_lock = threading.Lock()
 _maps: OrderedDict[tuple[str, float], OccupancyMap] = OrderedDict()
 _workspaces: OrderedDict[tuple, Any] = OrderedDict()
 _CACHED = 4
@@ -232,11 +233,11 @@ def check_text(text: str, name: str, root: str) -> dict[str, Any]:
     except ScenarioError as e:
         out["errors"] = [_error(e, block, name)]
         return out
-    points = {"start": point_problem(sc, ws, "the start", "start", sc.start)}
-    for s in sc.sites:
-        points[f"site {s.name}"] = point_problem(
-            sc, ws, f"site {s.name}", f"site {s.name}", s.point
-        )
+    with _ws_lock:  # one shared workspace: its queries are not made from two threads at once
+        points = {"start": point_problem(sc, ws, "the start", "start", sc.start)}
+        for s in sc.sites:
+            field = f"site {s.name}"
+            points[field] = point_problem(sc, ws, field, field, s.point)
     out["points"] = {k: v for k, v in points.items() if v}
     out["scenario"] = describe(sc)
     out["scenario"]["tasks"] = render_tasks(sc)
