@@ -14,9 +14,9 @@ APT_PACKAGES=(
   libompl-dev libfcl-dev libeigen3-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev
-  chromium chromium-driver
+  chromium chromium-driver fonts-liberation
 )
-# chromium and chromium-driver: the web page's end-to-end tests (Selenium
+# chromium, chromium-driver (and a font for it): the web page's end-to-end tests (Selenium
 # drives Debian's headless Chromium through /usr/bin/chromedriver). The page's
 # Leaflet and CodeMirror are vendored (scripts/vendor_web.sh refreshes them
 # from libjs-leaflet and libjs-codemirror), so those are not needed here.
