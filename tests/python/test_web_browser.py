@@ -384,3 +384,35 @@ def test_rename_avoid_delete_and_draw_a_box(served, browser):
     (box,) = d.execute_script("return S.view.scenario.boxes")
     assert box == pytest.approx([8, 11.5, 8.5, 13], abs=0.1)
     assert d.execute_script("return layers.boxes.getLayers().length") == 1
+
+
+def test_the_page_works_with_its_token_beyond_loopback(tmp_path, browser):
+    """With --host beyond loopback the page, its scripts, map image and API
+    calls all carry the token; without it the server answers 403."""
+    root = tmp_path / "served"
+    root.mkdir()
+    shutil.copytree(EXAMPLES / "maps", root / "maps")
+    shutil.copy(EXAMPLES / "office_mission9.mission", root / "office.mission")
+    env = dict(os.environ, MISSIONPLAN_CACHE_DIR=str(tmp_path / "cache"))
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "missionplan", "serve", str(root / "office.mission"), "--host",
+         "0.0.0.0", "--port", "0", "--no-browser"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+    )  # fmt: skip
+    try:
+        line = proc.stdout.readline()
+        m = re.search(r"at http://[^:/]+:(\d+)/(\?\S*token=[\w-]+)", line)
+        assert m, line
+        d = browser
+        d.get(f"http://127.0.0.1:{m.group(1)}/")
+        assert "needs its token" in d.find_element(By.TAG_NAME, "body").text
+        d.get(f"http://127.0.0.1:{m.group(1)}/{m.group(2)}")
+        wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
+                 what="the scenario to load with the token")  # fmt: skip
+        loaded = d.execute_script(
+            "const i = document.querySelector('img.mp-map'); return i && i.complete && i.naturalWidth"
+        )
+        assert loaded == 800  # the map image came through too
+    finally:
+        proc.send_signal(2)
+        proc.communicate(timeout=20)
