@@ -368,6 +368,9 @@ def test_simulate_sends_the_per_step_record(client):
     n = len(f["t"])
     assert n >= 2 and len(f["x"]) == len(f["y"]) == len(f["theta"]) == len(f["agents"]) == n
     assert len(f["agents"][0]) == 2
+    scans = [sc for sc in f["scan"] if sc]
+    assert scans and len(scans[0]) == 37  # the range finder's rays, [angle, range]
+    assert all(0 <= r <= run["sensor"]["range"] for _, r in scans[0])
     assert run["metrics"]["people"] == 2 and run["metrics"]["seed"] == 4
     assert run["plan"] == j["result"]["plan"]["plan"]
     assert run["metrics"]["success"] is True

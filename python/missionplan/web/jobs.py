@@ -215,6 +215,16 @@ def _f(a: np.ndarray, digits: int = 3) -> list:
     return np.round(np.asarray(a, dtype=float), digits).tolist()
 
 
+def _scan(run, k: int) -> list | None:
+    if run.scans is None:
+        return None
+    scan = np.asarray(run.scans[k], dtype=float)
+    if not np.isfinite(scan).all():
+        return None
+    rng = np.minimum(scan[:, 1], run.config.sensor_range)
+    return _f(np.c_[scan[:, 0], rng])
+
+
 def run_record(run) -> dict[str, Any]:
     """The run's per-step record for playback (at most MAX_FRAMES frames:
     every k-th recorded step, and the last), when each site was reached, and
@@ -232,6 +242,10 @@ def run_record(run) -> dict[str, Any]:
         "y": _f(traj[idx, 2]),
         "theta": _f(traj[idx, 3]),
         "agents": _f(agents[idx], 2) if agents.size else [[] for _ in idx],
+        # what the range finder saw (angle, range capped at its range), as
+        # the animation draws it; null where the step has no scan
+        "scan": [_scan(run, k) for k in idx],
+        "state": [run.states[k] for k in idx] if run.states is not None else [],
     }
     cfg = run.config
     return {

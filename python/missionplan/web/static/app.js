@@ -369,6 +369,7 @@ function applyView(view, replaceEditor) {
   S.view = view;
   if (!$("save-path").value || replaceEditor === "open") $("save-path").value = view.path;
   drawMap(view);
+  if (view.map && [...$("map-picker").options].some((o) => o.value === view.map.path)) $("map-picker").value = view.map.path;
   drawPoints();
   showInspector();
   showEditor(view, !!replaceEditor);
@@ -632,14 +633,14 @@ function showFrame(i) {
   const f = r.frames;
   layers.sim.clearLayers();
   const x = f.x[i], y = f.y[i], th = f.theta[i];
-  const half = (r.sensor.cone_deg / 2) * Math.PI / 180, R = r.sensor.range;
-  const cone = [ll(x, y)];
-  for (let k = 0; k <= 24; k++) {
-    const a = th - half + (2 * half * k) / 24;
-    cone.push(ll(x + R * Math.cos(a), y + R * Math.sin(a)));
+  const scan = f.scan[i];
+  if (scan) {  // the range finder's rays, as far as each saw (capped at its range)
+    const cone = [ll(x, y), ...scan.map(([a, d]) => ll(x + d * Math.cos(a), y + d * Math.sin(a)))];
+    layers.sim.addLayer(L.polygon(cone, { color: "#3182ce", weight: 1, fillOpacity: 0.12, interactive: false }));
   }
-  layers.sim.addLayer(L.polygon(cone, { color: "#3182ce", weight: 1, fillOpacity: 0.12, interactive: false }));
-  layers.sim.addLayer(L.circle(ll(x, y), { radius: r.robot_radius, color: "#2b6cb0", fillColor: "#63b3ed", fillOpacity: 0.9, weight: 2, interactive: false }));
+  const recovering = (f.state[i] || "").startsWith("recovery");
+  layers.sim.addLayer(L.circle(ll(x, y), { radius: r.robot_radius, color: recovering ? "#d69e2e" : "#2b6cb0",
+    fillColor: "#63b3ed", fillOpacity: 0.9, weight: 2, interactive: false }));
   layers.sim.addLayer(L.polyline([ll(x, y), ll(x + r.robot_radius * 1.6 * Math.cos(th), y + r.robot_radius * 1.6 * Math.sin(th))], { color: "#1a365d", weight: 2, interactive: false }));
   const trail = [];
   for (let k = 0; k <= i; k++) trail.push(ll(f.x[k], f.y[k]));
