@@ -409,10 +409,10 @@ def test_the_page_works_with_its_token_beyond_loopback(tmp_path, browser):
         d.get(f"http://127.0.0.1:{m.group(1)}/{m.group(2)}")
         wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
                  what="the scenario to load with the token")  # fmt: skip
-        loaded = d.execute_script(
-            "const i = document.querySelector('img.mp-map'); return i && i.complete && i.naturalWidth"
-        )
-        assert loaded == 800  # the map image came through too
+        js = "const i = document.querySelector('img.mp-map'); return i && i.complete && i.naturalWidth"
+        wait_for(
+            d, lambda: d.execute_script(js) == 800, what="the map image"
+        )  # it came through too
     finally:
         proc.send_signal(2)
         proc.communicate(timeout=20)
