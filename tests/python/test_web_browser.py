@@ -171,10 +171,12 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
 
     # a mission with an error: underlined at the unknown site, with the message
     type_mission(d, "atleast(2, A1, A2, A3) & (R1 | R2)\nC & Q7\nH")
-    mark = wait_for(
-        d, lambda: d.find_element(By.CSS_SELECTOR, ".cm-mp-error"), what="the underline"
-    )
-    assert mark.text == "Q7"
+
+    def q7_mark():  # (while typing, other errors come and go)
+        marks = d.find_elements(By.CSS_SELECTOR, ".cm-mp-error")
+        return next((m for m in marks if m.text == "Q7"), None)
+
+    mark = wait_for(d, q7_mark, what="the underline at Q7")
     assert "unknown site 'Q7'" in mark.get_attribute("title")
     assert "underline" in mark.value_of_css_property("text-decoration-line")
     assert "unknown site 'Q7'" in d.find_element(By.ID, "mission-errors").text
@@ -183,9 +185,10 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
     # fixed: the underline goes, the tasks are listed
     mission = f"atleast(2, A1, A2, A3) & (R1 | R2)\nC & {new}\nH"
     type_mission(d, mission)
-    wait_for(d, lambda: not d.find_elements(By.CSS_SELECTOR, ".cm-mp-error")
-             and d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes"
-             and len(d.find_elements(By.CSS_SELECTOR, "#tasks li")) >= 3, what="the fix")  # fmt: skip
+    compiled = f"atleast(2, A1, A2, A3) & (R1 | R2) ; C & {new} ; H"
+    wait_for(d, lambda: d.execute_script("return S.view.scenario && S.view.scenario.mission") == compiled
+             and not d.find_elements(By.CSS_SELECTOR, ".cm-mp-error"), what="the fix")  # fmt: skip
+    assert len(d.find_elements(By.CSS_SELECTOR, "#tasks li")) == 4  # three tasks, and L avoided
     assert new in d.find_element(By.ID, "tasks").text
 
     # plan with the GA, seed 1

@@ -41,6 +41,17 @@ function enqueue(fn) {
   return S.queue;
 }
 
+// What is typed but not yet sent (the quarter-second pause) is sent now,
+// before a plan, a run, a save or a download reads the text.
+function flushEditor() {
+  if (missionTimer !== null) {
+    clearTimeout(missionTimer);
+    missionTimer = null;
+    edit({ kind: "mission", lines: cm.getValue().split("\n") });
+  }
+  return S.queue;
+}
+
 function edit(op) {
   return enqueue(async () => {
     const view = await api("/api/edit", { text: S.text, path: S.path, op });
@@ -454,14 +465,14 @@ $("upload-map").onchange = async (ev) => {
   } catch (e) { showProblem(e.message); }
 };
 
-$("save").onclick = () => enqueue(async () => {
+$("save").onclick = () => flushEditor().then(() => enqueue(async () => {
   const path = $("save-path").value.trim();
   const view = await api("/api/save", { text: S.text, path });
   $("save-status").textContent = `saved ${view.saved}` + (view.errors.length ? ` (it has ${view.errors.length} error(s))` : "");
   S.path = view.saved;
   applyView(view, false);
   loadFiles_list();
-});
+}));
 
 async function loadFiles_list() {
   const f = await api("/api/files");
@@ -520,7 +531,7 @@ async function runJob(kind, start, body, progressEl) {
 $("plan").onclick = async () => {
   $("plan").disabled = true;
   try {
-    await S.queue;
+    await flushEditor();
     const text = S.text;
     const j = await runJob("plan", "/api/plan", { text, path: S.path, ...planOptions() }, $("plan-progress"));
     if (!j) return;
@@ -598,7 +609,7 @@ function drawPlans() {
 $("simulate").onclick = async () => {
   $("simulate").disabled = true;
   try {
-    await S.queue;
+    await flushEditor();
     const text = S.text;
     const body = { text, path: S.path, ...planOptions(), people: $("people").value.trim(),
                    sim_seed: $("sim-seed").value.trim() };
@@ -692,11 +703,13 @@ for (const b of document.querySelectorAll("[data-download]")) {
     const fmt = b.dataset.download;
     const st = $("download-status");
     if (fmt === "scenario") {
+      await flushEditor();
       saveBlob(new Blob([S.text], { type: "text/plain" }), (S.path || "scenario.mission").split("/").pop());
       return;
     }
     st.textContent = `preparing ${fmt}…`; st.className = "status";
     try {
+      await flushEditor();
       const body = { text: S.text, path: S.path, format: fmt };
       if (S.planJob) body.job = S.planJob;
       const r = await api("/api/export", body, true);
