@@ -275,6 +275,14 @@ def test_bad_input_names_the_field(client):
         == "x"
     )
     assert post("/api/edit", {"text": ROOM, "op": "site"})["field"] == "op"
+    bad_heading = {"kind": "site", "name": "A", "x": 2, "y": 4, "heading": "north"}
+    assert post("/api/edit", {"text": ROOM, "op": bad_heading})["field"] == "heading"
+    assert (
+        post("/api/edit", {"text": ROOM, "op": {"kind": "site", "name": "1A", "x": 2, "y": 4}})[
+            "field"
+        ]
+        == "name"
+    )
     assert post("/api/export", {"text": ROOM, "format": "pdf"})["field"] == "format"
     assert post("/api/export", {"text": ROOM, "format": "plan"})["field"] == "job"
     assert post("/api/save", {"text": ROOM, "path": "room.txt"})["field"] == "path"

@@ -392,7 +392,7 @@ def _heading(h: Any) -> Any:
 
     if h is True or h is None:
         return h
-    if isinstance(h, bool) or not isinstance(h, (int, float)):
+    if isinstance(h, bool) or not isinstance(h, (int, float)) or not math.isfinite(h):
         raise InputError.of("heading", f"expected degrees (a number), null or true, got {h!r}")
     return math.radians(float(h))
 

@@ -52,8 +52,11 @@ function flushEditor() {
   return S.queue;
 }
 
+// `op` is an edit, or a function giving it when its turn comes (so that a
+// new site's name is chosen after the edits before it).
 function edit(op) {
   return enqueue(async () => {
+    if (typeof op === "function") op = op();
     const view = await api("/api/edit", { text: S.text, path: S.path, op });
     // The editor keeps what is typed in it; a rename may change the mission
     // (the server renames the site there too), which is then shown.
@@ -83,9 +86,11 @@ map.on("mousemove", (e) => {
 map.on("click", (e) => {
   const x = +e.latlng.lng.toFixed(3), y = +e.latlng.lat.toFixed(3);
   if (S.mode === "site") {
-    const name = freeName();
-    S.selected = "site " + name;
-    edit({ kind: "site", name, x, y, heading: null });
+    edit(() => {
+      const name = freeName();
+      S.selected = "site " + name;
+      return { kind: "site", name, x, y, heading: null };
+    });
   } else if (S.mode === "start") {
     S.selected = "start";
     edit({ kind: "start", x, y });
@@ -249,9 +254,12 @@ function showInspector() {
 $("site-apply").onclick = () => {
   const f = S.selected;
   if (!f) return;
+  // Numbers go as numbers; anything else as typed, for the server to say
+  // which field is wrong.
+  const num = (v) => (v.trim() !== "" && !isNaN(Number(v)) ? Number(v) : v);
   const h = $("site-heading").value.trim();
-  const heading = h === "" ? null : Number(h);
-  const x = Number($("site-x").value), y = Number($("site-y").value);
+  const heading = h === "" ? null : num(h);
+  const x = num($("site-x").value), y = num($("site-y").value);
   if (f === "start") { edit({ kind: "start", x, y, heading }); return; }
   const name = f.slice(5);
   const newName = $("site-name").value.trim();
@@ -297,7 +305,11 @@ function scheduleReach() {
       if (seq !== reachSeq) return;
       $("reach").textContent = r.reachable ? "every site is reachable from the start" : r.message;
       $("reach").className = r.reachable ? "status" : "status bad";
-      if (!r.reachable && r.field) { S.view.points[r.field] = r.message; drawPoints(); }
+      if (!r.reachable && r.field) {
+        S.view.points[r.field] = r.message;
+        drawPoints();
+        $("plan").disabled = !planReady();
+      }
     } catch (e) { $("reach").textContent = e.message; }
   }, 500);
 }
