@@ -406,8 +406,15 @@ function applyView(view, replaceEditor) {
   drawPlans();
 }
 
-async function openView(promise) {
-  const view = await promise;
+// Opening waits for the edits before it (which were of the old text) and
+// drops what was typed but not yet sent.
+function openView(start) {
+  clearTimeout(missionTimer);
+  missionTimer = null;
+  return enqueue(async () => showOpened(await start()));
+}
+
+function showOpened(view) {
   S.plan = null; S.previous = null; S.planJob = null; S.run = null; S.mapKey = null;
   layers.sim.clearLayers();
   $("player").hidden = true; $("metrics").textContent = ""; $("plan-result").innerHTML = "";
@@ -431,26 +438,26 @@ async function loadFiles() {
   const initial = params.get("file") || f.initial;
   if (initial) {
     $("file-picker").value = initial;
-    await openView(api("/api/file?path=" + encodeURIComponent(initial)));
+    await openView(() => api("/api/file?path=" + encodeURIComponent(initial)));
   } else {
-    await openView(api("/api/check", { text: "", path: "untitled.mission" }));
+    await openView(() => api("/api/check", { text: "", path: "untitled.mission" }));
   }
 }
 
 $("open-file").onclick = () => {
   const p = $("file-picker").value;
-  if (p) openView(api("/api/file?path=" + encodeURIComponent(p))).catch((e) => showProblem(e.message));
+  if (p) openView(() => api("/api/file?path=" + encodeURIComponent(p)));
 };
 $("new-from-map").onclick = () => {
   const m = $("map-picker").value;
-  if (m) openView(api("/api/new", { map: m, path: "untitled.mission" })).catch((e) => showProblem(e.message));
+  if (m) openView(() => api("/api/new", { map: m, path: "untitled.mission" }));
 };
 $("upload").onchange = async (ev) => {
   const file = ev.target.files[0];
   if (!file) return;
   if (file.size > 2 * 1024 * 1024) { showProblem(`${file.name}: larger than 2 MiB`); return; }
   const text = await file.text();
-  openView(api("/api/check", { text, path: file.name })).catch((e) => showProblem(e.message));
+  openView(() => api("/api/check", { text, path: file.name }));
   ev.target.value = "";
 };
 $("upload-map").onchange = async (ev) => {
@@ -468,7 +475,7 @@ $("upload-map").onchange = async (ev) => {
   const body = { yaml_name: yaml.name, yaml_text: await yaml.text(), image_name: image.name,
                  image_base64: String(dataUrl).split(",", 2)[1] || "", path: "untitled.mission" };
   try {
-    await openView(api("/api/upload-map", body));
+    await openView(() => api("/api/upload-map", body));
     const f = await api("/api/files");
     const sel = $("map-picker");
     sel.innerHTML = "";
