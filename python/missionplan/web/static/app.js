@@ -12,7 +12,7 @@ const S = {
   text: "", path: null, view: null, mode: "select", selected: null,
   plan: null, planJob: null, planText: null, previous: null,
   run: null, frame: 0, playing: false, boxCorner: null, queue: Promise.resolve(),
-  editorBusy: false, mapKey: null,
+  editorBusy: false, mapKey: null, savedText: null,
 };
 
 // -- the server ----------------------------------------------------------------
@@ -77,6 +77,8 @@ const layers = {
   points: L.layerGroup().addTo(map), sim: L.layerGroup().addTo(map),
 };
 L.control.scale({ imperial: false, metric: true }).addTo(map);
+// The header may wrap (a status appears, the window narrows): tell Leaflet.
+new ResizeObserver(() => map.invalidateSize({ pan: false })).observe($("map"));
 const ll = (x, y) => L.latLng(y, x);  // metres: lat is y, lng is x
 
 map.on("mousemove", (e) => {
@@ -402,6 +404,7 @@ function applyView(view, replaceEditor) {
   for (const [field, msg] of Object.entries(view.points || {})) addItem(list, msg, "error");
   if (!list.children.length) addItem(list, view.scenario ? "none: the scenario is ready to plan" : "", "");
   $("plan").disabled = !planReady();
+  if (S.text !== S.savedText) { $("save-status").textContent = "unsaved changes"; $("save-status").className = "status"; }
   document.body.dataset.ready = view.scenario ? "yes" : "no";
   drawPlans();
 }
@@ -415,6 +418,8 @@ function openView(start) {
 }
 
 function showOpened(view) {
+  S.savedText = view.text;
+  $("save-status").textContent = "";
   S.plan = null; S.previous = null; S.planJob = null; S.run = null; S.mapKey = null;
   layers.sim.clearLayers();
   $("player").hidden = true; $("metrics").textContent = ""; $("plan-result").innerHTML = "";
@@ -486,12 +491,21 @@ $("upload-map").onchange = async (ev) => {
 
 $("save").onclick = () => flushEditor().then(() => enqueue(async () => {
   const path = $("save-path").value.trim();
-  const view = await api("/api/save", { text: S.text, path });
-  $("save-status").textContent = `saved ${view.saved}` + (view.errors.length ? ` (it has ${view.errors.length} error(s))` : "");
-  S.path = view.saved;
+  const st = $("save-status");
+  let view;
+  try {
+    view = await api("/api/save", { text: S.text, path });
+  } catch (e) { st.textContent = e.message; st.className = "status bad"; return; }
+  S.savedText = view.text;
   applyView(view, false);
+  st.className = "status";
+  st.textContent = `saved ${view.saved}` + (view.errors.length ? ` (it has ${view.errors.length} error(s))` : "");
   loadFiles_list();
 }));
+
+window.addEventListener("beforeunload", (e) => {
+  if (S.view && S.text !== S.savedText) { e.preventDefault(); e.returnValue = ""; }
+});
 
 async function loadFiles_list() {
   const f = await api("/api/files");
