@@ -117,6 +117,21 @@ def test_map_image_is_a_png_of_the_grid(client):
     assert r.status_code == 400 and r.json()["field"] == "kind"
 
 
+def test_keepout_mask_is_shown_over_the_map(client, folder):
+    shutil.copy(EXAMPLES / "depot.mission", folder / "depot.mission")
+    v = client.get("/api/file", params={"path": "depot.mission"}).json()
+    assert v["errors"] == [] and v["keepout"]["path"] == "maps/depot_keepout.yaml"
+    r = client.get("/api/map-image", params={"path": "maps/depot_keepout.yaml", "kind": "keepout"})
+    from io import BytesIO
+
+    from PIL import Image
+
+    img = Image.open(BytesIO(r.content))
+    assert img.mode == "RGBA"
+    alpha = img.getchannel("A")
+    assert alpha.getextrema() == (0, 110)  # marked cells tinted, the rest transparent
+
+
 @pytest.mark.parametrize(
     "path",
     [
