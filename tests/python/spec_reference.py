@@ -1,4 +1,4 @@
-"""An independent, deliberately naive reading of spec/semantics.md.
+"""An independent, deliberately naive reading of docs/semantics.md.
 
 Nothing here parses mission text: a task is a formula tree built in Python
 (``Atom``, ``Not``, ``And``, ``Or``, ``AtLeast``) or any predicate over the set
@@ -222,7 +222,7 @@ def plan_cost(
     index = {s: i for i, s in enumerate(sites)}
     idx = [index[s] for s in plan]
     total = start_costs[idx[0]]
-    for a, b in zip(idx, idx[1:]):
+    for a, b in itertools.pairwise(idx):
         total += costs[a][b]
     return total
 

@@ -81,9 +81,21 @@ def test_opens_the_browser_at_the_address_it_prints(cli, monkeypatch):
 
 def _start(*args, env):
     proc = subprocess.Popen(
-        [sys.executable, "-m", "missionplan", "serve", *map(str, args), "--port", "0", "--no-browser"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
-    )  # fmt: skip
+        [
+            sys.executable,
+            "-m",
+            "missionplan",
+            "serve",
+            *map(str, args),
+            "--port",
+            "0",
+            "--no-browser",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
     line = proc.stdout.readline()
     m = re.search(r"at (http://\S+)", line)
     assert m, (line, proc.stderr.read() if proc.poll() is not None else "")

@@ -6,9 +6,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from sim_worlds import DOOR_WALL, door_world, two_rooms
+
 from missionplan.sim import Agents, Route, SimConfig, StaticMap
 from missionplan.sim.people import WallIndex
-from sim_worlds import DOOR_WALL, door_world, two_rooms
+from missionplan.sim.world import ROBOT_PATIENCE
 
 FAR = (100.0, 100.0)  # the robot, out of everyone's way
 
@@ -56,10 +58,12 @@ def test_wall_index_signed_distance_and_normal():
 def test_head_on_pass_without_contact(offset):
     """Two people walking at each other along one line step aside and pass."""
     static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
-    cfg = SimConfig(routes=[
-        Route([(2.0, 3.0), (18.0, 3.0)], speed=1.2),
-        Route([(18.0, 3.0 + offset), (2.0, 3.0 + offset)], speed=1.2),
-    ])  # fmt: skip
+    cfg = SimConfig(
+        routes=[
+            Route([(2.0, 3.0), (18.0, 3.0)], speed=1.2),
+            Route([(18.0, 3.0 + offset), (2.0, 3.0 + offset)], speed=1.2),
+        ]
+    )
     agents, pos = walk(static, cfg, 25.0)
     assert min_pair_gap(pos, agents.radius) > 0.05
     # Both got where they were going, and did not wander far off the line.
@@ -74,8 +78,10 @@ def test_group_through_a_door_and_nobody_enters_a_wall():
     or another person."""
     static = door_world()
     starts = [(3.0, 1.5), (3.0, 3.0), (3.0, 4.5), (5.0, 2.2), (5.0, 3.8), (7.0, 3.0)]
-    routes = [Route([s, (10.0, 3.0), (15.0 + (k % 3), 1.8 + k * 0.45)], speed=1.1)
-              for k, s in enumerate(starts)]  # fmt: skip
+    routes = [
+        Route([s, (10.0, 3.0), (15.0 + (k % 3), 1.8 + k * 0.45)], speed=1.1)
+        for k, s in enumerate(starts)
+    ]
     cfg = SimConfig(routes=routes)
     agents, pos = walk(static, cfg, 40.0)
     assert (pos[-1, :, 0] > 14.0).all(), pos[-1]
@@ -91,14 +97,80 @@ def test_people_avoid_the_robot_and_never_enter_it():
     static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
     robot = (10.0, 3.0)
     route = [Route([(2.0, 3.02), (18.0, 3.02)], speed=1.2)]
-    agents, pos = walk(static, SimConfig(routes=route), 20.0, robot=robot)
+    _, pos = walk(static, SimConfig(routes=route), 20.0, robot=robot)
     gap = np.hypot(*(pos[:, 0] - robot).T) - 0.25 - 0.3
     assert gap.min() > 0.25
     assert pos[-1, 0, 0] == pytest.approx(18.0, abs=0.3)
     walkers = SimConfig(routes=route, people_model="walkers")
-    agents, pos = walk(static, walkers, 20.0, robot=robot)
+    _agents, pos = walk(static, walkers, 20.0, robot=robot)
     gap = np.hypot(*(pos[:, 0] - robot).T) - 0.25 - 0.3
     assert gap.min() > -1e-6
+
+
+def test_a_walker_who_bumps_into_the_robot_walks_round_it():
+    """Walkers ignore the robot until they touch it; then they go round it
+    (exactly head-on: by their right) and walk on, instead of pressing on
+    its body."""
+    static = StaticMap.from_boxes((0, 0, 20, 6), [], 0.3)
+    robot = (10.0, 3.0)
+    cfg = SimConfig(routes=[Route([(2.0, 3.0), (18.0, 3.0)], speed=1.0)], people_model="walkers")
+    _agents, pos = walk(static, cfg, 20.0, robot=robot)
+    gap = np.hypot(*(pos[:, 0] - robot).T) - 0.25 - 0.3
+    assert gap.min() > -1e-6
+    assert pos[-1, 0, 0] == pytest.approx(18.0, abs=0.05)
+    # Round it by the right of a walker heading +x: below the robot.
+    beside = np.abs(pos[:, 0, 0] - robot[0]) < 0.1
+    assert (pos[beside, 0, 1] < robot[1]).all()
+    # Slowed by at most the way round (16 m at 1 m/s, plus half the disc).
+    arrived = int(np.flatnonzero(np.abs(pos[:, 0, 0] - 18.0) < 0.05)[0])
+    assert arrived * cfg.dt < 16.0 + np.pi * 0.55
+
+
+def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back():
+    """In a corridor the robot fills, a random walker who walked into it
+    turns back after ROBOT_PATIENCE (3 s; not the 8 s a walker waits when pressed by
+    others)."""
+    from missionplan.planning import RoadmapCache, ScenarioPlanner
+
+    planner = ScenarioPlanner(two_rooms(), cache=RoadmapCache(enabled=False))
+    static = StaticMap.from_workspace(planner.workspace)
+    cfg = SimConfig(people=1, seed=4, people_model="walkers", person_pause=0.0)
+    agents = Agents(static, cfg, np.random.default_rng(4), planner.roadmap, (1.5, 4.0))
+    robot = (7.0, 3.6)  # standing in the 1.2 m door: nobody gets past
+    pressed = 0.0  # touching the robot on the way to the same waypoint
+    longest = 0.0
+    turns = 0
+    target = agents.target[0].copy()
+    for k in range(3000):
+        agents.step(k * cfg.dt, cfg.dt, robot, 0.3)
+        gap = float(np.hypot(*(agents.pos[0] - robot)) - 0.25 - 0.3)
+        if not np.array_equal(agents.target[0], target):
+            turns += pressed > 0
+            pressed = 0.0
+            target = agents.target[0].copy()
+        pressed = pressed + cfg.dt if gap < 1e-3 else 0.0
+        longest = max(longest, pressed)
+    assert longest > 0.5 and turns >= 3  # it did walk into the robot, more than once
+    assert longest <= ROBOT_PATIENCE + 3 * cfg.dt  # the steps of detecting it
+
+
+def test_random_walkers_stop_in_open_places():
+    """Random walkers' destinations keep destination_clearance from the
+    walls (not in the door), as long as enough vertices are that open."""
+    from missionplan.planning import RoadmapCache, ScenarioPlanner
+
+    planner = ScenarioPlanner(two_rooms(), cache=RoadmapCache(enabled=False))
+    static = StaticMap.from_workspace(planner.workspace)
+    for clearance in (0.5, 1.0):
+        cfg = SimConfig(people=5, seed=2, destination_clearance=clearance)
+        agents = Agents(static, cfg, np.random.default_rng(2), planner.roadmap, (1.5, 4.0))
+        assert len(agents.dest) >= 24
+        assert (static.clearance_many(agents.dest) >= clearance).all()
+    # Asking for more room than the map has: the most open vertices.
+    cfg = SimConfig(people=5, seed=2, destination_clearance=50.0)
+    agents = Agents(static, cfg, np.random.default_rng(2), planner.roadmap, (1.5, 4.0))
+    clear = static.clearance_many(np.asarray(planner.roadmap.vertices))
+    assert static.clearance_many(agents.dest).min() >= np.sort(clear)[-len(agents.dest)] - 1e-12
 
 
 def test_inattentive_people_do_not_see_the_robot():

@@ -75,8 +75,12 @@ def wait(client, job, timeout=120):
 def test_page_and_vendored_libraries_are_served(client):
     r = client.get("/")
     assert r.status_code == 200 and "leaflet.js" in r.text and "codemirror.js" in r.text
-    for path in ("/static/app.js", "/static/vendor/leaflet/leaflet.js",
-                 "/static/vendor/codemirror/codemirror.js", "/static/vendor/leaflet/LICENSE"):  # fmt: skip
+    for path in (
+        "/static/app.js",
+        "/static/vendor/leaflet/leaflet.js",
+        "/static/vendor/codemirror/codemirror.js",
+        "/static/vendor/leaflet/LICENSE",
+    ):
         assert client.get(path).status_code == 200, path
 
 
@@ -213,8 +217,14 @@ def test_renaming_a_site_renames_it_in_the_mission(client):
 
 
 def test_points_are_checked_with_plans_words(client):
-    r = client.post("/api/edit", json={"text": ROOM, "path": "room.mission",
-                                       "op": {"kind": "site", "name": "A", "x": 5, "y": 2}})  # fmt: skip
+    r = client.post(
+        "/api/edit",
+        json={
+            "text": ROOM,
+            "path": "room.mission",
+            "op": {"kind": "site", "name": "A", "x": 5, "y": 2},
+        },
+    )
     v = r.json()
     assert v["points"] == {"site A": "site A at (5, 2) is inside an obstacle"}
     v = client.post(
@@ -230,13 +240,26 @@ def test_points_are_checked_with_plans_words(client):
 
 
 def test_edit_then_plan_gives_the_same_cost_as_plan_scenario(client, folder):
-    v = client.post("/api/edit", json={"text": ROOM, "path": "room.mission",
-                                       "op": {"kind": "site", "name": "C", "x": 8, "y": 5}}).json()  # fmt: skip
-    v = client.post("/api/edit", json={"text": v["text"], "path": "room.mission",
-                                       "op": {"kind": "mission", "lines": ["A", "B | C"]}}).json()  # fmt: skip
+    v = client.post(
+        "/api/edit",
+        json={
+            "text": ROOM,
+            "path": "room.mission",
+            "op": {"kind": "site", "name": "C", "x": 8, "y": 5},
+        },
+    ).json()
+    v = client.post(
+        "/api/edit",
+        json={
+            "text": v["text"],
+            "path": "room.mission",
+            "op": {"kind": "mission", "lines": ["A", "B | C"]},
+        },
+    ).json()
     assert v["errors"] == [] and v["scenario"]["mission"] == "A ; B | C"
-    job = client.post("/api/plan", json={"text": v["text"], "path": "room.mission", "solver": "exact",
-                                         "seed": 3}).json()  # fmt: skip
+    job = client.post(
+        "/api/plan", json={"text": v["text"], "path": "room.mission", "solver": "exact", "seed": 3}
+    ).json()
     j = wait(client, job)
     assert j["state"] == "done", j
     res = j["result"]
@@ -340,8 +363,12 @@ def test_upload_a_map_then_plan_on_it(client, folder):
 
     yaml_text = (EXAMPLES / "maps" / "office.yaml").read_text()
     image = (EXAMPLES / "maps" / "office.pgm").read_bytes()
-    body = {"yaml_name": "floor.yaml", "yaml_text": yaml_text.replace("office.pgm", "floor.pgm"),
-            "image_name": "floor.pgm", "image_base64": base64.b64encode(image).decode()}  # fmt: skip
+    body = {
+        "yaml_name": "floor.yaml",
+        "yaml_text": yaml_text.replace("office.pgm", "floor.pgm"),
+        "image_name": "floor.pgm",
+        "image_base64": base64.b64encode(image).decode(),
+    }
     r = client.post("/api/upload-map", json=body)
     assert r.status_code == 200, r.text
     v = r.json()
@@ -382,8 +409,10 @@ def test_exports_of_a_plan(client):
 
 
 def test_simulate_sends_the_per_step_record(client):
-    job = client.post("/api/simulate", json={"text": ROOM, "path": "room.mission", "solver": "exact",
-                                             "people": 2, "sim_seed": 4}).json()  # fmt: skip
+    job = client.post(
+        "/api/simulate",
+        json={"text": ROOM, "path": "room.mission", "solver": "exact", "people": 2, "sim_seed": 4},
+    ).json()
     j = wait(client, job, timeout=300)
     assert j["state"] == "done", j
     run = j["result"]["run"]
@@ -415,10 +444,14 @@ def test_token_is_required_when_set(folder):
 
 
 def test_host_header_is_checked_on_loopback(folder):
-    c = TestClient(create_app(str(folder), allowed_hosts=["127.0.0.1", "localhost"]),
-                   base_url="http://evil.example:8765")  # fmt: skip
+    c = TestClient(
+        create_app(str(folder), allowed_hosts=["127.0.0.1", "localhost"]),
+        base_url="http://evil.example:8765",
+    )
     r = c.get("/api/files")
     assert r.status_code == 403 and "not served here" in r.json()["error"]
-    c = TestClient(create_app(str(folder), allowed_hosts=["127.0.0.1", "localhost"]),
-                   base_url="http://127.0.0.1:8765")  # fmt: skip
+    c = TestClient(
+        create_app(str(folder), allowed_hosts=["127.0.0.1", "localhost"]),
+        base_url="http://127.0.0.1:8765",
+    )
     assert c.get("/api/files").status_code == 200

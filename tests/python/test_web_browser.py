@@ -25,13 +25,13 @@ pytest.importorskip(
 )
 selenium = pytest.importorskip("selenium", reason="selenium is not installed: pip install selenium")
 
-from selenium import webdriver
-from selenium.common.exceptions import TimeoutException, WebDriverException
-from selenium.webdriver.chrome.service import Service
-from selenium.webdriver.common.action_chains import ActionChains
-from selenium.webdriver.common.by import By
-from selenium.webdriver.common.keys import Keys
-from selenium.webdriver.support.ui import WebDriverWait
+from selenium import webdriver  # noqa: E402
+from selenium.common.exceptions import TimeoutException, WebDriverException  # noqa: E402
+from selenium.webdriver.chrome.service import Service  # noqa: E402
+from selenium.webdriver.common.action_chains import ActionChains  # noqa: E402
+from selenium.webdriver.common.by import By  # noqa: E402
+from selenium.webdriver.common.keys import Keys  # noqa: E402
+from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 CHROMEDRIVER = "/usr/bin/chromedriver"
@@ -55,10 +55,21 @@ def served(tmp_path):
     shutil.copy(EXAMPLES / "office_mission9.mission", root / "office.mission")
     env = dict(os.environ, MISSIONPLAN_CACHE_DIR=str(tmp_path / "cache"), PYTHONUNBUFFERED="1")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "missionplan", "serve", str(root / "office.mission"), "--port", "0",
-         "--no-browser"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
-    )  # fmt: skip
+        [
+            sys.executable,
+            "-m",
+            "missionplan",
+            "serve",
+            str(root / "office.mission"),
+            "--port",
+            "0",
+            "--no-browser",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
     line = proc.stdout.readline()
     m = re.search(r"at (http://\S+)", line)
     if not m:
@@ -83,8 +94,13 @@ def served(tmp_path):
 def browser():
     opts = webdriver.ChromeOptions()
     opts.binary_location = CHROMIUM
-    for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
-              "--window-size=1400,900"):  # fmt: skip
+    for a in (
+        "--headless=new",
+        "--no-sandbox",
+        "--disable-dev-shm-usage",
+        "--disable-gpu",
+        "--window-size=1400,900",
+    ):
         opts.add_argument(a)
     try:
         driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
@@ -123,7 +139,10 @@ def click_map_at(driver, x, y):
     """Clicks the map at (x, y) metres."""
     px = driver.execute_script(
         "const p = map.latLngToContainerPoint(L.latLng(arguments[1], arguments[0]));"
-        "const s = map.getSize(); return [p.x - s.x / 2, p.y - s.y / 2];", x, y)  # fmt: skip
+        "const s = map.getSize(); return [p.x - s.x / 2, p.y - s.y / 2];",
+        x,
+        y,
+    )
     el = driver.find_element(By.ID, "map")
     ActionChains(driver).move_to_element_with_offset(el, int(px[0]), int(px[1])).click().perform()
 
@@ -149,8 +168,11 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
     url, root, env = served
     d = browser
     d.get(url)
-    wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
-             what="the scenario to load")  # fmt: skip
+    wait_for(
+        d,
+        lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
+        what="the scenario to load",
+    )
     # the map is in metres: the office map's image spans 0..40 x 0..26
     b = d.execute_script(
         "const b = layers.image.getBounds(); return [b.getWest(), b.getSouth(), b.getEast(), b.getNorth()]"
@@ -186,8 +208,14 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
     mission = f"atleast(2, A1, A2, A3) & (R1 | R2)\nC & {new}\nH"
     type_mission(d, mission)
     compiled = f"atleast(2, A1, A2, A3) & (R1 | R2) ; C & {new} ; H"
-    wait_for(d, lambda: d.execute_script("return S.view.scenario && S.view.scenario.mission") == compiled
-             and not d.find_elements(By.CSS_SELECTOR, ".cm-mp-error"), what="the fix")  # fmt: skip
+    wait_for(
+        d,
+        lambda: (
+            d.execute_script("return S.view.scenario && S.view.scenario.mission") == compiled
+            and not d.find_elements(By.CSS_SELECTOR, ".cm-mp-error")
+        ),
+        what="the fix",
+    )
     assert len(d.find_elements(By.CSS_SELECTOR, "#tasks li")) == 4  # three tasks, and L avoided
     assert new in d.find_element(By.ID, "tasks").text
 
@@ -207,17 +235,34 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
     path.clear()
     path.send_keys("edited.mission")
     d.find_element(By.ID, "save").click()
-    wait_for(d, lambda: "saved edited.mission" in d.find_element(By.ID, "save-status").text,
-             what="the save")  # fmt: skip
+    wait_for(
+        d,
+        lambda: "saved edited.mission" in d.find_element(By.ID, "save-status").text,
+        what="the save",
+    )
     saved = (root / "edited.mission").read_text()
     original = (root / "office.mission").read_text()
     assert f"site {new}:" in saved and f"C & {new}" in saved
     assert saved.count("#") == original.count("#")  # the comments are kept
     out = subprocess.run(
-        [sys.executable, "-m", "missionplan", "plan", str(root / "edited.mission"), "--json",
-         "--solver", "ga", "--seed", "1"],
-        capture_output=True, text=True, env=env, timeout=300, check=False,
-    )  # fmt: skip
+        [
+            sys.executable,
+            "-m",
+            "missionplan",
+            "plan",
+            str(root / "edited.mission"),
+            "--json",
+            "--solver",
+            "ga",
+            "--seed",
+            "1",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+        check=False,
+    )
     assert out.returncode == 0, out.stderr
     assert shown == pytest.approx(json.loads(out.stdout)["cost"], rel=1e-12)
 
@@ -241,8 +286,12 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
     assert "success" in d.find_element(By.ID, "metrics").text.lower()
     d.execute_script("document.getElementById('speed').value = '64'")
     d.find_element(By.ID, "play").click()
-    wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-played") == "yes",
-             timeout=120, what="the playback to end")  # fmt: skip
+    wait_for(
+        d,
+        lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-played") == "yes",
+        timeout=120,
+        what="the playback to end",
+    )
     assert (
         d.execute_script("return layers.sim.getLayers().length") >= 4
     )  # cone, robot, heading, trail
@@ -252,9 +301,14 @@ def test_open_edit_plan_simulate_save_reopen(served, browser):
     # re-open the saved file
     d.find_element(By.CSS_SELECTOR, "#file-picker option[value='edited.mission']").click()
     d.find_element(By.ID, "open-file").click()
-    wait_for(d, lambda: d.execute_script("return S.path") == "edited.mission"
-             and d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
-             what="the saved file")  # fmt: skip
+    wait_for(
+        d,
+        lambda: (
+            d.execute_script("return S.path") == "edited.mission"
+            and d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes"
+        ),
+        what="the saved file",
+    )
     assert new in labels(d)
     assert editor_text(d) == mission
 
@@ -263,20 +317,30 @@ def test_a_site_dragged_into_a_wall_is_flagged_with_plans_words(served, browser)
     url, root, env = served
     d = browser
     d.get(url)
-    wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
-             what="the scenario to load")  # fmt: skip
-    marker = next(m for m in d.find_elements(By.CSS_SELECTOR, ".mp-site")
-                  if m.find_element(By.CLASS_NAME, "label").text == "A2")  # fmt: skip
+    wait_for(
+        d,
+        lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
+        what="the scenario to load",
+    )
+    marker = next(
+        m
+        for m in d.find_elements(By.CSS_SELECTOR, ".mp-site")
+        if m.find_element(By.CLASS_NAME, "label").text == "A2"
+    )
     # A2 is at (24, 8.6); the corridor's south wall is along y = 11 there (make_office.py)
     target = d.execute_script(
         "const a = map.latLngToContainerPoint(L.latLng(8.6, 24));"
-        "const b = map.latLngToContainerPoint(L.latLng(11.0, 24)); return [b.x - a.x, b.y - a.y];")  # fmt: skip
+        "const b = map.latLngToContainerPoint(L.latLng(11.0, 24)); return [b.x - a.x, b.y - a.y];"
+    )
     ActionChains(d).click_and_hold(marker).move_by_offset(0, -5).move_by_offset(
-        int(target[0]), int(target[1]) + 5).release().perform()  # fmt: skip
+        int(target[0]), int(target[1]) + 5
+    ).release().perform()
     wait_for(d, lambda: "site A2 at" in d.find_element(By.ID, "problems").text, what="the check")
     text = d.find_element(By.ID, "problems").text
-    assert re.search(r"site A2 at \([\d.]+, 1[01](\.\d+)?\) is (inside an obstacle|too close to an obstacle)",
-                     text), text  # fmt: skip
+    assert re.search(
+        r"site A2 at \([\d.]+, 1[01](\.\d+)?\) is (inside an obstacle|too close to an obstacle)",
+        text,
+    ), text
     assert d.find_element(By.ID, "plan").get_property("disabled")
     assert "bad" in d.execute_script(
         "return [...document.querySelectorAll('.mp-site')].find((e) => e.textContent === 'A2').className"
@@ -284,8 +348,14 @@ def test_a_site_dragged_into_a_wall_is_flagged_with_plans_words(served, browser)
     # plan says the same about the same position
     sc = d.execute_script("return S.text")
     (root / "moved.mission").write_text(sc)
-    out = subprocess.run([sys.executable, "-m", "missionplan", "plan", str(root / "moved.mission")],
-                         capture_output=True, text=True, env=env, timeout=300, check=False)  # fmt: skip
+    out = subprocess.run(
+        [sys.executable, "-m", "missionplan", "plan", str(root / "moved.mission")],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+        check=False,
+    )
     assert out.returncode == 2
     message = re.search(r"site A2 at .*", text).group(0)
     assert message in out.stderr
@@ -297,8 +367,11 @@ def test_from_an_uploaded_map_to_a_plan(served, browser):
     url, root, _env = served
     d = browser
     d.get(url)
-    wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
-             what="the scenario to load")  # fmt: skip
+    wait_for(
+        d,
+        lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
+        what="the scenario to load",
+    )
     upload = root.parent / "upload"
     upload.mkdir()
     shutil.copy(EXAMPLES / "maps" / "tb3_sandbox.pgm", upload / "sandbox.pgm")
@@ -311,8 +384,13 @@ def test_from_an_uploaded_map_to_a_plan(served, browser):
     field = d.find_element(By.ID, "upload-map")
     d.execute_script("arguments[0].hidden = false", field)
     field.send_keys(f"{upload / 'sandbox.yaml'}\n{upload / 'sandbox.pgm'}")
-    wait_for(d, lambda: d.execute_script("return S.view && S.view.map && S.view.map.path") == "sandbox.yaml",
-             what="the uploaded map")  # fmt: skip
+    wait_for(
+        d,
+        lambda: (
+            d.execute_script("return S.view && S.view.map && S.view.map.path") == "sandbox.yaml"
+        ),
+        what="the uploaded map",
+    )
     assert (root / "sandbox.pgm").read_bytes() == (upload / "sandbox.pgm").read_bytes()
     sandbox = (EXAMPLES / "tb3_sandbox.mission").read_text()
     start = re.search(r"(?m)^start:\s*([-\d.]+)[ ,]+([-\d.]+)", sandbox)
@@ -326,8 +404,14 @@ def test_from_an_uploaded_map_to_a_plan(served, browser):
         wait_for(d, lambda n=n: len(labels(d)) == n + 1, what="a new site")
     assert labels(d) == ["S1", "S2"]
     type_mission(d, "S1\nS2")
-    wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes"
-             and not d.find_element(By.ID, "plan").get_property("disabled"), what="a plannable scenario")  # fmt: skip
+    wait_for(
+        d,
+        lambda: (
+            d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes"
+            and not d.find_element(By.ID, "plan").get_property("disabled")
+        ),
+        what="a plannable scenario",
+    )
     d.find_element(By.ID, "plan").click()
     total = wait_for(d, lambda: d.find_element(By.ID, "plan-total"), what="the plan")
     assert float(total.get_attribute("data-cost")) > 0
@@ -398,10 +482,23 @@ def test_the_page_works_with_its_token_beyond_loopback(tmp_path, browser):
     shutil.copy(EXAMPLES / "office_mission9.mission", root / "office.mission")
     env = dict(os.environ, MISSIONPLAN_CACHE_DIR=str(tmp_path / "cache"))
     proc = subprocess.Popen(
-        [sys.executable, "-m", "missionplan", "serve", str(root / "office.mission"), "--host",
-         "0.0.0.0", "--port", "0", "--no-browser"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
-    )  # fmt: skip
+        [
+            sys.executable,
+            "-m",
+            "missionplan",
+            "serve",
+            str(root / "office.mission"),
+            "--host",
+            "0.0.0.0",
+            "--port",
+            "0",
+            "--no-browser",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
     try:
         line = proc.stdout.readline()
         m = re.search(r"at http://[^:/]+:(\d+)/(\?\S*token=[\w-]+)", line)
@@ -410,8 +507,11 @@ def test_the_page_works_with_its_token_beyond_loopback(tmp_path, browser):
         d.get(f"http://127.0.0.1:{m.group(1)}/")
         assert "needs its token" in d.find_element(By.TAG_NAME, "body").text
         d.get(f"http://127.0.0.1:{m.group(1)}/{m.group(2)}")
-        wait_for(d, lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
-                 what="the scenario to load with the token")  # fmt: skip
+        wait_for(
+            d,
+            lambda: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "yes",
+            what="the scenario to load with the token",
+        )
         js = "const i = document.querySelector('img.mp-map'); return i && i.complete && i.naturalWidth"
         wait_for(
             d, lambda: d.execute_script(js) == 800, what="the map image"

@@ -34,13 +34,24 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "download the problem, the plan and the exports (docs/web.md). Files are served only "
         "from the scenario's folder. Needs pip install 'missionplan[web]'.",
     )
-    p.add_argument("scenario", metavar="SCENARIO", nargs="?",
-                   help="scenario file to open, or a folder to serve (default: this folder)")  # fmt: skip
-    p.add_argument("--port", type=integer, default=DEFAULT_PORT,
-                   help=f"TCP port (default: {DEFAULT_PORT}; 0: any free port)")  # fmt: skip
-    p.add_argument("--host", default="127.0.0.1",
-                   help="address to listen on (default: 127.0.0.1, this machine only); any other "
-                   "address requires the token printed in the page's address")  # fmt: skip
+    p.add_argument(
+        "scenario",
+        metavar="SCENARIO",
+        nargs="?",
+        help="scenario file to open, or a folder to serve (default: this folder)",
+    )
+    p.add_argument(
+        "--port",
+        type=integer,
+        default=DEFAULT_PORT,
+        help=f"TCP port (default: {DEFAULT_PORT}; 0: any free port)",
+    )
+    p.add_argument(
+        "--host",
+        default="127.0.0.1",
+        help="address to listen on (default: 127.0.0.1, this machine only); any other "
+        "address requires the token printed in the page's address",
+    )
     p.add_argument("--no-browser", action="store_true", help="do not open the browser")
     p.add_argument("--cache-dir", metavar="DIR", help="roadmap cache (as for plan)")
     p.add_argument(
@@ -72,11 +83,13 @@ def bind(host: str, port: int) -> socket.socket:
     except OSError as e:
         if e.errno == errno.EADDRINUSE:
             raise InputError.of(
-                "--port", f"port {port} on {host} is taken (another server is using it): "
+                "--port",
+                f"port {port} on {host} is taken (another server is using it): "
                 "give another with --port N, or --port 0 for any free port",
-            ) from None  # fmt: skip
-        raise InputError.of("--host", f"cannot listen on {host} port {port}: "
-                            f"{e.strerror or e}") from None  # fmt: skip
+            ) from None
+        raise InputError.of(
+            "--host", f"cannot listen on {host} port {port}: {e.strerror or e}"
+        ) from None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -107,10 +120,13 @@ def run(args: argparse.Namespace) -> int:
     from ..web.app import create_app
 
     app = create_app(
-        root, scenario_rel, token=token,
+        root,
+        scenario_rel,
+        token=token,
         allowed_hosts=LOOPBACK_NAMES if loopback else None,
-        cache_dir=args.cache_dir, use_cache=not args.no_cache,
-    )  # fmt: skip
+        cache_dir=args.cache_dir,
+        use_cache=not args.no_cache,
+    )
     port = sock.getsockname()[1]
     shown = args.host if ":" not in args.host else f"[{args.host}]"
     if args.host in ("0.0.0.0", "::"):
@@ -125,8 +141,10 @@ def run(args: argparse.Namespace) -> int:
         url += "?" + "&".join(query)
     print(f"{PROG}: serving {os.path.abspath(root)} at {url}", flush=True)
     if token:
-        print(f"{PROG}: listening beyond this machine: every request needs the token in that "
-              "address", flush=True)  # fmt: skip
+        print(
+            f"{PROG}: listening beyond this machine: every request needs the token in that address",
+            flush=True,
+        )
     print(f"{PROG}: press Ctrl-C to stop", flush=True)
     server = uvicorn.Server(
         uvicorn.Config(app, log_level="warning", access_log=False, lifespan="off")

@@ -3,17 +3,18 @@
 The scenario language has no section for simulation settings (its parser
 rejects unknown sections), so they live here: a dataclass validated in
 ``__post_init__`` (a bad value raises :class:`~missionplan.InputError`
-naming the parameter), loadable from a TOML file (``SimConfig.from_toml``,
-``missionplan simulate --config sim.toml``) whose keys are the field names.
-The robot's radius comes from the scenario unless ``robot_radius`` is set.
+naming the parameter), loadable from the settings file
+(``SimConfig.from_toml``: the ``[simulation]`` and ``[robot]`` sections of a
+``missionplan.toml``, or the older file of fields at the top level; read by
+:mod:`missionplan.config`). The robot's radius comes from the scenario
+unless ``robot_radius`` is set.
 """
 
 from __future__ import annotations
 
 import math
 import os
-import tomllib
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -62,7 +63,12 @@ class Route:
             raise InputError.of("route.points", "a route needs at least one point")
         if self.waits is None:
             self.waits = [0.0] * len(self.points)
-        self.waits = [float(w) for w in self.waits]
+        try:
+            self.waits = [float(w) for w in self.waits]
+        except (TypeError, ValueError):
+            raise InputError.of(
+                "route.waits", "expected a list of seconds, one per point"
+            ) from None
         if len(self.waits) != len(self.points):
             raise InputError.of("route.waits", "expected one wait per point")
         if any(not math.isfinite(w) or w < 0 for w in self.waits):
@@ -79,9 +85,13 @@ class Route:
 
 
 def _check(
-    name: str, value: Any, *, minimum: float | None = None, positive: bool = False,
+    name: str,
+    value: Any,
+    *,
+    minimum: float | None = None,
+    positive: bool = False,
     maximum: float | None = None,
-) -> None:  # fmt: skip
+) -> None:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise InputError.of(name, f"expected a finite number (got {value!r})")
     if positive and value <= 0:
@@ -133,7 +143,9 @@ class SimConfig:
       ``other_robot_speed`` 0.5 m/s; ``robots_react`` True; ``routes`` given
       walks (:class:`Route`), in addition to the random walkers;
       ``min_start_distance`` 2 m (random walkers start this far from the
-      robot).
+      robot); ``destination_clearance`` 0.5 m (random walkers stop only at
+      roadmap vertices this far from the walls: not in doorways or gaps;
+      the most open vertices when too few are).
     People model (see :mod:`missionplan.sim.people`):
       ``people_model`` "social-force" (Helbing and Molnár 1995 with the
       interaction of Moussaïd et al. 2009: people avoid walls, each other and
@@ -204,6 +216,7 @@ class SimConfig:
     robots_react: bool = True
     routes: list[Route] = field(default_factory=list)
     min_start_distance: float = 2.0
+    destination_clearance: float = 0.5
     people_model: str = "social-force"
     inattentive: float = 0.0
     sf_tau: float = 0.5
@@ -235,14 +248,36 @@ class SimConfig:
         if self.robot_radius is not None:
             _check("robot_radius", self.robot_radius, positive=True)
         for name in (
-            "max_speed", "max_angular_speed", "max_accel", "max_decel", "max_angular_accel", "dt",
-            "sensor_range", "clearance_threshold", "slow_distance", "heading_gain",
-            "site_tolerance", "lookahead", "block_timeout", "block_radius", "person_radius",
-            "other_robot_radius", "other_robot_speed", "react_distance", "react_wait",
-        ):  # fmt: skip
+            "max_speed",
+            "max_angular_speed",
+            "max_accel",
+            "max_decel",
+            "max_angular_accel",
+            "dt",
+            "sensor_range",
+            "clearance_threshold",
+            "slow_distance",
+            "heading_gain",
+            "site_tolerance",
+            "lookahead",
+            "block_timeout",
+            "block_radius",
+            "person_radius",
+            "other_robot_radius",
+            "other_robot_speed",
+            "react_distance",
+            "react_wait",
+        ):
             _check(name, getattr(self, name), positive=True)
-        for name in ("safety_margin", "stop_distance", "dwell_time", "person_pause",
-                     "min_start_distance", "predict_time"):  # fmt: skip
+        for name in (
+            "safety_margin",
+            "stop_distance",
+            "dwell_time",
+            "person_pause",
+            "min_start_distance",
+            "predict_time",
+            "destination_clearance",
+        ):
             _check(name, getattr(self, name), minimum=0.0)
         _check("dt", self.dt, maximum=1.0)
         _check("cone_angle", self.cone_angle, positive=True, maximum=2 * math.pi)
@@ -252,13 +287,29 @@ class SimConfig:
                 raise InputError.of(name, f"expected true or false (got {v!r})")
             setattr(self, name, bool(v))
         for name in (
-            "sf_tau", "sf_lambda", "sf_gamma", "sf_n", "sf_n_prime", "sf_wall_range",
-            "stall_time", "recovery_wait", "backup_speed", "reroute_radius", "social_distance",
+            "sf_tau",
+            "sf_lambda",
+            "sf_gamma",
+            "sf_n",
+            "sf_n_prime",
+            "sf_wall_range",
+            "stall_time",
+            "recovery_wait",
+            "backup_speed",
+            "reroute_radius",
+            "social_distance",
             "social_speed",
-        ):  # fmt: skip
+        ):
             _check(name, getattr(self, name), positive=True)
-        for name in ("sf_strength", "sf_robot_strength", "sf_wall_strength", "stall_progress",
-                     "backup_distance", "personal_space", "keepout_margin"):  # fmt: skip
+        for name in (
+            "sf_strength",
+            "sf_robot_strength",
+            "sf_wall_strength",
+            "stall_progress",
+            "backup_distance",
+            "personal_space",
+            "keepout_margin",
+        ):
             _check(name, getattr(self, name), minimum=0.0)
         _check("sf_max_speed", self.sf_max_speed, minimum=1.0, maximum=10.0)
         _check("inattentive", self.inattentive, minimum=0.0, maximum=1.0)
@@ -289,9 +340,7 @@ class SimConfig:
                 raise InputError.of(name, f"must be >= 0 (got {getattr(self, name)})")
         for name in ("num_rays", "people", "robots"):
             if getattr(self, name) > LIMITS[name]:
-                raise InputError.of(
-                    name, f"must be <= {LIMITS[name]} (got {getattr(self, name)})"
-                )
+                raise InputError.of(name, f"must be <= {LIMITS[name]} (got {getattr(self, name)})")
         if self.seed >= 2**64:
             raise InputError.of("seed", f"must be < 2^64 (got {self.seed})")
         if self.record_every < 1:
@@ -328,7 +377,9 @@ class SimConfig:
         if not isinstance(self.routes, list | tuple):
             raise InputError.of("routes", f"expected a list of routes (got {self.routes!r})")
         if len(self.routes) > LIMITS["routes"]:
-            raise InputError.of("routes", f"at most {LIMITS['routes']} routes (got {len(self.routes)})")
+            raise InputError.of(
+                "routes", f"at most {LIMITS['routes']} routes (got {len(self.routes)})"
+            )
         routes = []
         for k, r in enumerate(self.routes):
             if isinstance(r, Route):
@@ -339,7 +390,9 @@ class SimConfig:
                 except TypeError as e:
                     raise InputError.of(f"routes[{k}]", str(e)) from None
             else:
-                raise InputError.of(f"routes[{k}]", f"expected a table of route settings (got {r!r})")
+                raise InputError.of(
+                    f"routes[{k}]", f"expected a table of route settings (got {r!r})"
+                )
         self.routes = routes
 
     def check_sites(self, names: Any) -> None:
@@ -354,39 +407,11 @@ class SimConfig:
 
     @classmethod
     def from_toml(cls, path: str | os.PathLike[str], **overrides: Any) -> SimConfig:
-        """Reads the fields from a TOML file (a ``[simulation]`` table or the
-        top level); ``overrides`` win. Angles in the file are in degrees for
-        ``cone_angle``."""
-        try:
-            with open(path, "rb") as f:
-                data = tomllib.load(f)
-        except tomllib.TOMLDecodeError as e:
-            raise InputError.of("config", str(e), os.fspath(path)) from None
-        except UnicodeDecodeError:
-            raise InputError.of("config", "not a TOML file (not UTF-8 text)", os.fspath(path)) from None
-        except OSError as e:
-            raise InputError.of("config", f"cannot read it: {e.strerror}", os.fspath(path)) from None
-        data = data.get("simulation", data)
-        if not isinstance(data, dict):
-            raise InputError.of("simulation", "expected a table of settings", os.fspath(path))
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(data) - known)
-        if unknown:
-            raise InputError.of(
-                unknown[0], f"unknown simulation setting (known: {', '.join(sorted(known))})",
-                os.fspath(path),
-            )  # fmt: skip
-        if "cone_angle" in data:
-            v = data["cone_angle"]
-            if isinstance(v, bool) or not isinstance(v, int | float):
-                raise InputError.of("cone_angle", f"expected degrees (got {v!r})", os.fspath(path))
-            data["cone_angle"] = math.radians(v)
-        if "person_speed" in data and isinstance(data["person_speed"], list):
-            data["person_speed"] = tuple(data["person_speed"])
-        if "recoveries" in data and isinstance(data["recoveries"], list):
-            data["recoveries"] = tuple(data["recoveries"])
-        data.update(overrides)
-        try:
-            return cls(**data)
-        except InputError as e:
-            raise e.with_path(os.fspath(path)) from None
+        """Reads the fields from a settings file: a ``missionplan.toml``
+        (its ``[simulation]`` and ``[robot]`` sections, see
+        docs/configuration.md) or the older file of simulation settings at
+        the top level; ``overrides`` win. Angles in the file are in degrees
+        for ``cone_angle``."""
+        from ..config import Config
+
+        return Config.load(path).sim_config(overrides)

@@ -133,8 +133,9 @@ def create_app(
         return response
 
     async def api_files(request: Request) -> Response:
-        return JSONResponse({"root": os.path.basename(root) or root, "initial": scenario,
-                             **list_files(root)})  # fmt: skip
+        return JSONResponse(
+            {"root": os.path.basename(root) or root, "initial": scenario, **list_files(root)}
+        )
 
     async def api_file(request: Request) -> Response:
         rel = request.query_params.get("path")
@@ -155,9 +156,16 @@ def create_app(
             raise InputError.of("op", "expected the edit as an object with a 'kind'")
         if op.get("kind") == "site" and op.get("new_name") and op.get("new_name") != op.get("name"):
             text = await run_in_threadpool(
-                rename_site, text, _name(body, default_name), root, op.get("name"),
-                op.get("new_name"), op.get("x"), op.get("y"), _heading(op.get("heading", True)),
-            )  # fmt: skip
+                rename_site,
+                text,
+                _name(body, default_name),
+                root,
+                op.get("name"),
+                op.get("new_name"),
+                op.get("x"),
+                op.get("y"),
+                _heading(op.get("heading", True)),
+            )
         else:
             text = apply_edit(text, op)
         return JSONResponse(
@@ -193,9 +201,13 @@ def create_app(
     async def api_upload_map(request: Request) -> Response:
         body = await _json(request, MAX_UPLOAD_BYTES)
         yaml_rel = await run_in_threadpool(
-            upload_map, root, body.get("yaml_name"), body.get("yaml_text"),
-            body.get("image_name"), body.get("image_base64"),
-        )  # fmt: skip
+            upload_map,
+            root,
+            body.get("yaml_name"),
+            body.get("yaml_text"),
+            body.get("image_name"),
+            body.get("image_base64"),
+        )
         return await api_new_on(yaml_rel, _name(body, "untitled.mission"))
 
     async def api_map_image(request: Request) -> Response:
@@ -268,8 +280,9 @@ def create_app(
         if not planned.valid:
             raise InputError.of("job", "no valid plan was found, so there is nothing to export")
         if fmt == "rosbag2":
-            return Response(await run_in_threadpool(_bag, planned), media_type=media,
-                            headers=headers)  # fmt: skip
+            return Response(
+                await run_in_threadpool(_bag, planned), media_type=media, headers=headers
+            )
         return Response(planned.export(fmt), media_type=media, headers=headers)
 
     async def favicon(request: Request) -> Response:
@@ -309,8 +322,10 @@ def upload_map(root: str, yaml_name: Any, yaml_text: Any, image_name: Any, image
 
     from ..maps import load_map
 
-    for field, name, suffixes in (("yaml_name", yaml_name, (".yaml", ".yml")),
-                                  ("image_name", image_name, (".pgm", ".png", ".bmp", ".jpg", ".jpeg"))):  # fmt: skip
+    for field, name, suffixes in (
+        ("yaml_name", yaml_name, (".yaml", ".yml")),
+        ("image_name", image_name, (".pgm", ".png", ".bmp", ".jpg", ".jpeg")),
+    ):
         if (
             not isinstance(name, str)
             or os.path.basename(name) != name
@@ -340,9 +355,11 @@ def upload_map(root: str, yaml_name: Any, yaml_text: Any, image_name: Any, image
         if os.path.exists(full):
             with open(full, "rb") as f:
                 if f.read() != data:
-                    raise InputError.of("yaml_name" if name == yaml_name else "image_name",
-                                        f"{name} already exists in the served folder (and differs): "
-                                        "rename the file before uploading it")  # fmt: skip
+                    raise InputError.of(
+                        "yaml_name" if name == yaml_name else "image_name",
+                        f"{name} already exists in the served folder (and differs): "
+                        "rename the file before uploading it",
+                    )
     for name, data in ((yaml_name, yaml_text.encode("utf-8")), (image_name, image)):
         with open(resolve(root, name), "wb") as f:
             f.write(data)
@@ -363,8 +380,9 @@ def apply_edit(text: str, op: dict[str, Any]) -> str:
     kind = op.get("kind")
     heading = op.get("heading", True)
     if kind == "site":
-        return edit.set_site(text, op.get("name"), op.get("x"), op.get("y"),
-                             _heading(heading), op.get("new_name"))  # fmt: skip
+        return edit.set_site(
+            text, op.get("name"), op.get("x"), op.get("y"), _heading(heading), op.get("new_name")
+        )
     if kind == "delete_site":
         return edit.delete_site(text, op.get("name"))
     if kind == "start":
@@ -381,9 +399,9 @@ def apply_edit(text: str, op: dict[str, Any]) -> str:
     if kind == "delete_box":
         return edit.delete_box(text, op.get("index"))
     raise InputError.of(
-        "kind", f"unknown edit {kind!r} (known: site, delete_site, start, avoid, mission, box, "
-        "delete_box)",
-    )  # fmt: skip
+        "kind",
+        f"unknown edit {kind!r} (known: site, delete_site, start, avoid, mission, box, delete_box)",
+    )
 
 
 def _heading(h: Any) -> Any:
@@ -416,12 +434,20 @@ class _Guard:
             hostname = host.rsplit(":", 1)[0] if not host.endswith("]") else host
             hostname = hostname.strip("[]")
             if hostname not in self.allowed_hosts:
-                await _send(send, 403, f"host {host!r} is not served here (open the address "
-                            "missionplan serve printed)")  # fmt: skip
+                await _send(
+                    send,
+                    403,
+                    f"host {host!r} is not served here (open the address "
+                    "missionplan serve printed)",
+                )
                 return
         if self.token is not None and not self._has_token(scope, headers):
-            await _send(send, 403, "this server needs its token: open the address with "
-                        "?token=... that missionplan serve printed")  # fmt: skip
+            await _send(
+                send,
+                403,
+                "this server needs its token: open the address with "
+                "?token=... that missionplan serve printed",
+            )
             return
         await self.app(scope, receive, send)
 
@@ -443,7 +469,14 @@ class _Guard:
 
 async def _send(send, status: int, message: str) -> None:
     body = json.dumps({"error": message}).encode()
-    await send({"type": "http.response.start", "status": status,
-                "headers": [(b"content-type", b"application/json"),
-                            (b"content-length", str(len(body)).encode())]})  # fmt: skip
+    await send(
+        {
+            "type": "http.response.start",
+            "status": status,
+            "headers": [
+                (b"content-type", b"application/json"),
+                (b"content-length", str(len(body)).encode()),
+            ],
+        }
+    )
     await send({"type": "http.response.body", "body": body})

@@ -82,7 +82,7 @@ class _Text:
         if self.raw and not self.raw[-1].endswith(("\n", "\r")):
             self.raw[-1] += "\n"
         self.newline = "\r\n" if self.raw and self.raw[0].endswith("\r\n") else "\n"
-        self.lines = [ln for ln in split_lines(text, None)]
+        self.lines = split_lines(text, None)
         # Entries end where the [planner] section starts.
         self.planner = next((ln for ln in self.lines if ln.text.startswith("[")), None)
 
@@ -134,7 +134,7 @@ def _point_and_rest(text: str, start: int) -> tuple[str, str] | None:
     return m.group(0), text[m.end() :]
 
 
-def _with_heading(rest: str, heading: float | None | bool) -> str:
+def _with_heading(rest: str, heading: float | bool | None) -> str:
     """The options after a point with the heading set (radians), removed
     (None), or kept (True)."""
     if heading is True:
@@ -152,7 +152,7 @@ def set_site(
     name: str,
     x: float,
     y: float,
-    heading: float | None | bool = True,
+    heading: float | bool | None = True,
     new_name: str | None = None,
 ) -> str:
     """The text with site ``name`` at (x, y) (a new ``site`` line after the
@@ -174,8 +174,9 @@ def set_site(
     if not found:
         if new_name and new_name != name:
             raise InputError.of("name", f"no site {name} to rename")
-        t.append_entry(head + _with_heading("", heading if heading is not True else None),
-                       t.find(_SITE_RE))  # fmt: skip
+        t.append_entry(
+            head + _with_heading("", heading if heading is not True else None), t.find(_SITE_RE)
+        )
         return t.text()
     ln = found[0]
     m = _SITE_RE.match(ln.text)
@@ -203,7 +204,7 @@ def delete_site(text: str, name: str) -> str:
     return t.text()
 
 
-def set_start(text: str, x: float, y: float, heading: float | None | bool = True) -> str:
+def set_start(text: str, x: float, y: float, heading: float | bool | None = True) -> str:
     """The text with the start at (x, y); ``heading`` as for :func:`set_site`."""
     x, y = _finite("x", x), _finite("y", y)
     if heading not in (True, None):
@@ -448,8 +449,14 @@ def preview(text: str) -> dict[str, object]:
         if pr:
             pm = _POINT_RE.match(ln.text, m.end())
             assert pm is not None
-            sites.append({"name": m.group(1), "x": float(pm.group(1)), "y": float(pm.group(2)),
-                          "line": ln.number})  # fmt: skip
+            sites.append(
+                {
+                    "name": m.group(1),
+                    "x": float(pm.group(1)),
+                    "y": float(pm.group(2)),
+                    "line": ln.number,
+                }
+            )
     start = None
     for ln in t.find(_START_RE):
         m = _START_RE.match(ln.text)

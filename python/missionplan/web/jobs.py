@@ -44,10 +44,16 @@ class Job:
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "id": self.id, "kind": self.kind, "state": self.state, "stage": self.stage,
-            "progress": self.progress, "result": self.result, "error": self.error,
-            "elapsed": time.monotonic() - self.started, "stop_requested": self.stop.is_set(),
-        }  # fmt: skip
+            "id": self.id,
+            "kind": self.kind,
+            "state": self.state,
+            "stage": self.stage,
+            "progress": self.progress,
+            "result": self.result,
+            "error": self.error,
+            "elapsed": time.monotonic() - self.started,
+            "stop_requested": self.stop.is_set(),
+        }
 
 
 def _int(body: dict, key: str, default: int, lo: int, hi: int) -> int:
@@ -135,12 +141,17 @@ class Jobs:
                 job.result = work(job)
                 job.state = "done"
             except InputError as e:
-                job.error = {"message": str(e), "field": getattr(e, "field", ""),
-                             "line": getattr(e, "line", None)}  # fmt: skip
+                job.error = {
+                    "message": str(e),
+                    "field": getattr(e, "field", ""),
+                    "line": getattr(e, "line", None),
+                }
                 job.state = "error"
-            except Exception as e:  # noqa: BLE001 - a bug: say so on the page, as the CLI would
-                job.error = {"message": f"internal error: {type(e).__name__}: {e}",
-                             "traceback": traceback.format_exc()}  # fmt: skip
+            except Exception as e:
+                job.error = {
+                    "message": f"internal error: {type(e).__name__}: {e}",
+                    "traceback": traceback.format_exc(),
+                }
                 job.state = "error"
 
         threading.Thread(target=run, name=job.id, daemon=True).start()
@@ -178,8 +189,13 @@ class Jobs:
 
     # -- simulating ----------------------------------------------------------------
 
-    def simulate(self, sc: Scenario, options: dict[str, Any], sim: dict[str, Any],
-                 planned: PlannedMission | None) -> Job:  # fmt: skip
+    def simulate(
+        self,
+        sc: Scenario,
+        options: dict[str, Any],
+        sim: dict[str, Any],
+        planned: PlannedMission | None,
+    ) -> Job:
         from ..sim import simulate
 
         def work(job: Job) -> dict[str, Any]:
@@ -195,10 +211,18 @@ class Jobs:
                     raise KeyboardInterrupt  # the run ends here, its record so far kept
 
             solve_kwargs = {k: v for k, v in options.items() if k not in ("solver", "seed")}
-            run = simulate(sc, planned=p, people=sim["people"], seed=sim["seed"],
-                           solver=options["solver"], plan_seed=options["seed"], baseline=False,
-                           progress=progress, cache=self.planner(sc).cache,
-                           **solve_kwargs)  # fmt: skip
+            run = simulate(
+                sc,
+                planned=p,
+                people=sim["people"],
+                seed=sim["seed"],
+                solver=options["solver"],
+                plan_seed=options["seed"],
+                baseline=False,
+                progress=progress,
+                cache=self.planner(sc).cache,
+                **solve_kwargs,
+            )
             return {"plan": plan_result(p, options), "run": run_record(run)}
 
         return self.start("simulate", work)

@@ -85,12 +85,15 @@ def _check_map_paths(text: str, name: str, base: str, root: str) -> None:
 
 def _workspace(sc: Scenario):
     key = (
-        sc.map_path, os.path.getmtime(sc.map_path) if sc.map_path else 0,
-        sc.keepout_path, os.path.getmtime(sc.keepout_path) if sc.keepout_path else 0,
-        tuple(sc.bounds), sc.robot_radius,
+        sc.map_path,
+        os.path.getmtime(sc.map_path) if sc.map_path else 0,
+        sc.keepout_path,
+        os.path.getmtime(sc.keepout_path) if sc.keepout_path else 0,
+        tuple(sc.bounds),
+        sc.robot_radius,
         tuple((b.xmin, b.ymin, b.xmax, b.ymax) for b in sc.boxes),
         tuple(p.points for p in sc.polygons),
-    )  # fmt: skip
+    )
     return _remember(_workspaces, key, lambda: build_workspace(sc))
 
 
