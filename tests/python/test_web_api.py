@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import json
 import shutil
+import subprocess
+import sys
 import time
 import warnings
 from pathlib import Path
@@ -282,6 +284,53 @@ def test_a_running_plan_can_be_stopped_keeping_the_best_so_far(client):
     assert j["state"] == "done" and time.monotonic() - t0 < 60
     res = j["result"]
     assert res["interrupted"] is True and res["valid"] is True and res["plan"] == ["A", "B"]
+
+
+def test_the_settings_file_beside_the_scenario_is_applied_as_plan_applies_it(client, folder):
+    (folder / "missionplan.toml").write_text(
+        '[robot]\nradius = 0.45\n\n[solver]\nsolver = "exact"\nseed = 3\n\n[simulation]\npeople = 2\n'
+    )
+    v = client.get("/api/file", params={"path": "room.mission"}).json()
+    assert v["settings"] == {
+        "path": "missionplan.toml",
+        "solver": {"solver": "exact", "seed": 3},
+        "people": 2,
+        "sim_seed": None,
+        "robot_radius": 0.45,
+        "planner": [],
+    }
+    assert v["scenario"]["robot_radius"] == 0.45
+    # the settings' radius is the one the points are checked with
+    v = client.post(
+        "/api/edit",
+        json={
+            "text": ROOM,
+            "path": "room.mission",
+            "op": {"kind": "site", "name": "A", "x": 4.4, "y": 2},
+        },
+    ).json()
+    assert "clearance 0.40 m < robot radius 0.45 m" in v["points"]["site A"]
+    job = client.post("/api/plan", json={"text": ROOM, "path": "room.mission"}).json()
+    j = wait(client, job)
+    assert j["state"] == "done", j
+    out = subprocess.run(
+        [sys.executable, "-m", "missionplan", "plan", str(folder / "room.mission"), "--json"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert out.returncode == 0, out.stderr
+    expected = json.loads(out.stdout)
+    assert (
+        (j["result"]["solver"], j["result"]["seed"])
+        == (expected["solver"], expected["seed"])
+        == ("exact", 3)
+    )
+    assert j["result"]["cost"] == pytest.approx(expected["cost"], rel=1e-12)
+    (folder / "missionplan.toml").write_text("[solver]\nseed = -1\n")
+    v = client.get("/api/file", params={"path": "room.mission"}).json()
+    assert v["scenario"] is None and "missionplan.toml" in v["errors"][0]["message"]
 
 
 def test_reach_says_unreachable_in_plans_words(client):

@@ -25,7 +25,7 @@ from ..errors import InputError
 from . import edit
 from .files import list_files, read_text, relative, resolve, write_text
 from .jobs import Jobs, plan_options, sim_options
-from .scenario_view import check_text, load_scenario_text, map_png, reach, rename_site
+from .scenario_view import check_text, load_scenario_text, map_png, reach, rename_site, settings_for
 
 __all__ = ["MAX_BODY_BYTES", "TOKEN_COOKIE", "create_app"]
 
@@ -228,14 +228,15 @@ def create_app(
 
     async def api_plan(request: Request) -> Response:
         body = await _json(request)
-        options = plan_options(body)
+        options = plan_options(body, settings_for(_name(body, default_name), root))
         sc = await run_in_threadpool(scenario_of, body)
         return JSONResponse(jobs.plan(sc, options).to_dict())
 
     async def api_simulate(request: Request) -> Response:
         body = await _json(request)
-        options = plan_options(body)
-        sim = sim_options(body)
+        settings = settings_for(_name(body, default_name), root)
+        options = plan_options(body, settings)
+        sim = sim_options(body, settings)
         sc = await run_in_threadpool(scenario_of, body)
         planned = None
         if body.get("job"):

@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from ..config import Config
 from ..errors import InputError
 from ..planning import PlannedMission, RoadmapCache, ScenarioPlanner
 from ..scenario import Scenario
@@ -71,17 +72,26 @@ def _int(body: dict, key: str, default: int, lo: int, hi: int) -> int:
     return int(f)
 
 
-def plan_options(body: dict) -> dict[str, Any]:
-    """solver, seed, time_limit from a request, checked (InputError naming
-    the field)."""
-    solver = body.get("solver", "auto") or "auto"
-    if solver not in SOLVERS:
-        raise InputError.of("solver", f"unknown solver {solver!r} (known: {', '.join(SOLVERS)})")
-    seed = _int(body, "seed", 1, 0, 2**32 - 1)
-    tl = body.get("time_limit")
-    if tl in (None, ""):
-        time_limit = None
-    else:
+def _given(body: dict, key: str) -> bool:
+    return body.get(key) not in (None, "")
+
+
+def plan_options(body: dict, settings: Config | None = None) -> dict[str, Any]:
+    """solve()'s keyword arguments: the request's solver, seed, time_limit
+    and generations (each checked, an InputError naming the field), then
+    the settings file's ``[solver]``, then the defaults: what ``missionplan
+    plan`` would use with those flags."""
+    options: dict[str, Any] = {}
+    if _given(body, "solver"):
+        if body["solver"] not in SOLVERS:
+            raise InputError.of(
+                "solver", f"unknown solver {body['solver']!r} (known: {', '.join(SOLVERS)})"
+            )
+        options["solver"] = body["solver"]
+    if _given(body, "seed"):
+        options["seed"] = _int(body, "seed", 1, 0, 2**32 - 1)
+    if _given(body, "time_limit"):
+        tl = body["time_limit"]
         try:
             time_limit = float(tl)
         except (TypeError, ValueError):
@@ -90,17 +100,21 @@ def plan_options(body: dict) -> dict[str, Any]:
             raise InputError.of(
                 "time_limit", f"must be more than 0 and at most {MAX_TIME_LIMIT:g} s, got {tl!r}"
             )
-    options = {"solver": solver, "seed": seed, "time_limit": time_limit}
-    if body.get("generations") not in (None, ""):
+        options["time_limit"] = time_limit
+    if _given(body, "generations"):
         options["generations"] = _int(body, "generations", 150, 1, 10**7)
-    return options
+    return (settings or Config()).solve_kwargs(options)
 
 
-def sim_options(body: dict) -> dict[str, Any]:
-    return {
-        "people": _int(body, "people", 5, 0, MAX_PEOPLE),
-        "seed": _int(body, "sim_seed", 1, 0, 2**32 - 1),
-    }
+def sim_options(body: dict, settings: Config | None = None):
+    """The :class:`~missionplan.sim.SimConfig`: the request's people and
+    sim_seed, then the settings file's ``[simulation]`` and ``[robot]``."""
+    flags = {}
+    if _given(body, "people"):
+        flags["people"] = _int(body, "people", 5, 0, MAX_PEOPLE)
+    if _given(body, "sim_seed"):
+        flags["seed"] = _int(body, "sim_seed", 1, 0, 2**32 - 1)
+    return (settings or Config()).sim_config(flags)
 
 
 class Jobs:
@@ -193,7 +207,7 @@ class Jobs:
         self,
         sc: Scenario,
         options: dict[str, Any],
-        sim: dict[str, Any],
+        sim: Any,
         planned: PlannedMission | None,
     ) -> Job:
         from ..sim import simulate
@@ -213,9 +227,8 @@ class Jobs:
             solve_kwargs = {k: v for k, v in options.items() if k not in ("solver", "seed")}
             run = simulate(
                 sc,
+                sim,
                 planned=p,
-                people=sim["people"],
-                seed=sim["seed"],
                 solver=options["solver"],
                 plan_seed=options["seed"],
                 baseline=False,

@@ -14,6 +14,7 @@ import threading
 from collections import OrderedDict
 from typing import Any
 
+from ..config import Config, load_config
 from ..errors import InputError
 from ..maps import FREE, OCCUPIED, OccupancyMap, load_map
 from ..mission import compile_mission
@@ -50,12 +51,40 @@ def cached_map(full: str) -> OccupancyMap:
 
 def load_scenario_text(text: str, name: str, root: str) -> Scenario:
     """Parses ``text`` as the scenario file ``name`` (relative to ``root``,
-    which map paths are relative to as well: the scenario's folder)."""
+    which map paths are relative to as well: the scenario's folder), with
+    the settings file beside it (``missionplan.toml``: ``[robot] radius``
+    and ``[planner]``) laid over it, as ``missionplan plan`` does."""
     if not isinstance(text, str):
         raise InputError.of("text", "expected the scenario's text")
     base = os.path.dirname(resolve(root, name, "path"))
     _check_map_paths(text, name, base, root)
-    return parse_scenario(text, name, base_dir=base)
+    sc = parse_scenario(text, name, base_dir=base)
+    return settings_for(name, root).apply_to_scenario(sc)
+
+
+def settings_for(name: str, root: str) -> Config:
+    """The settings file ``missionplan plan`` would read for the scenario
+    file ``name``: ``missionplan.toml`` beside it, or none."""
+    return load_config(None, resolve(root, name, "path"))
+
+
+def settings_view(config: Config, root: str) -> dict[str, Any] | None:
+    """What the page shows of the settings file and prefills from it."""
+    if not config.path:
+        return None
+    sim = config.simulation
+    return {
+        "path": relative(root, config.path),
+        "solver": {
+            k: config.solver[k]
+            for k in ("solver", "seed", "time_limit", "generations")
+            if k in config.solver
+        },
+        "people": sim.get("people"),
+        "sim_seed": sim.get("seed"),
+        "robot_radius": config.robot.get("radius"),
+        "planner": sorted(config.planner),
+    }
 
 
 _MAP_LINE_RE = re.compile(r"(?i)(map|keepout)\s*:?\s*(?!name\b)(\S.*)")
@@ -97,16 +126,17 @@ def _workspace(sc: Scenario):
     return _remember(_workspaces, key, lambda: build_workspace(sc))
 
 
-def _error(e: ScenarioError, block: edit.MissionBlock | None, name: str) -> dict[str, Any]:
+def _error(e: InputError, block: edit.MissionBlock | None, name: str) -> dict[str, Any]:
+    line, column = getattr(e, "line", None), getattr(e, "column", None)
     d: dict[str, Any] = {
         "message": str(e),
         "reason": e.reason,
         "field": e.field,
-        "line": e.line,
-        "column": e.column,
+        "line": line,
+        "column": column,
     }
-    if block is not None and e.line is not None and e.path == name and e.field == "mission":
-        pos = block.editor_position(e.line, e.column or 1)
+    if block is not None and line is not None and e.path == name and e.field == "mission":
+        pos = block.editor_position(line, column or 1)
         if pos is not None:
             d["editor"] = {"line": pos[0], "ch": pos[1]}
     return d
@@ -214,14 +244,16 @@ def check_text(text: str, name: str, root: str) -> dict[str, Any]:
         else {"lines": block.lines, "head_line": block.head_line, "first_line": block.first_line},
         "errors": [],
         "warnings": [],
+        "settings": None,
         "scenario": None,
         "points": {},
         "map": None,
         "keepout": None,
     }
     try:
+        out["settings"] = settings_view(settings_for(name, root), root)
         sc = load_scenario_text(text, name, root)
-    except ScenarioError as e:
+    except InputError as e:  # the scenario's errors, or the settings file's
         errors = getattr(e, "errors", [e])
         out["errors"] = [_error(x, block, name) for x in errors]
         if getattr(e, "more", 0):

@@ -420,6 +420,19 @@ function openView(start) {
 function showOpened(view) {
   S.savedText = view.text;
   $("save-status").textContent = "";
+  // The settings file beside the scenario (missionplan.toml) fills the
+  // fields, as it sets missionplan plan's and simulate's defaults.
+  const st = view.settings;
+  const set = (id, v) => { if (v !== undefined && v !== null) $(id).value = String(v); };
+  if (st) {
+    set("solver", st.solver.solver); set("seed", st.solver.seed);
+    set("time-limit", st.solver.time_limit); set("generations", st.solver.generations);
+    set("people", st.people); set("sim-seed", st.sim_seed);
+  }
+  const what = st ? [st.robot_radius !== null && st.robot_radius !== undefined ? `[robot] radius ${st.robot_radius}` : "",
+                     st.planner.length ? `[planner] ${st.planner.join(", ")}` : "",
+                     Object.keys(st.solver).length ? `[solver] ${Object.keys(st.solver).join(", ")}` : ""].filter(Boolean) : [];
+  $("settings-note").textContent = st ? `settings from ${st.path}` + (what.length ? `: ${what.join("; ")}` : "") : "";
   S.plan = null; S.previous = null; S.planJob = null; S.run = null; S.mapKey = null;
   layers.sim.clearLayers();
   $("player").hidden = true; $("metrics").textContent = ""; $("plan-result").innerHTML = "";
