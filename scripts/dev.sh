@@ -2,7 +2,7 @@
 # One-stop set-up for a fresh Debian 12 machine (idempotent), then a job:
 #   bash scripts/dev.sh example   solve the bundled example mission
 #   bash scripts/dev.sh test      run the C++ tests (ctest) and the Python tests (pytest)
-#   bash scripts/dev.sh lint      ruff check and ruff format --check
+#   bash scripts/dev.sh lint      ruff check, ruff format --check, mypy
 #   bash scripts/dev.sh setup     only install and build
 # Installs the Debian packages that are missing (apt-get; needs root or sudo),
 # creates .venv, installs the Python tools, builds and installs missionplan.
@@ -65,6 +65,8 @@ run_lint() {
   log "checking style: ruff check and ruff format --check (rules in pyproject.toml)"
   .venv/bin/ruff check python tests benchmarks
   .venv/bin/ruff format --check python tests benchmarks
+  log "checking types: mypy (settings in pyproject.toml)"
+  .venv/bin/python -m mypy
 }
 
 run_pytest() {
@@ -77,7 +79,8 @@ case "$job" in
   lint)
     # Only the linter: it does not need the build (nor reinstall the package).
     [ -x .venv/bin/python ] || python3 -m venv .venv
-    [ -x .venv/bin/ruff ] || .venv/bin/python -m pip install -q --disable-pip-version-check ruff ;;
+    [ -x .venv/bin/ruff ] && [ -x .venv/bin/mypy ] ||
+      .venv/bin/python -m pip install -q --disable-pip-version-check ruff mypy numpy ;;
   *) echo "usage: $0 example|test|lint|setup" >&2; exit 2 ;;
 esac
 case "$job" in

@@ -213,7 +213,8 @@ def grid_cell(scenario: Scenario) -> float:
 
 
 def _required_points(scenario: Scenario) -> list[tuple[float, float]]:
-    return [tuple(scenario.start)] + [s.point for s in scenario.sites]
+    x, y = scenario.start
+    return [(float(x), float(y))] + [s.point for s in scenario.sites]
 
 
 @dataclass
@@ -418,10 +419,10 @@ class ScenarioPlanner:
             cache = RoadmapCache(enabled=False)
         self.cache = cache
         self.roadmap_seed = roadmap_seed
-        self._workspace = None
-        self._roadmap = None
-        self._costs = None
-        self._problem = None
+        self._workspace: _core.Workspace | None = None
+        self._roadmap: _core.Roadmap | None = None
+        self._costs: _core.CostMatrixResult | None = None
+        self._problem: Problem | None = None
         self.roadmap_from_cache = False
         self.timings: dict[str, float] = {}
         self._unreachable: dict[str, str] = {}
