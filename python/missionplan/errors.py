@@ -74,6 +74,31 @@ class MissionSyntaxError(InputError):
         return (type(self), (str(self), self.field, self.reason, self.path, self.column))
 
 
+class FileError(InputError):
+    """Bad input at a place in a file: ``line`` and ``column`` (1-based) say
+    where in ``path`` when known (None when the whole file is at fault). The
+    base of the scenario's and the map reader's errors."""
+
+    def __init__(
+        self,
+        message: str,
+        field: str = "",
+        reason: str | None = None,
+        path: str | None = None,
+        line: int | None = None,
+        column: int | None = None,
+    ) -> None:
+        super().__init__(message, field, reason, path)
+        self.line = line
+        self.column = column
+
+    def __reduce__(self):
+        return (
+            type(self),
+            (str(self), self.field, self.reason, self.path, self.line, self.column),
+        )
+
+
 class LimitReached(RuntimeError):
     """A search gave up because it hit a configured limit (states, memory)."""
 

@@ -43,7 +43,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import InputError
+from .errors import FileError
 
 __all__ = ["FREE", "OCCUPIED", "UNKNOWN", "MapError", "OccupancyMap", "load_keepout", "load_map"]
 
@@ -65,22 +65,9 @@ DEFAULT_OCCUPIED_THRESH = 0.65
 DEFAULT_FREE_THRESH = 0.25
 
 
-class MapError(InputError):
+class MapError(FileError):
     """A missing or malformed map file; ``line`` and ``column`` (1-based) say
     where in ``path`` when known."""
-
-    def __init__(
-        self,
-        message: str,
-        field: str = "",
-        reason: str | None = None,
-        path: str | None = None,
-        line: int | None = None,
-        column: int | None = None,
-    ) -> None:
-        super().__init__(message, field, reason, path)
-        self.line = line
-        self.column = column
 
     @classmethod
     def at(
@@ -98,12 +85,6 @@ class MapError(InputError):
                 where += f":{column}"
         text = f"{field}: {reason}" if field else reason
         return cls(f"{where}: {text}", field, reason, path, line, column)
-
-    def __reduce__(self):
-        return (
-            type(self),
-            (str(self), self.field, self.reason, self.path, self.line, self.column),
-        )
 
 
 @dataclass(frozen=True, eq=False)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..errors import InputError
+from ..errors import FileError
 
 __all__ = ["Location", "ScenarioError", "ScenarioErrors"]
 
@@ -21,25 +21,12 @@ class Location:
         return f"{self.path or '<scenario>'}:{self.line}:{self.column}"
 
 
-class ScenarioError(InputError):
+class ScenarioError(FileError):
     """A mistake in a scenario file (or in what it refers to: the map, a site
     that the robot cannot reach). ``str(e)`` is ``FILE:LINE:COLUMN: reason``;
     ``line`` and ``column`` are None when the error concerns the whole file
     (a missing ``start`` line, say). ``field`` names the scenario entry
     (``"site R2"``, ``"robot radius"``, ``"mission"``, ...)."""
-
-    def __init__(
-        self,
-        message: str,
-        field: str = "",
-        reason: str | None = None,
-        path: str | None = None,
-        line: int | None = None,
-        column: int | None = None,
-    ) -> None:
-        super().__init__(message, field, reason, path)
-        self.line = line
-        self.column = column
 
     @classmethod
     def at(cls, where: Location | str | None, reason: str, field: str = "") -> ScenarioError:
@@ -64,12 +51,6 @@ class ScenarioError(InputError):
 
     def with_field(self, field: str) -> ScenarioError:
         return ScenarioError.at(self.location or self.path, self.reason, field)
-
-    def __reduce__(self):
-        return (
-            type(self),
-            (str(self), self.field, self.reason, self.path, self.line, self.column),
-        )
 
 
 class ScenarioErrors(ScenarioError):
