@@ -47,9 +47,9 @@ def available(name: str) -> tuple[bool, str]:
 
 def _matrix_and_nodes(spec: dict[str, Any]):
     """The instance's matrix and, for GTSP, the depot and the clusters."""
-    from .sweep import _instance
+    from . import tsplib
 
-    inst = _instance(spec["file"])
+    inst = tsplib.read_cached(spec["file"])
     return inst, inst.matrix
 
 

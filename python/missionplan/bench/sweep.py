@@ -42,21 +42,12 @@ def make_problem(spec: dict[str, Any]):
         return Problem.from_json(spec["path"])
     if kind not in ("tsp", "gtsp"):
         raise ValueError(f"problem.kind: unknown kind {kind!r}")
-    inst = _instance(spec["file"])
+    inst = tsplib.read_cached(spec["file"])
     if kind == "tsp":
         return tsplib.tsp_problem(inst)
     return dict(tsplib.gtsp_problems(inst))[spec["start"]]
 
 
-_INSTANCES: dict[str, Any] = {}
-
-
-def _instance(path: str):
-    from . import tsplib
-
-    if path not in _INSTANCES:
-        _INSTANCES[path] = tsplib.read(path)
-    return _INSTANCES[path]
 
 
 def _improving(history) -> list[list[float]]:

@@ -112,6 +112,17 @@ def _header(line: str) -> tuple[str, str]:
     return key.strip().upper(), value.strip()
 
 
+_READ: dict[str, Instance] = {}
+
+
+def read_cached(path: str) -> Instance:
+    """:func:`read`, once per path in a process (a sweep's jobs share
+    instances)."""
+    if path not in _READ:
+        _READ[path] = read(path)
+    return _READ[path]
+
+
 def read(path: str | os.PathLike[str]) -> Instance:
     """Reads a .tsp, .gtsp, .sop or .tour file."""
     head: dict[str, str] = {}
