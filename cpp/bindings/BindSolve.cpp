@@ -68,6 +68,15 @@ struct CallbackState {
         }
         return true;
     }
+
+    // The interrupt check inside a generation (on the calling thread only):
+    // a Ctrl-C, without calling the callable.
+    bool interrupted() {
+        if (stop) return true;
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) takeError();
+        return stop;
+    }
 };
 
 bool onMainThread() {
@@ -87,6 +96,8 @@ Result solveFromPython(const Problem& problem, const SolveOptions& options, cons
     ProgressCallback callback;
     if (!progress.is_none() || state.watchSignals)
         callback = [&state](const Progress& p) { return state.report(p); };
+    InterruptCheck interrupted;
+    if (state.watchSignals) interrupted = [&state] { return state.interrupted(); };
 
     Result r;
     {
@@ -97,10 +108,10 @@ Result solveFromPython(const Problem& problem, const SolveOptions& options, cons
             options.validate();
             if (options.solver != "ga") throw InputError("stop", "only the ga solver takes a stopping criterion");
             checkSatisfiable(problem);
-            r = GeneticAlgorithm(problem, options.gaParams()).run(**stop, options.seed, callback);
+            r = GeneticAlgorithm(problem, options.gaParams()).run(**stop, options.seed, callback, interrupted);
             r.seed = options.seed;
         } else {
-            r = solve(problem, options, callback);
+            r = solve(problem, options, callback, interrupted);
         }
     }
     if (state.error) throw *state.error;
@@ -198,6 +209,8 @@ void bindSolve(py::module_& m) {
         .def_readonly("tasks_completed", &Result::tasksCompleted)
         .def_readonly("seed", &Result::seed)
         .def_readonly("time_s", &Result::timeS)
+        .def_readonly("first_valid_s", &Result::firstValidS,
+                      "Seconds to the first valid plan the solver held (negative when none).")
         .def_readonly("evaluations", &Result::evaluations)
         .def_readonly("states", &Result::states)
         .def_readonly("generations", &Result::generations)

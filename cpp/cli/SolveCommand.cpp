@@ -110,7 +110,9 @@ int SolveCommand::run() {
     installInterruptHandler();
     Result result;
     try {
-        result = solve(problem, options_, [&display](const Progress& p) { return display(p); });
+        result = solve(
+            problem, options_, [&display](const Progress& p) { return display(p); },
+            [] { return interruptRequested(); });
     } catch (const InputError& e) {
         display.finish();
         removeInterruptHandler();

@@ -427,6 +427,7 @@ ordered_json resultToJson(const Result& r, const Problem& p) {
     // Extensions.
     if (r.solver == "exact" || r.solver == "ucs") o["states"] = r.states;
     if (r.solver == "ga") o["generations"] = r.generations;
+    if (hasCost && r.firstValidS >= 0.0) o["first_valid_s"] = r.firstValidS;
     o["interrupted"] = r.interrupted;
     o["stop_reason"] = r.stopReason;
     if (!r.selectedBy.empty()) o["selected_by"] = r.selectedBy;
@@ -483,6 +484,7 @@ Result resultFromJson(const json& j, const Problem& p) {
     if (const json* v = find(j, "proved_infeasible")) r.provedInfeasible = boolean(*v, "proved_infeasible");
     if (const json* v = find(j, "states")) r.states = count(*v, "states");
     if (const json* v = find(j, "generations")) r.generations = static_cast<int>(count(*v, "generations"));
+    if (const json* v = find(j, "first_valid_s")) r.firstValidS = number(*v, "first_valid_s", "first_valid_s");
     if (const json* v = find(j, "interrupted")) r.interrupted = boolean(*v, "interrupted");
     if (const json* v = find(j, "stop_reason")) {
         if (!v->is_string()) wrongType("stop_reason", "a string", *v);

@@ -59,7 +59,14 @@ bool Construction::stillPossible(int t, int extraAtom) const {
     return task.canStillHold(seenScratch_, forcedFalse_[static_cast<std::size_t>(t)]);
 }
 
-bool Construction::repair(std::vector<int>& plan, std::vector<int>& owner, Rng& rng, double noise) {
+bool Construction::repair(std::vector<int>& plan, std::vector<int>& owner, Rng& rng, double noise,
+                          Deadline* deadline) {
+    return insert(plan, owner, &rng, noise, deadline);
+}
+
+// rng == nullptr: buildFast's rule (only the end of the segment, no noise).
+bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* rng, double noise,
+                          Deadline* deadline) {
     const Mission& m = *mission_;
     const CostMatrix& c = *costs_;
     const int k = m.numTasks();
@@ -113,7 +120,8 @@ bool Construction::repair(std::vector<int>& plan, std::vector<int>& owner, Rng& 
                 if ((!mono || pass == 1) && !stillPossible(t, a)) continue;
                 double best = std::numeric_limits<double>::infinity();
                 std::size_t pos = b;
-                for (std::size_t q = b; q <= hi; ++q) {
+                if (tick(deadline, hi - b + 1)) return false;
+                for (std::size_t q = rng ? b : hi; q <= hi; ++q) {
                     const int prev = q == 0 ? -1 : plan[q - 1];
                     double d = c.leg(prev, site);
                     if (q < plan.size()) d += c.at(site, plan[q]) - c.leg(prev, plan[q]);
@@ -122,7 +130,7 @@ bool Construction::repair(std::vector<int>& plan, std::vector<int>& owner, Rng& 
                         pos = q;
                     }
                 }
-                const double key = noise > 0.0 ? best * (1.0 + noise * rng.uniform()) : best;
+                const double key = noise > 0.0 ? best * (1.0 + noise * rng->uniform()) : best;
                 if (key < bestKey) {
                     bestKey = key;
                     bestAtom = site;
@@ -137,10 +145,16 @@ bool Construction::repair(std::vector<int>& plan, std::vector<int>& owner, Rng& 
     }
 }
 
-bool Construction::build(std::vector<int>& plan, Rng& rng, double noise) {
+bool Construction::build(std::vector<int>& plan, Rng& rng, double noise, Deadline* deadline) {
     plan.clear();
     std::vector<int> owner;
-    return repair(plan, owner, rng, noise);
+    return repair(plan, owner, rng, noise, deadline);
+}
+
+bool Construction::buildFast(std::vector<int>& plan) {
+    plan.clear();
+    std::vector<int> owner;
+    return insert(plan, owner, nullptr, 0.0, nullptr);
 }
 
 void Construction::owners(const std::vector<int>& plan, std::vector<int>& owner) {

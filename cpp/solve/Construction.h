@@ -11,6 +11,7 @@
 #include "common/CostMatrix.h"
 #include "mission/Mission.h"
 #include "mission/TaskCircuit.h"
+#include "solve/Deadline.h"
 #include "solve/Rng.h"
 
 namespace missionplan {
@@ -26,11 +27,21 @@ public:
     /// is inserted only where the plan still works for tasks up to t, so the
     /// structure of later tasks survives. `noise` >= 0 randomises the choice
     /// (0: always the cheapest insertion). Returns whether the plan is valid;
-    /// `insertions` counts the sites inserted.
-    bool repair(std::vector<int>& plan, std::vector<int>& owner, Rng& rng, double noise);
+    /// `insertions` counts the sites inserted. When `deadline` expires the
+    /// repair stops and returns false, the plan left unfinished.
+    bool repair(std::vector<int>& plan, std::vector<int>& owner, Rng& rng, double noise,
+                Deadline* deadline = nullptr);
 
     /// A plan built from nothing.
-    bool build(std::vector<int>& plan, Rng& rng, double noise);
+    bool build(std::vector<int>& plan, Rng& rng, double noise, Deadline* deadline = nullptr);
+
+    /// A plan built from nothing fast: each site for the first unfinished
+    /// task goes at the end of its segment (the nearest neighbour of the last
+    /// visit, for a tour), so a round costs one pass over the task's sites
+    /// instead of one per position. A first valid plan in milliseconds on
+    /// thousands of sites, for a run that has to stop before the first
+    /// cheapest-insertion plan is finished.
+    bool buildFast(std::vector<int>& plan);
 
     /// Task of each position of a valid or partial plan (the task whose
     /// segment holds it; positions after the last completed task belong to
@@ -45,6 +56,7 @@ private:
     /// segment. Removes visits to avoided sites on the way.
     int scan(std::vector<int>& plan, std::vector<int>& owner);
     bool stillPossible(int t, int extraAtom) const;
+    bool insert(std::vector<int>& plan, std::vector<int>& owner, Rng* rng, double noise, Deadline* deadline);
 
     const Mission* mission_;
     const CostMatrix* costs_;

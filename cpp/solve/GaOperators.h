@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mission/Verifier.h"
+#include "solve/Deadline.h"
 #include "solve/Rng.h"
 
 namespace missionplan {
@@ -93,8 +94,9 @@ void initialPopulation(std::size_t count, std::size_t len, const std::vector<int
 /// first; when none is left, one exact pass verifies every other move that
 /// could still improve (by finishing the mission earlier). Deterministic (no
 /// randomness). `plan` must be valid and trimmed on entry; `cost` is its
-/// cost and is updated. Returns the number of plans verified.
+/// cost and is updated. Returns the number of plans verified. When
+/// `deadline` expires it stops between two moves (the plan stays valid).
 std::size_t postProcessPlan(Verifier& verifier, const std::vector<int>& alphabet, std::vector<int>& plan,
-                            double& cost);
+                            double& cost, Deadline* deadline = nullptr);
 
 }  // namespace missionplan

@@ -42,21 +42,50 @@ void GaPlanSearch::evaluate(PlanIndividual& ind) {
     }
 }
 
+void GaPlanSearch::noteValid() {
+    if (firstValid_ < 0.0 && deadline_) firstValid_ = deadline_->elapsed();
+}
+
 void GaPlanSearch::build(PlanIndividual& ind, double noise) {
-    construction_.build(ind.plan, rng_, noise);
+    // An expired deadline leaves the plan unfinished (invalid).
+    construction_.build(ind.plan, rng_, noise, deadline_);
     evaluate(ind);
-    if (ind.valid) localSearch_.improve(ind.plan, ind.cost);
+    if (ind.valid) {
+        noteValid();
+        localSearch_.improve(ind.plan, ind.cost, deadline_);
+    }
     ind.stale = 0;
 }
 
 void GaPlanSearch::initialise() {
     pop_.assign(static_cast<std::size_t>(params_->populationSize), PlanIndividual{});
+    // A run that may stop early gets a valid plan in milliseconds first: the
+    // cheapest insertion below costs O(n^3) on a tour of n sites (seconds at
+    // 2,000), its local search more. Built by its own Construction and not
+    // counted, so that it changes nothing unless the run stops before the
+    // first individual is finished.
+    PlanIndividual fast;
+    if (deadline_ && deadline_->active()) {
+        Construction(problem_->mission(), problem_->costs()).buildFast(fast.plan);
+        verifier_.verify(fast.plan.data(), fast.plan.size(), check_, 1, false);
+        fast.valid = check_.valid;
+        fast.tasksCompleted = check_.tasksCompleted;
+        if (fast.valid) {
+            fast.plan.resize(check_.length);
+            fast.cost = check_.cost;
+            noteValid();
+        }
+    }
     // The first individual is the plain greedy plan; the others are greedy
     // with noise on the insertion costs, for a spread of starting points.
-    for (std::size_t i = 0; i < pop_.size(); ++i) build(pop_[i], i == 0 ? 0.0 : 0.5);
+    for (std::size_t i = 0; i < pop_.size(); ++i) {
+        if (deadline_ && deadline_->check()) break;
+        build(pop_[i], i == 0 ? 0.0 : 0.5);
+    }
     best_ = pop_[0];
     for (const PlanIndividual& ind : pop_)
         if (fitter(ind, best_)) best_ = ind;
+    if (expired() && fitter(fast, best_)) best_ = fast;
 }
 
 int GaPlanSearch::validCount() const {
@@ -159,7 +188,7 @@ void GaPlanSearch::ruinAndRecreate(std::vector<int>& plan) {
         }
     plan.resize(w);
     owner_.resize(w);
-    construction_.repair(plan, owner_, rng_, 0.2 * rng_.uniform());
+    construction_.repair(plan, owner_, rng_, 0.2 * rng_.uniform(), deadline_);
 }
 
 void GaPlanSearch::immigrate(const PlanIndividual& migrant) {
@@ -180,6 +209,7 @@ bool GaPlanSearch::updateBest() {
             best_ = ind;
             improved = true;
         }
+    if (best_.valid) noteValid();
     return improved;
 }
 
@@ -189,7 +219,7 @@ bool GaPlanSearch::generation() {
     std::size_t bestIdx = 0;
     for (std::size_t i = 1; i < n; ++i)
         if (fitter(pop_[i], pop_[bestIdx])) bestIdx = i;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n && !expired(); ++i) {
         PlanIndividual& cur = pop_[i];
         if (!cur.valid) {
             build(cur, 0.5);
@@ -201,7 +231,7 @@ bool GaPlanSearch::generation() {
             child_.plan = cur.plan;
         if (!(rng_.uniform() < 0.25 && doubleBridge(child_.plan))) ruinAndRecreate(child_.plan);
         evaluate(child_);
-        if (child_.valid) localSearch_.improve(child_.plan, child_.cost);
+        if (child_.valid) localSearch_.improve(child_.plan, child_.cost, deadline_);
         const double tol = 1e-10 * (1.0 + std::abs(cur.cost));
         if (child_.valid && child_.cost < cur.cost - tol) {
             cur.plan.swap(child_.plan);
@@ -218,7 +248,7 @@ bool GaPlanSearch::generation() {
                 cur.plan.swap(child_.plan);
                 cur.cost = child_.cost;
             }
-            if (++cur.stale > restartAfter && i != bestIdx) build(cur, 1.0 + rng_.uniform());
+            if (++cur.stale > restartAfter && i != bestIdx && !expired()) build(cur, 1.0 + rng_.uniform());
         }
     }
     return updateBest();

@@ -35,6 +35,14 @@ class GaPlanSearch {
 public:
     GaPlanSearch(const Problem& problem, const GaParams& params, std::uint64_t seed);
 
+    /// Counts the island's work on `deadline` (which outlives the island's
+    /// use of it); when it expires, initialise() and generation() return
+    /// early with the best plan so far. An active deadline also makes
+    /// initialise() build a fast plan first (Construction::buildFast), which
+    /// is the island's best only if the run stops before its first
+    /// individual is finished; otherwise the run is the same as without.
+    void setDeadline(Deadline* deadline) noexcept { deadline_ = deadline; }
+
     void initialise();
     /// One generation; returns whether the island's best improved.
     bool generation();
@@ -44,6 +52,9 @@ public:
 
     const PlanIndividual& best() const noexcept { return best_; }
     int validCount() const;
+    /// Seconds (on the deadline's clock) at which the island first held a
+    /// valid plan; negative before that, or without a deadline.
+    double firstValidS() const noexcept { return firstValid_; }
     std::uint64_t evaluations() const noexcept {
         return evaluations_ + localSearch_.evaluations() + construction_.insertions();
     }
@@ -57,6 +68,8 @@ private:
     bool doubleBridge(std::vector<int>& plan);
     std::size_t tournament(std::size_t not_);
     bool updateBest();
+    bool expired() const noexcept { return deadline_ && deadline_->expired(); }
+    void noteValid();
 
     const Problem* problem_;
     const GaParams* params_;
@@ -71,6 +84,8 @@ private:
     std::vector<int> owner_, order_;
     std::vector<double> key_;
     std::vector<std::uint8_t> removed_;
+    Deadline* deadline_ = nullptr;
+    double firstValid_ = -1.0;
     int segmentTasks_ = 0;  // tasks that need a visit
     std::uint64_t evaluations_ = 0;
 };

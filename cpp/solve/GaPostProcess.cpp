@@ -12,8 +12,14 @@ namespace {
 /// The moves on one plan, with the plan's prefix costs for O(1) cost deltas.
 class PlanImprover {
 public:
-    PlanImprover(Verifier& verifier, const std::vector<int>& alphabet, std::vector<int>& plan, double& cost)
-        : verifier_(verifier), costs_(verifier.costs()), alphabet_(alphabet), plan_(plan), cost_(cost) {
+    PlanImprover(Verifier& verifier, const std::vector<int>& alphabet, std::vector<int>& plan, double& cost,
+                 Deadline* deadline)
+        : verifier_(verifier),
+          costs_(verifier.costs()),
+          alphabet_(alphabet),
+          plan_(plan),
+          cost_(cost),
+          deadline_(deadline) {
         rebuildPrefix();
     }
 
@@ -29,7 +35,7 @@ public:
             }
             if (!pass(true)) break;
         }
-        tidy();
+        if (!expired()) tidy();
     }
 
     /// Drops visits that cost nothing and do nothing (a site repeated at zero
@@ -37,6 +43,7 @@ public:
     /// valid at no greater cost is kept, so the plan shows no useless stops.
     void tidy() {
         for (std::size_t i = 0; i < plan_.size();) {
+            if (tick(deadline_, plan_.size())) break;
             const int here = plan_[i];
             plan_.erase(plan_.begin() + static_cast<std::ptrdiff_t>(i));
             ++evaluations_;
@@ -63,8 +70,11 @@ private:
             prefix_[q + 1] = prefix_[q] + leg(q == 0 ? -1 : plan_[q - 1], plan_[q]);
     }
 
+    bool expired() const noexcept { return deadline_ && deadline_->expired(); }
+
     // Keeps the candidate now in plan_ when it is valid and cheaper (trimmed).
     bool accept() {
+        tick(deadline_, plan_.size());
         ++evaluations_;
         verifier_.verify(plan_.data(), plan_.size(), check_, 1, false);
         if (!check_.valid || !(check_.cost < cost_)) return false;
@@ -92,7 +102,8 @@ private:
     // first improvement, so the cheap phase resumes.
     bool pass(bool exact) {
         bool improved = false;
-        for (std::size_t i = 0; i < plan_.size(); ++i) {
+        // The moves at one position cost O(plan length + alphabet) deltas.
+        for (std::size_t i = 0; i < plan_.size() && !tick(deadline_, plan_.size() + alphabet_.size()); ++i) {
             while (i < plan_.size() && movesAt(i, exact)) {
                 improved = true;
                 if (exact) return true;
@@ -103,6 +114,7 @@ private:
 
     // Tries the moves whose first changed position is i; true when one was kept.
     bool movesAt(std::size_t i, bool exact) {
+        if (expired()) return false;
         const std::size_t len = plan_.size();
         const int before = i == 0 ? -1 : at(i - 1);
         const int here = at(i);
@@ -113,7 +125,7 @@ private:
         // unfinished).
         if (hasNext) {
             const double delta = leg(before, at(i + 1)) - leg(before, here) - out;
-            if (worthTrying(i, at(i + 1), delta, exact)) {
+            if (worthTrying(i, at(i + 1), delta, exact) && !expired()) {
                 plan_.erase(plan_.begin() + static_cast<std::ptrdiff_t>(i));
                 if (accept()) return true;
                 plan_.insert(plan_.begin() + static_cast<std::ptrdiff_t>(i), here);
@@ -132,6 +144,7 @@ private:
                 delta = leg(before, there) + leg(there, at(i + 1)) + leg(at(j - 1), here) + afterNew -
                         leg(before, here) - out - leg(at(j - 1), there) - after;
             if (!worthTrying(i, there, delta, exact)) continue;
+            if (expired()) return false;
             std::swap(plan_[i], plan_[j]);
             if (accept()) return true;
             std::swap(plan_[i], plan_[j]);
@@ -141,6 +154,7 @@ private:
             if (s == here) continue;
             const double delta = leg(before, s) - leg(before, here) + (hasNext ? leg(s, at(i + 1)) - out : 0.0);
             if (!worthTrying(i, s, delta, exact)) continue;
+            if (expired()) return false;
             plan_[i] = s;
             if (accept()) return true;
             plan_[i] = here;
@@ -153,6 +167,7 @@ private:
     const std::vector<int>& alphabet_;
     std::vector<int>& plan_;
     double& cost_;
+    Deadline* deadline_;
     std::vector<double> prefix_;  // prefix_[q]: cost of driving S, plan[0], ..., plan[q-1]
     Verification check_;
     std::size_t evaluations_ = 0;
@@ -161,8 +176,8 @@ private:
 }  // namespace
 
 std::size_t postProcessPlan(Verifier& verifier, const std::vector<int>& alphabet, std::vector<int>& plan,
-                            double& cost) {
-    PlanImprover improver(verifier, alphabet, plan, cost);
+                            double& cost, Deadline* deadline) {
+    PlanImprover improver(verifier, alphabet, plan, cost, deadline);
     improver.run();
     return improver.evaluations();
 }

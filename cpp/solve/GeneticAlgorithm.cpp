@@ -9,6 +9,7 @@
 #include "common/Error.h"
 #include "common/Limits.h"
 #include "solve/GaOperators.h"
+#include "solve/Deadline.h"
 #include "solve/Islands.h"
 #include "solve/Rng.h"
 
@@ -329,6 +330,13 @@ void generationLoop(Engine& engine, const StoppingCriterion& stop, const Progres
             result.stopReason = stopDescription(stop, status);
             break;
         }
+        // Stopped inside the last generation (or the first population) by
+        // the interrupt check; a time limit was caught just above.
+        if (engine.expired()) {
+            result.interrupted = engine.interrupted();
+            result.stopReason = result.interrupted ? "interrupted" : stopDescription(stop, status);
+            break;
+        }
         withoutImprovement = engine.generation() ? 0 : withoutImprovement + 1;
         ++gen;
         result.generations = gen;
@@ -339,6 +347,7 @@ void generationLoop(Engine& engine, const StoppingCriterion& stop, const Progres
         p.validCount = engine.validCount();
         p.elapsed = elapsed();
         p.evaluations = engine.evaluations();
+        if (result.firstValidS < 0.0 && std::isfinite(p.bestCost)) result.firstValidS = p.elapsed;
         const bool improved = result.history.empty() || improves(p, result.history.back());
         lastRecorded = improved || gen % stride == 0;
         if (lastRecorded) {
@@ -361,7 +370,10 @@ void generationLoop(Engine& engine, const StoppingCriterion& stop, const Progres
 /// GaRun as a loop engine.
 struct GenomeEngine {
     GaRun& ga;
+    Deadline& deadline;  // generations are short: read between them
     bool generation() { return ga.generation(); }
+    bool expired() { return deadline.check(); }
+    bool interrupted() const { return deadline.interrupted(); }
     int validCount() const { return ga.validCount(); }
     std::uint64_t evaluations() const { return ga.evaluations(); }
     void bestProgress(double& cost, int& tasks) const {
@@ -374,6 +386,8 @@ struct GenomeEngine {
 struct PlanEngine {
     Islands& islands;
     bool generation() { return islands.generation(); }
+    bool expired() const { return islands.expired(); }
+    bool interrupted() const { return islands.interrupted(); }
     int validCount() const { return islands.validCount(); }
     std::uint64_t evaluations() const { return islands.evaluations(); }
     void bestProgress(double& cost, int& tasks) const {
@@ -385,13 +399,15 @@ struct PlanEngine {
 
 }  // namespace
 
-Result GeneticAlgorithm::run(const StoppingCriterion& stop, std::uint64_t seed, const ProgressCallback& progress) const {
+Result GeneticAlgorithm::run(const StoppingCriterion& stop, std::uint64_t seed, const ProgressCallback& progress,
+                             const InterruptCheck& interrupted) const {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
     const Problem& problem = *problem_;
     const Mission& mission = problem.mission();
+    const double limit = stop.timeLimit();
     Result result;
     result.solver = "ga";
     result.seed = seed;
@@ -408,6 +424,7 @@ Result GeneticAlgorithm::run(const StoppingCriterion& stop, std::uint64_t seed, 
         result.evaluations = 1;
         result.stopReason = "the mission names no site to visit";
         result.timeS = elapsed();
+        if (v.valid) result.firstValidS = result.timeS;
         return result;
     }
 
@@ -417,9 +434,11 @@ Result GeneticAlgorithm::run(const StoppingCriterion& stop, std::uint64_t seed, 
     int tasksCompleted = 0;
     if (params_.planSearch && params_.genomeLength == 0) {
         Islands islands(problem, params_, seed);
+        islands.setDeadline(start, limit, interrupted);
         islands.initialise();
         PlanEngine engine{islands};
         generationLoop(engine, stop, progress, result, elapsed);
+        if (islands.firstValidS() >= 0.0) result.firstValidS = islands.firstValidS();
         const PlanIndividual& best = islands.best();
         evaluations = islands.evaluations();
         result.plan = best.plan;
@@ -434,7 +453,9 @@ Result GeneticAlgorithm::run(const StoppingCriterion& stop, std::uint64_t seed, 
         tasksCompleted = best.tasksCompleted;
     } else {
         ga.initialise();
-        GenomeEngine engine{ga};
+        if (ga.best().valid) result.firstValidS = elapsed();
+        Deadline deadline(start, limit, interrupted);
+        GenomeEngine engine{ga, deadline};
         generationLoop(engine, stop, progress, result, elapsed);
         const GaFitness& best = ga.best();
         evaluations = ga.evaluations();
@@ -444,7 +465,14 @@ Result GeneticAlgorithm::run(const StoppingCriterion& stop, std::uint64_t seed, 
         tasksCompleted = best.tasksCompleted;
     }
     if (valid) {
-        if (params_.postProcess) evaluations += postProcessPlan(ga.verifier(), ga.alphabet(), result.plan, cost);
+        if (params_.postProcess) {
+            // Until the time limit, but at least min(2 % of it, 50 ms) when
+            // the search used it all (post-processing a small plan takes
+            // microseconds; on thousands of sites a pass takes seconds).
+            const double budget = std::max(limit, elapsed() + std::min(0.02 * limit, 0.05));
+            Deadline deadline(start, budget, interrupted);
+            evaluations += postProcessPlan(ga.verifier(), ga.alphabet(), result.plan, cost, &deadline);
+        }
         result.valid = true;
         result.cost = cost;
         result.tasksCompleted = mission.numTasks();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "problem/Problem.h"
+#include "solve/Deadline.h"
 #include "solve/Result.h"
 #include "solve/StoppingCriterion.h"
 
@@ -67,8 +68,13 @@ class GeneticAlgorithm {
 public:
     GeneticAlgorithm(const Problem& problem, GaParams params);
 
-    /// Runs until `stop` says so (or the callback returns false).
-    Result run(const StoppingCriterion& stop, std::uint64_t seed, const ProgressCallback& progress = {}) const;
+    /// Runs until `stop` says so (or the callback returns false). `stop`'s
+    /// time limit (StoppingCriterion::timeLimit) and `interrupted` are also
+    /// checked inside generations, the first population and the
+    /// post-processing, so the run returns soon after the limit or the
+    /// interrupt with the best plan so far (see Deadline).
+    Result run(const StoppingCriterion& stop, std::uint64_t seed, const ProgressCallback& progress = {},
+               const InterruptCheck& interrupted = {}) const;
 
     const GaParams& params() const noexcept { return params_; }
 

@@ -86,6 +86,23 @@ void Islands::runAll(Job job) {
     }
 }
 
+void Islands::setDeadline(Deadline::Clock::time_point start, double seconds, InterruptCheck interrupted) {
+    deadlines_.clear();
+    deadlines_.reserve(islands_.size());
+    for (std::size_t i = 0; i < islands_.size(); ++i)
+        deadlines_.emplace_back(start, seconds, i == 0 ? std::move(interrupted) : InterruptCheck{}, &shared_);
+    for (std::size_t i = 0; i < islands_.size(); ++i) islands_[i]->setDeadline(&deadlines_[i]);
+}
+
+double Islands::firstValidS() const {
+    double t = -1.0;
+    for (const auto& island : islands_) {
+        const double f = island->firstValidS();
+        if (f >= 0.0 && (t < 0.0 || f < t)) t = f;
+    }
+    return t;
+}
+
 void Islands::updateBest() {
     for (const auto& island : islands_)
         if (fitter(island->best(), best_)) best_ = island->best();

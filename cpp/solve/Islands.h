@@ -6,6 +6,7 @@
 // that depends on more than one island happens between generations, on the
 // calling thread, so the same seed and thread count give the same plan.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -13,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "solve/Deadline.h"
 #include "solve/GaPlanSearch.h"
 
 namespace missionplan {
@@ -23,6 +25,16 @@ public:
     ~Islands();
     Islands(const Islands&) = delete;
     Islands& operator=(const Islands&) = delete;
+
+    /// Gives every island a deadline `seconds` after `start` (infinity:
+    /// none); island 0, on the calling thread, also polls `interrupted`. When
+    /// one island's deadline expires, all of them stop.
+    void setDeadline(Deadline::Clock::time_point start, double seconds, InterruptCheck interrupted);
+    /// Whether the run's deadline expired (time, interrupt), and by interrupt.
+    bool expired() const noexcept { return shared_.load(std::memory_order_relaxed); }
+    bool interrupted() const noexcept { return !deadlines_.empty() && deadlines_[0].interrupted(); }
+    /// The earliest time an island held a valid plan; negative when none did.
+    double firstValidS() const;
 
     void initialise();
     /// One generation of every island (in parallel), then migration when due.
@@ -45,6 +57,8 @@ private:
     void updateBest();
 
     std::vector<std::unique_ptr<GaPlanSearch>> islands_;
+    std::vector<Deadline> deadlines_;  // one per island, sized once (islands hold pointers)
+    std::atomic<bool> shared_{false};
     std::vector<std::uint8_t> improved_;
     int migrationInterval_;
     int generations_ = 0;

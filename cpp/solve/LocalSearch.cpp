@@ -91,18 +91,23 @@ void LocalSearch::markSegments() {
     }
 }
 
-bool LocalSearch::improve(std::vector<int>& plan, double& cost) {
+bool LocalSearch::improve(std::vector<int>& plan, double& cost, Deadline* deadline) {
     plan_ = &plan;
     cost_ = cost;
     tolerance_ = 1e-10 * (1.0 + std::abs(cost));
     markSegments();
     bool changed = false;
-    for (bool improved = true; improved;) {
+    // The moves at one position cost O(plan length) deltas; so does a kept move.
+    const auto work = [&] { return static_cast<std::uint64_t>(plan_->size()) + 1; };
+    bool stopped = false;
+    for (bool improved = true; improved && !stopped;) {
         improved = false;
-        for (std::size_t i = 0; i < plan_->size(); ++i) {
+        for (std::size_t i = 0; i < plan_->size() && !(stopped = tick(deadline, work())); ++i) {
             while (i < plan_->size() && (deleteAt(i) || replaceAt(i) || orOptAt(i) || twoOptAt(i) ||
-                                        swapAt(i) || (!metric_ && insertAt(i))))
+                                        swapAt(i) || (!metric_ && insertAt(i)))) {
                 improved = true;
+                if ((stopped = tick(deadline, work()))) break;
+            }
         }
         changed = changed || improved;
     }

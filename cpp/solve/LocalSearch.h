@@ -12,6 +12,7 @@
 
 #include "common/CostMatrix.h"
 #include "mission/Mission.h"
+#include "solve/Deadline.h"
 #include "solve/PrefixVerifier.h"
 
 namespace missionplan {
@@ -22,8 +23,10 @@ public:
 
     /// Improves a valid, trimmed plan of cost `cost` until no move improves it
     /// (first improvement, scanning on after each kept move). Deterministic.
-    /// Returns whether the plan changed.
-    bool improve(std::vector<int>& plan, double& cost);
+    /// Returns whether the plan changed. When `deadline` expires it stops
+    /// between two moves: the plan is then valid and no worse, but perhaps
+    /// not locally optimal.
+    bool improve(std::vector<int>& plan, double& cost, Deadline* deadline = nullptr);
 
     /// Plans verified so far.
     std::uint64_t evaluations() const noexcept { return evaluations_; }

@@ -28,6 +28,10 @@ struct Result {
     int tasksCompleted = 0;       ///< tasks the returned plan completes
     std::uint64_t seed = 0;
     double timeS = 0.0;
+    /// Seconds from the start to the first valid plan the solver held
+    /// (negative when it found none); the GA's is usually within its first
+    /// population.
+    double firstValidS = -1.0;
     std::uint64_t evaluations = 0;  ///< plan evaluations (GA) or states expanded (exact, ucs)
     std::uint64_t states = 0;     ///< states stored (exact, ucs)
     int generations = 0;          ///< generations run (GA)

@@ -85,17 +85,19 @@ void checkSatisfiable(const Problem& problem) {
 
 namespace {
 
-Result runGa(const Problem& problem, const SolveOptions& options, const ProgressCallback& progress) {
+Result runGa(const Problem& problem, const SolveOptions& options, const ProgressCallback& progress,
+             const InterruptCheck& interrupted) {
     GeneticAlgorithm ga(problem, options.gaParams());
-    return ga.run(*options.stoppingCriterion(), options.seed, progress);
+    return ga.run(*options.stoppingCriterion(), options.seed, progress, interrupted);
 }
 
 // solver="auto": exact when its estimate fits the budget, else the GA; the
 // choice depends on counts only, so it is the same on every machine unless a
 // time limit is given.
-Result solveAuto(const Problem& problem, const SolveOptions& options, const ProgressCallback& progress) {
+Result solveAuto(const Problem& problem, const SolveOptions& options, const ProgressCallback& progress,
+                 const InterruptCheck& interrupted) {
     if (options.gaSettingsGiven()) {
-        Result r = runGa(problem, options, progress);
+        Result r = runGa(problem, options, progress, interrupted);
         r.selectedBy = "auto";
         return r;
     }
@@ -113,15 +115,16 @@ Result solveAuto(const Problem& problem, const SolveOptions& options, const Prog
                        static_cast<double>(e.states) * kExactBytesPerState <= params.memoryLimitMb * 1048576.0);
     Result r;
     if (!fits) {
-        r = runGa(problem, options, progress);
+        r = runGa(problem, options, progress, interrupted);
     } else {
         r = exact.solve(progress);
         if (!r.valid && !r.provedInfeasible && !r.interrupted) {
             // Gave up at a limit: the GA gets what is left of the time.
             SolveOptions rest = options;
             if (timed) rest.timeLimit = std::max(options.timeLimit - r.timeS, 1e-3);
-            Result ga = runGa(problem, rest, progress);
+            Result ga = runGa(problem, rest, progress, interrupted);
             ga.stopReason = "exact " + r.stopReason + "; then the genetic algorithm: " + ga.stopReason;
+            if (ga.firstValidS >= 0.0) ga.firstValidS += r.timeS;
             ga.timeS += r.timeS;
             r = std::move(ga);
         }
@@ -132,7 +135,8 @@ Result solveAuto(const Problem& problem, const SolveOptions& options, const Prog
 
 }  // namespace
 
-Result solve(const Problem& problem, const SolveOptions& options, const ProgressCallback& progress) {
+Result solve(const Problem& problem, const SolveOptions& options, const ProgressCallback& progress,
+             const InterruptCheck& interrupted) {
     options.validate();
     if (options.solver != "exact" && options.solver != "ucs") {
         const std::int64_t cells = options.gaParams().genomeCells(problem);
@@ -145,16 +149,17 @@ Result solve(const Problem& problem, const SolveOptions& options, const Progress
     checkSatisfiable(problem);
     Result r;
     if (options.solver == "auto") {
-        r = solveAuto(problem, options, progress);
+        r = solveAuto(problem, options, progress, interrupted);
     } else if (options.solver == "ga") {
-        GeneticAlgorithm ga(problem, options.gaParams());
-        r = ga.run(*options.stoppingCriterion(), options.seed, progress);
+        r = runGa(problem, options, progress, interrupted);
     } else if (options.solver == "exact") {
         r = ExactSolver(problem, options.exactParams()).solve(progress);
     } else {
         r = UniformCostSearch(problem, options.exactParams()).solve(progress);
     }
     r.seed = options.seed;
+    // The exact solvers hold their first valid plan at the end.
+    if (r.valid && r.firstValidS < 0.0) r.firstValidS = r.timeS;
     return r;
 }
 

@@ -52,7 +52,10 @@ struct SolveOptions {
 /// With solver="auto", result.selectedBy is "auto" and result.solver says
 /// which solver produced the plan; when the exact solver was chosen but gave
 /// up at a limit, the GA runs for the remaining time and stopReason says both.
-Result solve(const Problem& problem, const SolveOptions& options, const ProgressCallback& progress = {});
+/// `interrupted` is polled inside the GA's generations (GeneticAlgorithm::run),
+/// so a Ctrl-C stops even the first population of a large problem.
+Result solve(const Problem& problem, const SolveOptions& options, const ProgressCallback& progress = {},
+             const InterruptCheck& interrupted = {});
 
 /// Throws InputError when some task can never be true; called by solve().
 void checkSatisfiable(const Problem& problem);

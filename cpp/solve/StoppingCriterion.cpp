@@ -1,5 +1,6 @@
 #include "solve/StoppingCriterion.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -51,6 +52,12 @@ bool AnyOf::usesClock() const {
     for (const auto& c : criteria_)
         if (c->usesClock()) return true;
     return false;
+}
+
+double AnyOf::timeLimit() const {
+    double t = std::numeric_limits<double>::infinity();
+    for (const auto& c : criteria_) t = std::min(t, c->timeLimit());
+    return t;
 }
 
 std::string AnyOf::reason(const SearchStatus& s) const {

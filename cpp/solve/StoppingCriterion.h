@@ -3,6 +3,7 @@
 // MaxRuntime, NoImprovement and OMPL's plannerOrTerminationCondition).
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ public:
     virtual std::string describe() const = 0;
     /// Whether the criterion depends on the clock (the plan then depends on the machine's speed).
     virtual bool usesClock() const { return false; }
+    /// Seconds after which the criterion stops the run whatever else happens
+    /// (infinity when none): the solver also reads the clock inside a
+    /// generation (construction, local search, post-processing) against it.
+    virtual double timeLimit() const { return std::numeric_limits<double>::infinity(); }
 };
 
 using StoppingCriterionPtr = std::shared_ptr<const StoppingCriterion>;
@@ -57,6 +62,7 @@ public:
     bool shouldStop(const SearchStatus& s) const override { return s.elapsed >= seconds_; }
     std::string describe() const override;
     bool usesClock() const override { return true; }
+    double timeLimit() const override { return seconds_; }
     double seconds() const noexcept { return seconds_; }
 
 private:
@@ -80,6 +86,7 @@ public:
     bool shouldStop(const SearchStatus& s) const override;
     std::string describe() const override;
     bool usesClock() const override;
+    double timeLimit() const override;  ///< the smallest of its criteria's
     /// The description of the first criterion that says stop.
     std::string reason(const SearchStatus& s) const;
 

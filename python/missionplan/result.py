@@ -68,6 +68,9 @@ class Result:
     leg_costs: list[float] = field(repr=False)
     history: list[HistoryEntry] = field(default_factory=list, repr=False)
     selected_by: str | None = None
+    #: Seconds from the start to the first valid plan the solver held (the
+    #: GA's is usually in its first population); None without a valid plan.
+    first_valid_s: float | None = None
 
     @classmethod
     def _from_core(
@@ -96,6 +99,7 @@ class Result:
             leg_costs=problem.leg_costs(plan_indices),
             history=[HistoryEntry._from_core(p) for p in r.history],
             selected_by=selected_by,
+            first_valid_s=float(r.first_valid_s) if valid and r.first_valid_s >= 0 else None,
         )
 
     def is_feasible(self) -> bool:
@@ -123,6 +127,8 @@ class Result:
             d["states"] = self.states
         if self.solver == "ga":
             d["generations"] = self.generations
+        if self.first_valid_s is not None:
+            d["first_valid_s"] = self.first_valid_s
         d["interrupted"] = self.interrupted
         d["stop_reason"] = self.stop_reason
         if self.selected_by:
