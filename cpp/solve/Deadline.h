@@ -89,7 +89,7 @@ private:
     Clock::time_point lastPoll_{};
     InterruptCheck interrupted_;
     std::atomic<bool>* shared_ = nullptr;
-    std::uint64_t work_ = 0;
+    std::uint64_t work_ = kStride;  // the first tick reads the clock
     bool timed_ = false;
     bool active_ = false;
     bool expired_ = false;

@@ -10,6 +10,7 @@
 // the current task's residual.
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "common/CostMatrix.h"
@@ -19,12 +20,19 @@ namespace missionplan::detail {
 class DetourTable {
 public:
     /// `moves` are the sites the robot may visit (the non-avoided ones).
-    DetourTable(const CostMatrix& costs, const std::vector<int>& moves) {
+    /// Building costs O(n^3) (seconds on 1,500 sites): `expired`, when
+    /// given, is asked after each row, and when it says stop the table is
+    /// left incomplete (complete() false; not to be used).
+    DetourTable(const CostMatrix& costs, const std::vector<int>& moves, const std::function<bool()>& expired = {}) {
         const int n = costs.numSites();
         start_.assign(static_cast<std::size_t>(n) + 2, 0);
         std::vector<double> from(moves.size());
         std::vector<char> anySite(static_cast<std::size_t>(n), 0);
         for (int p = -1; p < n; ++p) {
+            if (expired && expired()) {
+                complete_ = false;
+                return;
+            }
             for (std::size_t j = 0; j < moves.size(); ++j) from[j] = costs.leg(p, moves[j]);
             for (int q : moves) {
                 if (q == p) continue;
@@ -46,6 +54,8 @@ public:
     /// The detours worth taking from position p (-1 = the start).
     const int* begin(int p) const noexcept { return sites_.data() + start_[static_cast<std::size_t>(p) + 1]; }
     const int* end(int p) const noexcept { return sites_.data() + start_[static_cast<std::size_t>(p) + 2]; }
+    /// Whether every row was built (see the constructor).
+    bool complete() const noexcept { return complete_; }
     /// Pairs (p, q) listed, and distinct sites q among them.
     std::size_t size() const noexcept { return sites_.size(); }
     std::size_t distinctSites() const noexcept { return distinct_; }
@@ -55,6 +65,7 @@ private:
     std::vector<int> sites_;
     std::vector<std::size_t> start_;  // sites of p are [start_[p + 1], start_[p + 2])
     std::size_t distinct_ = 0;
+    bool complete_ = true;
 };
 
 }  // namespace missionplan::detail

@@ -54,18 +54,23 @@ Result ExactSolver::solve(const ProgressCallback& progress) const {
     return params_.residualKeys ? solveResidual(progress) : solveSeenSet(progress);
 }
 
-void ExactSolver::prepare() const {
+void ExactSolver::prepareModel() const {
     if (model_) return;
     const Mission& mission = problem_->mission();
     moves_.clear();
     for (int s = 0; s < problem_->numSites(); ++s)
         if (!mission.isAvoided(s)) moves_.push_back(s);
     model_ = std::make_unique<ResidualModel>(mission);
-    detours_ = std::make_unique<DetourTable>(problem_->costs(), moves_);
 }
 
-ExactEstimate ExactSolver::estimate(std::uint64_t moveBudget) const {
-    prepare();
+bool ExactSolver::prepareDetours(const std::function<bool()>& expired) const {
+    prepareModel();
+    if (!detours_ || !detours_->complete()) detours_ = std::make_unique<DetourTable>(problem_->costs(), moves_, expired);
+    return detours_->complete();
+}
+
+ExactEstimate ExactSolver::estimate(std::uint64_t moveBudget, const std::function<bool()>& expired) const {
+    prepareModel();
     ExactEstimate e;
     const std::uint32_t first = model_->initial();
     if (first == ResidualModel::kGoal || first == ResidualModel::kDead) {
@@ -80,6 +85,17 @@ ExactEstimate ExactSolver::estimate(std::uint64_t moveBudget) const {
     // budget bounds the estimate's own work too.
     const Mission& mission = problem_->mission();
     const auto n = static_cast<std::uint64_t>(problem_->numSites());
+    // The bound below without any detour is a lower bound of the one with
+    // them: when it is already over the budget, the O(n^3) detour table is
+    // not needed to say no (the same answer as with it).
+    double lower = 0.0;
+    for (int t = 0; t < mission.numTasks(); ++t) {
+        double atoms = 0.0;
+        for (int site : mission.task(t).atoms()) atoms += !mission.isAvoided(site);
+        lower += model_->residualBound(t) * std::min(static_cast<double>(n) + 1.0, atoms + 1.0) * atoms;
+    }
+    if (lower > 4.0 * static_cast<double>(moveBudget)) return e;
+    if (!prepareDetours(expired)) return e;
     const std::uint64_t detourSites = detours_->distinctSites();
     const std::uint64_t detoursPerState = (detours_->size() + n) / (n + 1);
     std::vector<std::uint64_t> positions(static_cast<std::size_t>(mission.numTasks()));
@@ -119,11 +135,11 @@ ExactEstimate ExactSolver::estimate(std::uint64_t moveBudget) const {
 }
 
 Result ExactSolver::solveResidual(const ProgressCallback& progress) const {
-    prepare();
+    SearchLimits limits(params_, progress);
+    const bool prepared = prepareDetours([&] { return limits.elapsed() > params_.timeLimit; });
     ResidualModel& model = *model_;
     const DetourTable& detours = *detours_;
     const CostMatrix& costs = problem_->costs();
-    SearchLimits limits(params_, progress);
     const std::uint64_t maxStates = limits.maxStates();
 
     KeyTable states(1);
@@ -165,6 +181,7 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress) const {
         r.stopReason = limits.reason(stop, states.size());
         return finish(r);
     };
+    if (!prepared) return giveUp(SearchLimits::Stop::Time);
 
     if (first != ResidualModel::kDead) {
         const std::uint64_t key = stateKey(first, -1);

@@ -3,6 +3,7 @@
 // paper's uniform-cost search over partial plans, kept as the baseline).
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -61,13 +62,18 @@ public:
 
     /// Enumerates the residuals (the work is kept for solve()) and bounds
     /// the search's size, stopping (complete = false) once the moves counted
-    /// pass `moveBudget`.
-    ExactEstimate estimate(std::uint64_t moveBudget) const;
+    /// pass `moveBudget`. The table of detours costs O(n^3) to build: it is
+    /// built only when a bound without it fits the budget, and `expired`
+    /// (when given) is asked while building it; if it says stop, the
+    /// estimate is incomplete.
+    ExactEstimate estimate(std::uint64_t moveBudget, const std::function<bool()>& expired = {}) const;
 
 private:
     Result solveSeenSet(const ProgressCallback& progress) const;
     Result solveResidual(const ProgressCallback& progress) const;
-    void prepare() const;
+    void prepareModel() const;
+    /// False when `expired` stopped the detour table.
+    bool prepareDetours(const std::function<bool()>& expired) const;
 
     const Problem* problem_;
     ExactParams params_;

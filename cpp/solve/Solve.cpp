@@ -1,6 +1,7 @@
 #include "solve/Solve.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "common/Error.h"
@@ -101,34 +102,45 @@ Result solveAuto(const Problem& problem, const SolveOptions& options, const Prog
         r.selectedBy = "auto";
         return r;
     }
+    // The clock of the whole call: building the exact solver and its
+    // estimate count against the time limit too.
+    const auto start = std::chrono::steady_clock::now();
+    const auto since = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     const bool timed = std::isfinite(options.timeLimit);
     const double budget = timed ? kExactMovesPerSecond * options.timeLimit : static_cast<double>(kExactDefaultMoves);
     ExactParams params = options.exactParams();
     // Keep part of a time limit for the GA in case the exact solver gives up.
     if (timed) params.timeLimit = 0.8 * options.timeLimit;
     ExactSolver exact(problem, params);
-    const ExactEstimate e = exact.estimate(static_cast<std::uint64_t>(std::min(budget, 1e18)));
+    const ExactEstimate e = exact.estimate(static_cast<std::uint64_t>(std::min(budget, 1e18)),
+                                           [&] { return timed && since() > params.timeLimit; });
     // A max_states the user gave is a limit to give up at (then the GA runs),
     // not a reason to skip the exact solver.
     const bool fits = e.complete && (options.maxStates > 0 || e.states <= params.maxStates) &&
                       (params.memoryLimitMb <= 0 ||
                        static_cast<double>(e.states) * kExactBytesPerState <= params.memoryLimitMb * 1048576.0);
+    // The GA for what is left of the time; its first valid plan on this clock.
+    const auto gaForTheRest = [&] {
+        SolveOptions rest = options;
+        const double before = since();
+        if (timed) rest.timeLimit = std::max(options.timeLimit - before, 1e-3);
+        Result ga = runGa(problem, rest, progress, interrupted);
+        if (ga.firstValidS >= 0.0) ga.firstValidS += before;
+        return ga;
+    };
     Result r;
     if (!fits) {
-        r = runGa(problem, options, progress, interrupted);
+        r = gaForTheRest();
     } else {
         r = exact.solve(progress);
         if (!r.valid && !r.provedInfeasible && !r.interrupted) {
             // Gave up at a limit: the GA gets what is left of the time.
-            SolveOptions rest = options;
-            if (timed) rest.timeLimit = std::max(options.timeLimit - r.timeS, 1e-3);
-            Result ga = runGa(problem, rest, progress, interrupted);
+            Result ga = gaForTheRest();
             ga.stopReason = "exact " + r.stopReason + "; then the genetic algorithm: " + ga.stopReason;
-            if (ga.firstValidS >= 0.0) ga.firstValidS += r.timeS;
-            ga.timeS += r.timeS;
             r = std::move(ga);
         }
     }
+    r.timeS = since();
     r.selectedBy = "auto";
     return r;
 }

@@ -18,11 +18,11 @@ from missionplan import InputError, MissionSyntaxError
 
 RESULT_KEYS_GA = [
     "schema", "valid", "cost", "plan", "solver", "optimal", "seed", "time_s", "evaluations",
-    "tasks_completed", "generations", "interrupted", "stop_reason",
+    "tasks_completed", "generations", "first_valid_s", "interrupted", "stop_reason",
 ]  # fmt: skip
 RESULT_KEYS_EXACT = [
     "schema", "valid", "cost", "plan", "solver", "optimal", "seed", "time_s", "evaluations",
-    "tasks_completed", "states", "interrupted", "stop_reason",
+    "tasks_completed", "states", "first_valid_s", "interrupted", "stop_reason",
 ]  # fmt: skip
 
 
