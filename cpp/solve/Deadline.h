@@ -70,6 +70,8 @@ public:
     bool expired() const noexcept { return expired_; }
     /// Whether it expired because the interrupt check said stop.
     bool interrupted() const noexcept { return byInterrupt_; }
+    /// Whether it has a time limit.
+    bool timed() const noexcept { return timed_; }
     /// Whether it can expire at all (a time limit, an interrupt check or islands).
     bool active() const noexcept { return active_; }
     /// Seconds since the start.

@@ -74,6 +74,11 @@ void GaPlanSearch::initialise() {
             fast.plan.resize(check_.length);
             fast.cost = check_.cost;
             noteValid();
+            // Under a time limit, improve it first: on thousands of sites the
+            // first cheapest insertion may not finish within the limit. Its
+            // own LocalSearch, so the population's search is unchanged.
+            if (deadline_->timed())
+                LocalSearch(problem_->mission(), problem_->costs()).improve(fast.plan, fast.cost, deadline_);
         }
     }
     // The first individual is the plain greedy plan; the others are greedy
@@ -85,7 +90,9 @@ void GaPlanSearch::initialise() {
     best_ = pop_[0];
     for (const PlanIndividual& ind : pop_)
         if (fitter(ind, best_)) best_ = ind;
-    if (expired() && fitter(fast, best_)) best_ = fast;
+    // Only a stopped run (or, under a time limit, a run whose population is
+    // worse than the improved fast plan) keeps it.
+    if ((expired() || (deadline_ && deadline_->timed())) && fitter(fast, best_)) best_ = fast;
 }
 
 int GaPlanSearch::validCount() const {

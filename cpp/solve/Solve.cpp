@@ -126,6 +126,9 @@ Result solveAuto(const Problem& problem, const SolveOptions& options, const Prog
         if (timed) rest.timeLimit = std::max(options.timeLimit - before, 1e-3);
         Result ga = runGa(problem, rest, progress, interrupted);
         if (ga.firstValidS >= 0.0) ga.firstValidS += before;
+        // The stop reason names the limit the user gave.
+        if (timed && ga.stopReason == MaxRuntime(rest.timeLimit).describe())
+            ga.stopReason = MaxRuntime(options.timeLimit).describe();
         return ga;
     };
     Result r;
