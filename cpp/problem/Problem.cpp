@@ -120,11 +120,15 @@ void Problem::init(std::vector<std::string> sites, std::vector<double> startCost
             throw InputError(field, "duplicate site name '" + sites[i] + "' (also sites[" + std::to_string(it->second) + "])");
     }
     for (std::size_t i = 0; i < n; ++i) checkCost(startCosts[i], "start_costs[" + std::to_string(i) + "]");
+    // The field's name only for a bad cost: building it for each of the n^2
+    // entries took most of the load time of a 2,000-site problem.
     for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = 0; j < n; ++j) {
+            const double c = flatCosts[i * n + j];
+            if (std::isfinite(c) && c >= 0 && c <= kMaxCost && (i != j || c == 0.0)) continue;
             const std::string field = "costs[" + std::to_string(i) + "][" + std::to_string(j) + "]";
-            checkCost(flatCosts[i * n + j], field);
-            if (i == j && flatCosts[i * n + j] != 0.0) throw InputError(field, "c(a, a) must be 0");
+            checkCost(c, field);
+            throw InputError(field, "c(a, a) must be 0");
         }
     std::vector<int> avoidIdx;
     for (std::size_t i = 0; i < avoid.size(); ++i) {

@@ -75,10 +75,10 @@ void GaPlanSearch::initialise() {
             fast.cost = check_.cost;
             noteValid();
             // Under a time limit, improve it first: on thousands of sites the
-            // first cheapest insertion may not finish within the limit. Its
-            // own LocalSearch, so the population's search is unchanged.
-            if (deadline_->timed())
-                LocalSearch(problem_->mission(), problem_->costs()).improve(fast.plan, fast.cost, deadline_);
+            // first cheapest insertion may not finish within the limit (its
+            // moves count as evaluations; the search is deterministic, so
+            // it leaves the population's search as it was).
+            if (deadline_->timed()) localSearch_.improve(fast.plan, fast.cost, deadline_);
         }
     }
     // The first individual is the plain greedy plan; the others are greedy

@@ -17,14 +17,27 @@ LocalSearch::LocalSearch(const Mission& mission, const CostMatrix& costs)
     inSegment_.assign(static_cast<std::size_t>(mission.numTasks()) * static_cast<std::size_t>(n), 0);
     // The triangle inequality, checked on a sample of triples (all of them
     // for small matrices): insert moves only pay off where it fails.
+    // The sampled columns are copied first so that the inner loop reads
+    // contiguous memory (column by column it missed the cache on every row:
+    // 0.1 s at 2,000 sites); the triples and the test are the same.
     const int step = std::max(1, n / 60);
+    std::vector<int> bs;
+    for (int b = 0; b < n; b += step) bs.push_back(b);
+    std::vector<double> column(bs.size() * static_cast<std::size_t>(n));
+    for (int s = 0; s < n; ++s)
+        for (std::size_t k = 0; k < bs.size(); ++k)
+            column[k * static_cast<std::size_t>(n) + static_cast<std::size_t>(s)] = costs.at(s, bs[k]);
     for (int a = -1; a < n && metric_; a += (a < 0 ? 1 : step))
-        for (int b = 0; b < n && metric_; b += step)
+        for (std::size_t k = 0; k < bs.size() && metric_; ++k) {
+            const int b = bs[k];
+            const double* toB = column.data() + k * static_cast<std::size_t>(n);
+            const double limit = leg(a, b) - 1e-9 * (1.0 + leg(a, b));
             for (int s = 0; s < n; ++s)
-                if (s != b && s != a && leg(a, s) + costs.at(s, b) < leg(a, b) - 1e-9 * (1.0 + leg(a, b))) {
+                if (s != b && s != a && leg(a, s) + toB[s] < limit) {
                     metric_ = false;
                     break;
                 }
+        }
     if (!metric_) via_.assign(static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n) * kVias, -2);
 }
 
