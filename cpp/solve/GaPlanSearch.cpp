@@ -75,10 +75,16 @@ void GaPlanSearch::initialise() {
             fast.cost = check_.cost;
             noteValid();
             // Under a time limit, improve it first: on thousands of sites the
-            // first cheapest insertion may not finish within the limit (its
-            // moves count as evaluations; the search is deterministic, so
-            // it leaves the population's search as it was).
-            if (deadline_->timed()) localSearch_.improve(fast.plan, fast.cost, deadline_);
+            // first cheapest insertion may not finish within the limit. The
+            // local search is deterministic (its cache only saves work), so
+            // the population's search is as it was; its moves are not
+            // counted either, so a run that does not reach its limit gives
+            // the same plan and counts as without the limit.
+            if (deadline_->timed()) {
+                const std::uint64_t before = localSearch_.evaluations();
+                localSearch_.improve(fast.plan, fast.cost, deadline_);
+                uncounted_ += localSearch_.evaluations() - before;
+            }
         }
     }
     // The first individual is the plain greedy plan; the others are greedy
@@ -90,9 +96,8 @@ void GaPlanSearch::initialise() {
     best_ = pop_[0];
     for (const PlanIndividual& ind : pop_)
         if (fitter(ind, best_)) best_ = ind;
-    // Only a stopped run (or, under a time limit, a run whose population is
-    // worse than the improved fast plan) keeps it.
-    if ((expired() || (deadline_ && deadline_->timed())) && fitter(fast, best_)) best_ = fast;
+    // Only a run stopped before its population was built keeps it.
+    if (expired() && fitter(fast, best_)) best_ = fast;
 }
 
 int GaPlanSearch::validCount() const {

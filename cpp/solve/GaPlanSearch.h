@@ -56,7 +56,7 @@ public:
     /// valid plan; negative before that, or without a deadline.
     double firstValidS() const noexcept { return firstValid_; }
     std::uint64_t evaluations() const noexcept {
-        return evaluations_ + localSearch_.evaluations() + construction_.insertions();
+        return evaluations_ + localSearch_.evaluations() + construction_.insertions() - uncounted_;
     }
 
 private:
@@ -88,6 +88,7 @@ private:
     double firstValid_ = -1.0;
     int segmentTasks_ = 0;  // tasks that need a visit
     std::uint64_t evaluations_ = 0;
+    std::uint64_t uncounted_ = 0;  // the fast plan's local search
 };
 
 }  // namespace missionplan

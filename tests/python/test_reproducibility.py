@@ -93,7 +93,7 @@ def test_repeated_runs_are_identical() -> None:
 
     def run() -> dict:
         d = missionplan.solve(problem, solver="ga", seed=11, generations=40).to_dict()
-        d.pop("time_s")
+        d.pop("time_s"), d.pop("first_valid_s", None)  # measured times
         return d
 
     first = run()
@@ -108,7 +108,8 @@ def test_repeated_runs_are_identical() -> None:
     path = DATA / "prop_hub_nested.json"
     a = cli_result("missionplan-cli", path, "--seed", "11", "--generations", "40")
     b = cli_result("missionplan-cli", path, "--seed", "11", "--generations", "40")
-    a.pop("time_s"), b.pop("time_s")
+    for d in (a, b):
+        d.pop("time_s"), d.pop("first_valid_s", None)
     assert a == b
     assert a["plan"] == first["plan"]
 
