@@ -14,6 +14,7 @@ best over all starts), from ``../shared/benchmarks`` or
 
     python benchmarks/time_limits.py                       # all, limits 0.5,1,2,10
     python benchmarks/time_limits.py --limits 1 --instances eil51,pr1002
+    python benchmarks/time_limits.py --replot              # redraw the plot from the CSV
 """
 
 from __future__ import annotations
@@ -73,23 +74,28 @@ def plot(rows: list[dict], path: Path) -> None:
         return
     limits = sorted({r["limit_s"] for r in rows})
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
-    for limit in limits:
-        rs = sorted((r for r in rows if r["limit_s"] == limit), key=lambda r: r["sites"])
-        x = [r["sites"] for r in rs]
-        axes[0].plot(x, [r["wall_s"] / limit for r in rs], "o-", label=f"limit {limit:g} s")
-        axes[1].plot(x, [r["first_valid_s"] for r in rs], "o-", label=f"limit {limit:g} s")
-        axes[2].plot(x, [100 * r["gap"] for r in rs], "o-", label=f"limit {limit:g} s")
+    for k, limit in enumerate(limits):
+        colour = f"C{k}"
+        for family, style in (("tsp", "o-"), ("gtsp", "x")):
+            rs = sorted((r for r in rows if r["limit_s"] == limit and r["family"] == family), key=lambda r: r["sites"])
+            if not rs:
+                continue
+            x = [r["sites"] for r in rs]
+            label = f"{family.upper()}, limit {limit:g} s"
+            axes[0].plot(x, [r["wall_s"] / limit for r in rs], style, color=colour, label=label)
+            axes[1].plot(x, [max(r["first_valid_s"], 1e-4) for r in rs], style, color=colour, label=label)
+            axes[2].plot(x, [100 * r["gap"] for r in rs], style, color=colour, label=label)
     for limit in limits:
         axes[0].axhline(bound(limit) / limit, color="grey", lw=0.6, ls=":")
     axes[0].set_ylabel("wall time / limit (dotted: the bound per limit)")
-    axes[1].set_ylabel("time to the first valid plan (s)")
+    axes[1].set_ylabel("time to the first valid plan (s; floor 0.1 ms)")
     axes[2].set_ylabel("gap to the known optimum (%)")
     for ax in axes:
         ax.set_xlabel("sites")
         ax.set_xscale("log")
         ax.grid(alpha=0.3)
     axes[1].set_yscale("log")
-    axes[2].legend(fontsize=8)
+    axes[2].legend(fontsize=7, ncol=2)
     fig.suptitle("missionplan.solve(problem, time_limit=L): TSPLIB and GTSPLIB instances")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -104,8 +110,19 @@ def main(argv=None) -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--csv", type=Path, default=ROOT / "benchmarks" / "results" / "time_limits.csv")
     ap.add_argument("--plot", type=Path, default=ROOT / "docs" / "img" / "time_limits.png")
+    ap.add_argument("--replot", action="store_true", help="only redraw --plot from --csv (no runs)")
     args = ap.parse_args(argv)
     limits = [float(x) for x in args.limits.split(",")]
+    if args.replot:
+        with open(args.csv, newline="") as f:
+            rows = list(csv.DictReader(f))
+        for r in rows:
+            for key in ("sites",):
+                r[key] = int(r[key])
+            for key in ("limit_s", "wall_s", "first_valid_s", "gap"):
+                r[key] = float(r[key])
+        plot(rows, args.plot)
+        return
 
     try:
         from missionplan.bench.common import machine
