@@ -57,9 +57,9 @@ def problems(names: list[str]):
         yield name, row["family"], p.num_sites, p, float(row["value"]), inst, start
 
 
-def run(p, limit: float, seed: int):
+def run(p, limit: float, seed: int, solver: str):
     t0 = time.perf_counter()
-    r = missionplan.solve(p, time_limit=limit, seed=seed)
+    r = missionplan.solve(p, time_limit=limit, seed=seed, solver=solver)
     return r, time.perf_counter() - t0
 
 
@@ -108,6 +108,7 @@ def main(argv=None) -> None:
     ap.add_argument("--limits", default="0.5,1,2,10", help="time limits in seconds, comma-separated")
     ap.add_argument("--instances", default=",".join(TSP + GTSP), help="TSPLIB / GTSPLIB names")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--solver", default="auto", choices=["auto", "ga", "exact", "ucs"])
     ap.add_argument("--csv", type=Path, default=ROOT / "benchmarks" / "results" / "time_limits.csv")
     ap.add_argument("--plot", type=Path, default=ROOT / "docs" / "img" / "time_limits.png")
     ap.add_argument("--replot", action="store_true", help="only redraw --plot from --csv (no runs)")
@@ -137,7 +138,7 @@ def main(argv=None) -> None:
     rows: list[dict] = []
     for name, family, n, p, opt, inst, start in problems(args.instances.split(",")):
         for limit in limits:
-            r, wall = run(p, limit, args.seed)
+            r, wall = run(p, limit, args.seed, args.solver)
             cost = tsplib.tour_cost_of_plan(inst, start, r.plan) if r.valid else None
             gap = cost / opt - 1.0 if cost is not None else math.inf
             first = r.first_valid_s if r.first_valid_s is not None else math.inf

@@ -262,7 +262,7 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress) const {
                 std::push_heap(heap.begin(), heap.end(), Later{});
             }
         }
-        const auto stop = limits.afterExpansion(expanded, e.cost, bytes());
+        const auto stop = limits.afterExpansion(expanded, e.cost, bytes(), kids.size());
         if (stop != SearchLimits::Stop::None) return giveUp(stop);
     }
 

@@ -28,14 +28,19 @@ public:
     /// The state limit, clamped to what 32-bit ids can hold.
     std::uint64_t maxStates() const noexcept { return std::min<std::uint64_t>(params_.maxStates, KeyTable::maxSize); }
 
-    /// Called after each expansion: the memory limit every 64 expansions, the
-    /// clock every 256, the progress callback every 2^14 (bestCost is the
-    /// frontier cost, a lower bound on the optimum).
-    Stop afterExpansion(std::uint64_t expanded, double frontier, std::size_t bytes) {
+    /// Called after each expansion that tried `moves` moves: the memory limit
+    /// every 64 expansions, the clock every 256 expansions or 2^14 moves
+    /// (an expansion on 1,000 sites tries 1,000: 256 of them overshot a 1 s
+    /// limit by 0.7 s), the progress callback every 2^14 expansions
+    /// (bestCost is the frontier cost, a lower bound on the optimum).
+    Stop afterExpansion(std::uint64_t expanded, double frontier, std::size_t bytes, std::uint64_t moves = 0) {
         if ((expanded & 63) == 0 && params_.memoryLimitMb > 0 &&
             static_cast<double>(bytes) > params_.memoryLimitMb * 1048576.0)
             return Stop::Memory;
-        if ((expanded & 255) == 0 && elapsed() > params_.timeLimit) return Stop::Time;
+        moves_ += moves;
+        const bool clock = (expanded & 255) == 0 || moves_ >= (1u << 14);
+        if (clock) moves_ = 0;
+        if (clock && elapsed() > params_.timeLimit) return Stop::Time;
         if (progress_ && (expanded & ((1u << 14) - 1)) == 0) {
             Progress p;
             p.generation = ++reports_;
@@ -67,6 +72,7 @@ private:
     const ProgressCallback& progress_;
     std::chrono::steady_clock::time_point start_;
     int reports_ = 0;
+    std::uint64_t moves_ = 0;
 };
 
 /// Every reachable live state was expanded without reaching the goal: the

@@ -141,7 +141,7 @@ Result ExactSolver::solveSeenSet(const ProgressCallback& progress) const {
                 std::push_heap(heap.begin(), heap.end(), Later{});
             }
         }
-        const auto stop = limits.afterExpansion(expanded, e.cost, bytes());
+        const auto stop = limits.afterExpansion(expanded, e.cost, bytes(), moves.size());
         if (stop != SearchLimits::Stop::None) return giveUp(stop);
     }
 

@@ -130,7 +130,7 @@ Result UniformCostSearch::solve(const ProgressCallback& progress) const {
             heap.push_back({e.cost + costs.leg(last, s), id});
             std::push_heap(heap.begin(), heap.end(), Later{});
         }
-        const auto stop = limits.afterExpansion(expanded, e.cost, bytes());
+        const auto stop = limits.afterExpansion(expanded, e.cost, bytes(), moves.size());
         if (stop != SearchLimits::Stop::None) return giveUp(stop);
     }
 
