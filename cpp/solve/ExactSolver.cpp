@@ -65,7 +65,8 @@ void ExactSolver::prepareModel() const {
 
 bool ExactSolver::prepareDetours(const std::function<bool()>& expired) const {
     prepareModel();
-    if (!detours_ || !detours_->complete()) detours_ = std::make_unique<DetourTable>(problem_->costs(), moves_, expired);
+    if (!detours_ || !detours_->complete())
+        detours_ = std::make_unique<DetourTable>(problem_->costs(), moves_, expired);
     return detours_->complete();
 }
 

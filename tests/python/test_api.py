@@ -228,6 +228,15 @@ def test_solve_spec_example(spec_problem, solver):
     assert r.time_s >= 0 and r.evaluations > 0
 
 
+def test_first_valid_s_is_a_time_within_the_run(spec_problem):
+    for solver in ("ga", "exact"):
+        r = mp.solve(spec_problem, solver=solver, generations=5) if solver == "ga" else mp.solve(
+            spec_problem, solver=solver
+        )
+        assert r.valid and 0 <= r.first_valid_s <= r.time_s
+        assert r.to_dict()["first_valid_s"] == r.first_valid_s
+
+
 def test_result_json_keys_in_order(spec_problem):
     ga = mp.solve(spec_problem, solver="ga", generations=5)
     assert list(ga.to_dict()) == RESULT_KEYS_GA
