@@ -193,9 +193,10 @@ class Config:
         hint = f"; did you mean [{guess}]?" if guess else ""
         known = ", ".join(f"[{s}]" for s in SECTIONS)
         raise InputError.of(
-            f"[{name}]", f"unknown section{hint} (sections: {known}){self._at(name, None)}",
+            f"[{name}]",
+            f"unknown section{hint} (sections: {known}){self._at(name, None)}",
             self.path,
-        )  # fmt: skip
+        )
 
     def _unknown_key(self, section: str | None, key: str) -> InputError:
         what = section or "simulation"
@@ -251,8 +252,12 @@ class Config:
 
     def sim_error(self, key: str, reason: str) -> InputError:
         """An error about a [simulation] setting (top-level in the old format)."""
-        return self._error(None if self.legacy else "simulation", key, reason,
-                           line_key=re.split(r"[.\[]", key, maxsplit=1)[0])  # fmt: skip
+        return self._error(
+            None if self.legacy else "simulation",
+            key,
+            reason,
+            line_key=re.split(r"[.\[]", key, maxsplit=1)[0],
+        )
 
     def robot_error(self, key: str, reason: str) -> InputError:
         """An error about a [robot] setting (``robot_radius`` and so on,
@@ -310,19 +315,26 @@ class Config:
 
     def _sampler(self, v: Any) -> dict[str, float]:
         if not isinstance(v, dict):
-            raise self._error("planner", "sampler", "expected a table of weights, e.g. "
-                              f"{{ uniform = 0.5, bridge = 0.5 }} (got {_show(v)})")  # fmt: skip
+            raise self._error(
+                "planner",
+                "sampler",
+                "expected a table of weights, e.g. "
+                f"{{ uniform = 0.5, bridge = 0.5 }} (got {_show(v)})",
+            )
         weights = {}
         for kind, w in v.items():
             if kind not in SAMPLERS:
                 raise self._error(
-                    "planner", f"sampler.{kind}", f"unknown sampler{_did_you_mean(kind, SAMPLERS)} "
+                    "planner",
+                    f"sampler.{kind}",
+                    f"unknown sampler{_did_you_mean(kind, SAMPLERS)} "
                     f"(samplers: {', '.join(SAMPLERS)})",
-                )  # fmt: skip
+                )
             number = isinstance(w, int | float) and not isinstance(w, bool)
             if not number or not math.isfinite(w) or w < 0:
-                raise self._error("planner", f"sampler.{kind}",
-                                  f"expected a weight >= 0 (got {_show(w)})")  # fmt: skip
+                raise self._error(
+                    "planner", f"sampler.{kind}", f"expected a weight >= 0 (got {_show(w)})"
+                )
             weights[kind] = float(w)
         if sum(weights.values()) <= 0:
             raise self._error("planner", "sampler", "at least one sampler weight must be positive")
@@ -335,8 +347,9 @@ class Config:
             for name, choices in (("solver", SOLVERS), ("preset", PRESETS)):
                 if k == name and v not in choices:
                     hint = _did_you_mean(v, choices) if isinstance(v, str) else ""
-                    raise self._error("solver", k, f"expected one of {', '.join(choices)} "
-                                      f"(got {_show(v)}){hint}")  # fmt: skip
+                    raise self._error(
+                        "solver", k, f"expected one of {', '.join(choices)} (got {_show(v)}){hint}"
+                    )
             if k == "time_limit":
                 if isinstance(v, bool) or not isinstance(v, int | float):
                     raise self._error("solver", k, f"expected a number of seconds (got {_show(v)})")
@@ -361,8 +374,12 @@ class Config:
         for k, v in value.items():
             if k in robot_by_field:  # the robot's own, as the old format had them
                 if robot_by_field[k] in self.robot:
-                    raise self._error(section, k, f"given twice: here and as [robot] "
-                                      f"{robot_by_field[k]} (keep the [robot] one)")  # fmt: skip
+                    raise self._error(
+                        section,
+                        k,
+                        f"given twice: here and as [robot] "
+                        f"{robot_by_field[k]} (keep the [robot] one)",
+                    )
                 robot[robot_by_field[k]] = v
             elif k in known:
                 sim[k] = v
@@ -461,8 +478,9 @@ def discover_config(input_path: str | os.PathLike[str] | None) -> str | None:
     return candidate if os.path.isfile(candidate) else None
 
 
-def load_config(path: str | None = None, input_path: str | None = None,
-                discover: bool = True) -> Config:  # fmt: skip
+def load_config(
+    path: str | None = None, input_path: str | None = None, discover: bool = True
+) -> Config:
     """The configuration a command reads: ``path`` (``--config``), else
     ``missionplan.toml`` beside ``input_path`` (unless ``discover`` is
     False), else none (an empty :class:`Config`)."""

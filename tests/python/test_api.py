@@ -28,6 +28,7 @@ RESULT_KEYS_GA = [
     "evaluations",
     "tasks_completed",
     "generations",
+    "first_valid_s",
     "interrupted",
     "stop_reason",
 ]
@@ -43,6 +44,7 @@ RESULT_KEYS_EXACT = [
     "evaluations",
     "tasks_completed",
     "states",
+    "first_valid_s",
     "interrupted",
     "stop_reason",
 ]
@@ -248,6 +250,17 @@ def test_solve_spec_example(spec_problem, solver):
     assert r.optimal == (solver != "ga")
     assert r.tasks_completed == 2 and not r.interrupted and not r.proved_infeasible
     assert r.time_s >= 0 and r.evaluations > 0
+
+
+def test_first_valid_s_is_a_time_within_the_run(spec_problem):
+    for solver in ("ga", "exact"):
+        r = (
+            mp.solve(spec_problem, solver=solver, generations=5)
+            if solver == "ga"
+            else mp.solve(spec_problem, solver=solver)
+        )
+        assert r.valid and 0 <= r.first_valid_s <= r.time_s
+        assert r.to_dict()["first_valid_s"] == r.first_valid_s
 
 
 def test_result_json_keys_in_order(spec_problem):

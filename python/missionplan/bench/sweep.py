@@ -48,8 +48,6 @@ def make_problem(spec: dict[str, Any]):
     return dict(tsplib.gtsp_problems(inst))[spec["start"]]
 
 
-
-
 def _improving(history) -> list[list[float]]:
     """[generation, best_cost, elapsed, evaluations] where the best improved,
     plus the last entry (the full history can have 10^5 entries)."""
