@@ -58,6 +58,17 @@ def test_bad_port_number(cli):
 
 
 @needs_web
+def test_a_bad_settings_file_is_reported_before_serving(cli, tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[solver]\nsed = 1\n")
+    status, out, err = cli("serve", SCENARIO, "--config", bad, "--no-browser", "--port", "0")
+    assert status == 2 and out == ""
+    assert "bad.toml: [solver] sed: unknown solver setting; did you mean 'seed'?" in err
+    status, _, err = cli("serve", SCENARIO, "--config", tmp_path / "none.toml", "--no-browser")
+    assert status == 2 and "none.toml" in err and "Traceback" not in err
+
+
+@needs_web
 def test_opens_the_browser_at_the_address_it_prints(cli, monkeypatch):
     import webbrowser
 

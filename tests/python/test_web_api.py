@@ -333,6 +333,26 @@ def test_the_settings_file_beside_the_scenario_is_applied_as_plan_applies_it(cli
     assert v["scenario"] is None and "missionplan.toml" in v["errors"][0]["message"]
 
 
+def test_serve_config_flags_choose_the_settings_file(folder, tmp_path):
+    """serve --config FILE applies that file to every scenario of the
+    folder (over the one beside it); --no-config reads none."""
+    (folder / "missionplan.toml").write_text('[solver]\nsolver = "ga"\nseed = 7\n')
+    elsewhere = tmp_path / "elsewhere.toml"
+    elsewhere.write_text('[solver]\nsolver = "exact"\nseed = 3\n')
+    beside = TestClient(create_app(str(folder), "room.mission"))
+    v = beside.get("/api/file", params={"path": "room.mission"}).json()
+    assert v["settings"]["solver"] == {"solver": "ga", "seed": 7}
+    given = TestClient(create_app(str(folder), "room.mission", config=str(elsewhere)))
+    v = given.get("/api/file", params={"path": "room.mission"}).json()
+    assert v["settings"]["solver"] == {"solver": "exact", "seed": 3}
+    job = given.post("/api/plan", json={"text": ROOM, "path": "room.mission"}).json()
+    j = wait(given, job)
+    assert (j["result"]["solver"], j["result"]["seed"]) == ("exact", 3)
+    none = TestClient(create_app(str(folder), "room.mission", discover_config=False))
+    v = none.get("/api/file", params={"path": "room.mission"}).json()
+    assert v["settings"] is None
+
+
 def test_reach_says_unreachable_in_plans_words(client):
     closed = ROOM.replace("box: 4.8 0 5.2 4", "box: 4.8 0 5.2 6")
     r = client.post("/api/reach", json={"text": closed, "path": "room.mission"}).json()

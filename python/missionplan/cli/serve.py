@@ -18,7 +18,7 @@ import webbrowser
 from urllib.parse import quote
 
 from ..errors import InputError
-from .common import EXIT_INTERNAL, EXIT_INTERRUPTED, PROG, integer
+from .common import EXIT_INTERNAL, EXIT_INTERRUPTED, PROG, add_config_flags, integer
 
 DEFAULT_PORT = 8765
 LOOPBACK_NAMES = ["127.0.0.1", "localhost", "::1"]
@@ -57,6 +57,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--no-cache", action="store_true", help="build roadmaps afresh, do not store them"
     )
+    add_config_flags(p)
     p.set_defaults(run=run)
 
 
@@ -111,6 +112,12 @@ def run(args: argparse.Namespace) -> int:
         raise InputError.of(args.scenario, "scenario file not found")
     if args.cache_dir is not None and not args.cache_dir.strip():
         raise InputError.of("--cache-dir", "is empty (give a directory, or --no-cache)")
+    if args.config is not None:
+        # Checked now (exit 2 naming the file), not at the first request.
+        from ..config import load_config
+
+        load_config(args.config)
+        args.config = os.path.abspath(args.config)
     loopback = is_loopback(args.host)
     token = None if loopback else secrets.token_urlsafe(18)
     sock = bind(args.host, args.port)
@@ -126,6 +133,8 @@ def run(args: argparse.Namespace) -> int:
         allowed_hosts=LOOPBACK_NAMES if loopback else None,
         cache_dir=args.cache_dir,
         use_cache=not args.no_cache,
+        config=args.config,
+        discover_config=not args.no_config,
     )
     port = sock.getsockname()[1]
     shown = args.host if ":" not in args.host else f"[{args.host}]"

@@ -25,7 +25,15 @@ from ..errors import InputError
 from . import edit
 from .files import list_files, read_text, relative, resolve, write_text
 from .jobs import Jobs, plan_options, sim_options
-from .scenario_view import check_text, load_scenario_text, map_png, reach, rename_site, settings_for
+from .scenario_view import (
+    check_text,
+    load_scenario_text,
+    map_png,
+    reach,
+    rename_site,
+    settings_for,
+    use_config,
+)
 
 __all__ = ["MAX_BODY_BYTES", "TOKEN_COOKIE", "create_app"]
 
@@ -102,13 +110,18 @@ def create_app(
     allowed_hosts: list[str] | None = None,
     cache_dir: str | None = None,
     use_cache: bool = True,
+    config: str | None = None,
+    discover_config: bool = True,
 ) -> Starlette:
     """The app serving ``root`` (the scenario's folder); ``scenario`` the
     file opened first (relative to ``root``). ``token``: when given, every
     request must carry it (``?token=``, the ``X-Missionplan-Token`` header,
     or the cookie the page gets on first load), else 403. ``allowed_hosts``:
-    Host header values accepted (None: any)."""
+    Host header values accepted (None: any). ``config``: the settings file
+    for every scenario (serve's ``--config``), else ``missionplan.toml``
+    beside each unless ``discover_config`` is False (``--no-config``)."""
     root = os.path.realpath(root)
+    use_config(root, config, discover_config)
     jobs = Jobs(cache_dir, use_cache)
     default_name = scenario or "untitled.mission"
 

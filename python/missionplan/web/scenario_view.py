@@ -62,10 +62,25 @@ def load_scenario_text(text: str, name: str, root: str) -> Scenario:
     return settings_for(name, root).apply_to_scenario(sc)
 
 
+# The settings file of each served folder: serve's --config FILE (for every
+# scenario in it) or --no-config; by default missionplan.toml beside the
+# scenario, as missionplan plan reads it (set by create_app).
+_CONFIG_CHOICE: dict[str, tuple[str | None, bool]] = {}
+
+
+def use_config(root: str, path: str | None = None, discover: bool = True) -> None:
+    """The settings file the folder ``root`` uses: ``path`` for every
+    scenario (``--config``), else the one beside each scenario unless
+    ``discover`` is False (``--no-config``)."""
+    _CONFIG_CHOICE[os.path.realpath(root)] = (path, discover)
+
+
 def settings_for(name: str, root: str) -> Config:
     """The settings file ``missionplan plan`` would read for the scenario
-    file ``name``: ``missionplan.toml`` beside it, or none."""
-    return load_config(None, resolve(root, name, "path"))
+    file ``name`` (with serve's ``--config`` / ``--no-config``):
+    ``missionplan.toml`` beside it, or none."""
+    path, discover = _CONFIG_CHOICE.get(os.path.realpath(root), (None, True))
+    return load_config(path, resolve(root, name, "path"), discover=discover)
 
 
 def settings_view(config: Config, root: str) -> dict[str, Any] | None:
