@@ -434,7 +434,9 @@ TEST(ExactSolverRandom, AgreesWithBruteForceAndUcs) {
             ++ucsCompared;
             EXPECT_EQ(ucs.valid, exact.valid);
             EXPECT_EQ(ucs.provedInfeasible, exact.provedInfeasible);
-            if (ucs.valid) EXPECT_EQ(ucs.cost, exact.cost);
+            if (ucs.valid) {
+                EXPECT_EQ(ucs.cost, exact.cost);
+            }
         }
     }
     EXPECT_GE(built, 300);

@@ -625,20 +625,24 @@ class Agents:
         # Someone touching the robot for 3 s on end (who bumped into it where
         # it fills a door or a gap, and could not get round it) turns back,
         # as people do.
+        # (Within 5 cm counts as still at the robot: someone wedged between it
+        # and a wall is pushed off and back at every other step.)
         rel = self.pos - self._robot_xy
-        touching = np.hypot(rel[:, 0], rel[:, 1]) - self.radius - self._robot_radius < 1e-3
-        self.touch_since[~touching] = np.nan
+        gap = np.hypot(rel[:, 0], rel[:, 1]) - self.radius - self._robot_radius
+        touching = gap < 1e-3
+        self.touch_since[gap > 0.05] = np.nan
         self.touch_since[touching & np.isnan(self.touch_since)] = t
-        pressed = touching & (t - self.touch_since > ROBOT_PATIENCE)
+        pressed = ~np.isnan(self.touch_since) & (t - self.touch_since > ROBOT_PATIENCE)
         for i in np.flatnonzero(moving & ((t - self.progress_t > 8.0) | pressed)):
             self.progress_t[i] = t
             self.touch_since[i] = np.nan
             self.best_dist[i] = np.inf
             if self.routes[i] is None:
                 self.at_dest[i] = self.to_dest[i] = -1
+                # Stuck at the robot: a way that does not go through it.
                 away = (
                     (*self._robot_xy, self._robot_radius + self.radius[i] - 0.02)
-                    if pressed[i]
+                    if pressed[i] or gap[i] < 0.05
                     else None
                 )
                 self._new_goal(int(i), away)
