@@ -418,14 +418,17 @@ TEST(ExactSolverRandom, AgreesWithBruteForceAndUcs) {
             ASSERT_TRUE(exact.valid);
             // Exact may only find something cheaper by a plan longer than L.
             EXPECT_LE(exact.cost, brute.cost);
-            if (exact.plan.size() <= static_cast<std::size_t>(L))
+            if (exact.plan.size() <= static_cast<std::size_t>(L)) {
                 EXPECT_EQ(exact.cost, brute.cost);
-            else
+            } else {
                 ++exactLonger;
+            }
         }
         if (exact.valid) {
             ++feasible;
-            if (exact.plan.size() <= static_cast<std::size_t>(L)) EXPECT_TRUE(brute.valid);
+            if (exact.plan.size() <= static_cast<std::size_t>(L)) {
+                EXPECT_TRUE(brute.valid);
+            }
         }
         ExactParams small;
         small.maxStates = 200'000;

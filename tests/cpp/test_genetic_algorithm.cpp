@@ -459,7 +459,9 @@ TEST(GeneticAlgorithm, PopulationOfOneIsLocalSearchAlone) {
         for (std::size_t g = 0; g < r.history.size(); ++g) {
             EXPECT_EQ(r.history[g].evaluations, 1u + (g + 1) * static_cast<std::uint64_t>(paper.localSearchIterations));
             EXPECT_LE(r.history[g].validCount, 1);
-            if (g > 0) EXPECT_LE(r.history[g].bestCost, r.history[g - 1].bestCost);
+            if (g > 0) {
+                EXPECT_LE(r.history[g].bestCost, r.history[g - 1].bestCost);
+            }
         }
         if (r.valid && std::abs(r.cost - 18.0) < 1e-9) ++optimal;
     }

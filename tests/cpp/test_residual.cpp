@@ -182,10 +182,12 @@ TEST(ResidualModel, OneResidualMeansOneFuture) {
             for (unsigned y : reachable) {
                 if (x >= y || id[x] != id[y] || id[x] == ResidualModel::kDead) continue;
                 ++merged;
-                for (unsigned more = 0; more < (1u << A); ++more)
-                    if (!(more & forbidden))
+                for (unsigned more = 0; more < (1u << A); ++more) {
+                    if (!(more & forbidden)) {
                         ASSERT_EQ(task.evaluate(toSeen(x | more)), task.evaluate(toSeen(y | more)))
-                        << "seen " << x << " and " << y << " share a residual, differ after " << more;
+                            << "seen " << x << " and " << y << " share a residual, differ after " << more;
+                    }
+                }
             }
         for (unsigned mask : reachable) {
             if (id[mask] == ResidualModel::kDead) {
