@@ -2,7 +2,7 @@
 # One-stop set-up for a fresh Debian 12 machine (idempotent), then a job:
 #   bash scripts/dev.sh example   solve the bundled example mission
 #   bash scripts/dev.sh test      run the C++ tests (ctest) and the Python tests (pytest)
-#   bash scripts/dev.sh lint      ruff check, ruff format --check, mypy
+#   bash scripts/dev.sh lint      ruff check, ruff format --check, clang-format, mypy
 #   bash scripts/dev.sh setup     only install and build
 # Installs the Debian packages that are missing (apt-get; needs root or sudo),
 # creates .venv, installs the Python tools, builds and installs missionplan.
@@ -14,7 +14,7 @@ APT_PACKAGES=(
   build-essential pkg-config
   libompl-dev libfcl-dev libeigen3-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  nlohmann-json3-dev libcli11-dev libgtest-dev
+  nlohmann-json3-dev libcli11-dev libgtest-dev clang-format
   chromium chromium-driver fonts-liberation
 )
 # chromium, chromium-driver (and a font for it): the web page's end-to-end tests (Selenium
@@ -65,6 +65,9 @@ run_lint() {
   log "checking style: ruff check and ruff format --check (rules in pyproject.toml)"
   .venv/bin/ruff check python tests benchmarks
   .venv/bin/ruff format --check python tests benchmarks
+  log "checking C++ style: clang-format (.clang-format)"
+  git ls-files 'cpp/*.cpp' 'cpp/*.h' 'tests/cpp/*.cpp' 'tests/cpp/*.h' 'benchmarks/cpp/*.cpp' \
+    'benchmarks/cpp/*.h' | xargs clang-format --dry-run -Werror
   log "checking types: mypy (settings in pyproject.toml)"
   .venv/bin/python -m mypy
 }
@@ -78,6 +81,7 @@ case "$job" in
   setup|example|test) install_debian_packages; setup_python ;;
   lint)
     # Only the linter: it does not need the build (nor reinstall the package).
+    command -v clang-format >/dev/null || install_debian_packages
     [ -x .venv/bin/python ] || python3 -m venv .venv
     [ -x .venv/bin/ruff ] && [ -x .venv/bin/mypy ] ||
       .venv/bin/python -m pip install -q --disable-pip-version-check ruff mypy numpy ;;

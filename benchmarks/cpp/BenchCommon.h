@@ -20,9 +20,7 @@ namespace bench {
 
 using Clock = std::chrono::steady_clock;
 
-inline double secondsSince(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+inline double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// CPU time of the calling thread, in seconds. The solvers are single-threaded,
 /// so this is the wall time the work would take on a core of its own: unlike
@@ -120,20 +118,28 @@ inline std::string andOfOrsMission(int n, missionplan::Rng& rng) {
 inline std::string errandTask(const std::vector<int>& s, missionplan::Rng& rng) {
     auto n = [&](std::size_t i) { return "s" + std::to_string(s[i]); };
     switch (s.size()) {
-        case 1: return n(0);
+        case 1:
+            return n(0);
         case 2: {
             switch (rng.below(3)) {
-                case 0: return n(0) + " & " + n(1);
-                case 1: return n(0) + " | " + n(1);
-                default: return n(0) + " & !" + n(1);
+                case 0:
+                    return n(0) + " & " + n(1);
+                case 1:
+                    return n(0) + " | " + n(1);
+                default:
+                    return n(0) + " & !" + n(1);
             }
         }
         default: {
             switch (rng.below(4)) {
-                case 0: return "(" + n(0) + " | " + n(1) + ") & " + n(2);
-                case 1: return n(0) + " & " + n(1) + " & " + n(2);
-                case 2: return n(0) + " | " + n(1) + " | " + n(2);
-                default: return "atleast(2, " + n(0) + ", " + n(1) + ", " + n(2) + ")";
+                case 0:
+                    return "(" + n(0) + " | " + n(1) + ") & " + n(2);
+                case 1:
+                    return n(0) + " & " + n(1) + " & " + n(2);
+                case 2:
+                    return n(0) + " | " + n(1) + " | " + n(2);
+                default:
+                    return "atleast(2, " + n(0) + ", " + n(1) + ", " + n(2) + ")";
             }
         }
     }

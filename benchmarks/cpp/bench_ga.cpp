@@ -32,8 +32,9 @@ int main(int argc, char** argv) {
     const auto seed = static_cast<std::uint64_t>(args.num("seed", 1));
     const int repeats = std::max(1, static_cast<int>(args.num("repeats", 3)));
 
-    std::cout << "shape,sites,tasks,genome,seed,preset,cpu_s,wall_s,wall_max_s,solver_time_s,generations,evaluations,valid,"
-                 "tasks_completed,cost\n";
+    std::cout
+        << "shape,sites,tasks,genome,seed,preset,cpu_s,wall_s,wall_max_s,solver_time_s,generations,evaluations,valid,"
+           "tasks_completed,cost\n";
     for (const std::string& shape : shapes) {
         for (int n : sizes) {
             for (int p = 0; p < seeds; ++p) {

@@ -38,25 +38,32 @@ std::vector<std::string> atomNames(const TaskRef& t) {
 
 void bindMission(py::module_& m) {
     py::class_<TaskRef>(m, "Task", "One task of a mission: a Boolean formula over 'eventually visit site X'.")
-        .def_property_readonly("index", [](const TaskRef& t) { return t.index; }, "0-based position in the mission.")
-        .def_property_readonly("text", [](const TaskRef& t) { return t.task().text(); }, "The task's source text.")
+        .def_property_readonly(
+            "index", [](const TaskRef& t) { return t.index; }, "0-based position in the mission.")
+        .def_property_readonly(
+            "text", [](const TaskRef& t) { return t.task().text(); }, "The task's source text.")
         .def_property_readonly("atoms", &atomNames, "Distinct sites the task names, in order of first appearance.")
         .def_property_readonly("atom_indices", [](const TaskRef& t) { return t.task().atoms(); })
-        .def_property_readonly("column", [](const TaskRef& t) { return t.task().column(); },
-                               "1-based column of the task's first character in the mission text (0 if unknown).")
-        .def_property_readonly("atom_columns", [](const TaskRef& t) { return t.task().atomColumns(); },
-                               "1-based column of each atom's first occurrence in the mission text.")
+        .def_property_readonly(
+            "column", [](const TaskRef& t) { return t.task().column(); },
+            "1-based column of the task's first character in the mission text (0 if unknown).")
+        .def_property_readonly(
+            "atom_columns", [](const TaskRef& t) { return t.task().atomColumns(); },
+            "1-based column of each atom's first occurrence in the mission text.")
         .def_property_readonly(
             "postfix", [](const TaskRef& t) { return t.task().postfixString(t.mission->siteNames()); },
             "The compiled postfix program, e.g. 'A1 A2 | R1 &'.")
-        .def_property_readonly("true_on_empty", [](const TaskRef& t) { return t.task().trueOnEmpty(); },
-                               "Whether the task already holds with nothing visited (then it is done at once).")
+        .def_property_readonly(
+            "true_on_empty", [](const TaskRef& t) { return t.task().trueOnEmpty(); },
+            "Whether the task already holds with nothing visited (then it is done at once).")
         .def_property_readonly(
             "satisfiable", [](const TaskRef& t) { return t.task().satisfiable(t.mission->forcedFalse(t.index)); },
             "Whether some choice of visited sites makes the task true (avoided sites count as never visited).")
-        .def("__repr__", [](const TaskRef& t) { return "Task(" + py::repr(py::str(t.task().text())).cast<std::string>() + ")"; });
+        .def("__repr__",
+             [](const TaskRef& t) { return "Task(" + py::repr(py::str(t.task().text())).cast<std::string>() + ")"; });
 
-    py::class_<Mission, std::shared_ptr<Mission>>(m, "Mission", "A sequence of tasks done in order, plus globally avoided sites.")
+    py::class_<Mission, std::shared_ptr<Mission>>(m, "Mission",
+                                                  "A sequence of tasks done in order, plus globally avoided sites.")
         .def_property_readonly("num_tasks", &Mission::numTasks)
         .def_property_readonly("tasks",
                                [](const std::shared_ptr<Mission>& self) {
@@ -75,11 +82,13 @@ void bindMission(py::module_& m) {
         .def("__len__", &Mission::numTasks)
         .def_property_readonly("site_names", &Mission::siteNames)
         .def_property_readonly("num_sites", &Mission::numSites)
-        .def_property_readonly("avoid", [](const Mission& self) { return namesOf(self.siteNames(), self.avoid()); },
-                               "Names of the globally avoided sites.")
+        .def_property_readonly(
+            "avoid", [](const Mission& self) { return namesOf(self.siteNames(), self.avoid()); },
+            "Names of the globally avoided sites.")
         .def_property_readonly("avoid_indices", &Mission::avoid)
-        .def_property_readonly("named_sites", [](const Mission& self) { return namesOf(self.siteNames(), self.namedSites()); },
-                               "Distinct sites named by any task, by index, without the avoided ones.")
+        .def_property_readonly(
+            "named_sites", [](const Mission& self) { return namesOf(self.siteNames(), self.namedSites()); },
+            "Distinct sites named by any task, by index, without the avoided ones.")
         .def_property_readonly("named_site_indices", &Mission::namedSites)
         .def_property_readonly("warnings", &Mission::warnings, "Warnings from compilation.")
         .def_property_readonly(
@@ -90,8 +99,8 @@ void bindMission(py::module_& m) {
             },
             "0-based index of the first task that can never be true, or None.")
         .def("__repr__", [](const Mission& self) {
-            return "<Mission with " + std::to_string(self.numTasks()) + " task(s) over " + std::to_string(self.numSites()) +
-                   " site(s)>";
+            return "<Mission with " + std::to_string(self.numTasks()) + " task(s) over " +
+                   std::to_string(self.numSites()) + " site(s)>";
         });
 
     m.def(

@@ -33,9 +33,11 @@ void bindProblem(py::module_& m) {
                 if (startCosts.ndim() != 1) throw InputError("start_costs", "expected a 1-D array");
                 if (costs.ndim() != 2) throw InputError("costs", "expected an n x n array");
                 std::vector<double> sc(startCosts.data(), startCosts.data() + startCosts.size());
-                const auto rows = static_cast<std::size_t>(costs.shape(0)), cols = static_cast<std::size_t>(costs.shape(1));
+                const auto rows = static_cast<std::size_t>(costs.shape(0)),
+                           cols = static_cast<std::size_t>(costs.shape(1));
                 std::vector<std::vector<double>> c(rows);
-                for (std::size_t i = 0; i < rows; ++i) c[i].assign(costs.data() + i * cols, costs.data() + (i + 1) * cols);
+                for (std::size_t i = 0; i < rows; ++i)
+                    c[i].assign(costs.data() + i * cols, costs.data() + (i + 1) * cols);
                 return Problem(std::move(sites), std::move(sc), std::move(c), std::move(mission), std::move(avoid));
             },
             py::arg("sites"), py::arg("start_costs"), py::arg("costs"), py::arg("mission"),
@@ -55,8 +57,9 @@ void bindProblem(py::module_& m) {
                                    const auto n = static_cast<py::ssize_t>(p.numSites());
                                    return py::array_t<double>({n, n}, p.costs().costs().data());
                                })
-        .def_property_readonly("mission", [](const Problem& p) { return std::make_shared<Mission>(p.mission()); },
-                               "The compiled mission (a copy).")
+        .def_property_readonly(
+            "mission", [](const Problem& p) { return std::make_shared<Mission>(p.mission()); },
+            "The compiled mission (a copy).")
         .def_property_readonly("mission_text", &Problem::missionText)
         .def_property_readonly("avoid", &Problem::avoidNames)
         .def_property_readonly("start", &Problem::start, "(x, y) when built from coordinates, else None.")
@@ -72,7 +75,8 @@ void bindProblem(py::module_& m) {
             },
             py::arg("name"), "Index of a site by name, or None.")
         .def(
-            "plan_indices", [](const Problem& p, const py::object& plan) { return sitesFromPython(plan, p.sites(), "plan"); },
+            "plan_indices",
+            [](const Problem& p, const py::object& plan) { return sitesFromPython(plan, p.sites(), "plan"); },
             py::arg("plan"), "Site indices of a plan given by names or indices (InputError for unknown sites).")
         .def(
             "leg_costs",

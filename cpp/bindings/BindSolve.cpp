@@ -28,7 +28,7 @@ using CriterionPtr = std::shared_ptr<StoppingCriterion>;
 /// State shared by the progress callback and the binding; Python objects in it
 /// are only touched with the GIL held.
 struct CallbackState {
-    py::object callable;  // None or a callable taking a Progress
+    py::object callable;        // None or a callable taking a Progress
     bool watchSignals = false;  // on the main thread: PyErr_CheckSignals can raise
     bool stop = false;          // once set, every later report says stop at once
     bool keyboardInterrupt = false;
@@ -94,8 +94,7 @@ Result solveFromPython(const Problem& problem, const SolveOptions& options, cons
     state.callable = progress;
     state.watchSignals = onMainThread();
     ProgressCallback callback;
-    if (!progress.is_none() || state.watchSignals)
-        callback = [&state](const Progress& p) { return state.report(p); };
+    if (!progress.is_none() || state.watchSignals) callback = [&state](const Progress& p) { return state.report(p); };
     InterruptCheck interrupted;
     if (state.watchSignals) interrupted = [&state] { return state.interrupted(); };
 
@@ -194,7 +193,8 @@ void bindSolve(py::module_& m) {
         .def("__repr__", [](const Progress& p) {
             std::ostringstream os;
             os << "Progress(generation=" << p.generation << ", best_cost=" << costRepr(p.bestCost)
-               << ", valid_count=" << p.validCount << ", elapsed=" << py::repr(py::float_(p.elapsed)).cast<std::string>()
+               << ", valid_count=" << p.validCount
+               << ", elapsed=" << py::repr(py::float_(p.elapsed)).cast<std::string>()
                << ", evaluations=" << p.evaluations << ")";
             return os.str();
         });
@@ -218,8 +218,8 @@ void bindSolve(py::module_& m) {
         .def_readonly("stop_reason", &Result::stopReason)
         .def_readonly("history", &Result::history)
         .def("__repr__", [](const Result& r) {
-            return "<SolverResult " + r.solver + ": " + (r.valid ? "cost " + costRepr(r.cost) : std::string("no valid plan")) +
-                   ">";
+            return "<SolverResult " + r.solver + ": " +
+                   (r.valid ? "cost " + costRepr(r.cost) : std::string("no valid plan")) + ">";
         });
 
     py::class_<SolveOptions>(m, "SolveOptions",

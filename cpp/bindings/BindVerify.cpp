@@ -30,7 +30,10 @@ void bindVerify(py::module_& m) {
     py::class_<Verification>(m, "Verification", "What the verifier found for a plan.")
         .def_readonly("valid", &Verification::valid, "v_k is finite and no avoided site occurs up to v_k.")
         .def_property_readonly(
-            "cost", [](const Verification& v) -> std::optional<double> { return v.valid ? std::optional(v.cost) : std::nullopt; },
+            "cost",
+            [](const Verification& v) -> std::optional<double> {
+                return v.valid ? std::optional(v.cost) : std::nullopt;
+            },
             "The cost of the trimmed plan, or None when the plan is not valid.")
         .def_readonly("progress_cost", &Verification::cost,
                       "Valid: the cost. Invalid: the cost up to where the last completed task finished.")

@@ -12,8 +12,8 @@
 #include "bindings/Bind.h"
 #include "common/Error.h"
 #include "geometry/CostMatrixBuilder.h"
-#include "geometry/RoadmapBuilder.h"
 #include "geometry/GridReach.h"
+#include "geometry/RoadmapBuilder.h"
 #include "geometry/RoadmapCheck.h"
 
 namespace py = pybind11;
@@ -142,8 +142,7 @@ void bindGeometry(py::module_& m) {
                  std::vector<double> b;
                  try {
                      b = bounds.cast<std::vector<double>>();
-                 } catch (const py::cast_error&) {
-                 }
+                 } catch (const py::cast_error&) {}
                  if (b.size() != 4) throw InputError("bounds", "expected (xmin, ymin, xmax, ymax)");
                  return std::make_unique<Workspace>(Rect{b[0], b[1], b[2], b[3]}, robotRadius);
              }),
@@ -180,10 +179,16 @@ void bindGeometry(py::module_& m) {
             py::arg("grid"), py::arg("resolution"), py::arg("origin") = py::make_tuple(0.0, 0.0),
             "Marked (non-zero) cells the robot's centre must not enter (e.g. a Nav2 keepout mask).")
         .def(
-            "is_valid", [](const Workspace& ws, double x, double y) { return ws.isValid({x, y}); }, py::arg("x"),
-            py::arg("y"), "The robot's disc at (x, y) is inside the bounds and touches no obstacle.")
+            "is_valid",
+            [](const Workspace& ws, double x, double y) {
+                return ws.isValid({x, y});
+            },
+            py::arg("x"), py::arg("y"), "The robot's disc at (x, y) is inside the bounds and touches no obstacle.")
         .def(
-            "clearance", [](const Workspace& ws, double x, double y) { return ws.clearance({x, y}); },
+            "clearance",
+            [](const Workspace& ws, double x, double y) {
+                return ws.clearance({x, y});
+            },
             py::arg("x"), py::arg("y"), "Distance to the nearest obstacle (0 inside one, inf if none).")
         .def(
             "motion_valid",
@@ -193,8 +198,10 @@ void bindGeometry(py::module_& m) {
             py::arg("a"), py::arg("b"), "The disc can drive straight from a to b.")
         .def(
             "in_keepout",
-            [](const Workspace& ws, double x, double y) { return ws.keepout().contains({x, y}); }, py::arg("x"),
-            py::arg("y"))
+            [](const Workspace& ws, double x, double y) {
+                return ws.keepout().contains({x, y});
+            },
+            py::arg("x"), py::arg("y"))
         .def(
             "segments_enter_keepout",
             [](const Workspace& ws, const py::handle& a, const py::handle& b, const py::handle& discs) {
@@ -208,8 +215,7 @@ void bindGeometry(py::module_& m) {
                     std::vector<double> v;
                     try {
                         v = d.cast<std::vector<double>>();
-                    } catch (const py::cast_error&) {
-                    }
+                    } catch (const py::cast_error&) {}
                     if (v.size() != 3) throw InputError(field, "expected (x, y, radius)");
                     regions.addDisc({v[0], v[1]}, v[2]);
                 }
@@ -231,24 +237,24 @@ void bindGeometry(py::module_& m) {
         .def_property_readonly(
             "keepout_rects", [](const Workspace& ws) { return rectArray(ws.keepout().rects()); },
             "The keep-out regions' rectangles (K, 4: xmin, ymin, xmax, ymax), the mask's cells merged.")
-        .def_property_readonly("keepout_discs",
-                               [](const Workspace& ws) {
-                                   const auto& discs = ws.keepout().discs();
-                                   py::array_t<double> a({static_cast<py::ssize_t>(discs.size()), static_cast<py::ssize_t>(3)});
-                                   auto r = a.mutable_unchecked<2>();
-                                   for (std::size_t i = 0; i < discs.size(); ++i) {
-                                       const auto k = static_cast<py::ssize_t>(i);
-                                       r(k, 0) = discs[i].center.x;
-                                       r(k, 1) = discs[i].center.y;
-                                       r(k, 2) = discs[i].radius;
-                                   }
-                                   return a;
-                               },
-                               "The keep-out discs added with add_keepout_disc (K, 3: x, y, radius).")
+        .def_property_readonly(
+            "keepout_discs",
+            [](const Workspace& ws) {
+                const auto& discs = ws.keepout().discs();
+                py::array_t<double> a({static_cast<py::ssize_t>(discs.size()), static_cast<py::ssize_t>(3)});
+                auto r = a.mutable_unchecked<2>();
+                for (std::size_t i = 0; i < discs.size(); ++i) {
+                    const auto k = static_cast<py::ssize_t>(i);
+                    r(k, 0) = discs[i].center.x;
+                    r(k, 1) = discs[i].center.y;
+                    r(k, 2) = discs[i].radius;
+                }
+                return a;
+            },
+            "The keep-out discs added with add_keepout_disc (K, 3: x, y, radius).")
         .def_property_readonly("robot_radius", &Workspace::robotRadius)
         .def_property_readonly("num_obstacle_shapes", &Workspace::numObstacleShapes)
-        .def_property_readonly("obstacle_boxes",
-                               [](const Workspace& ws) { return rectArray(ws.obstacleBoxes()); });
+        .def_property_readonly("obstacle_boxes", [](const Workspace& ws) { return rectArray(ws.obstacleBoxes()); });
 
     py::class_<RoadmapParams>(m, "RoadmapParams", "Settings of the roadmap build (OMPL PRM, mixture sampler).")
         .def(py::init([](int milestones, int kNeighbors, bool star, double uniformWeight, double bridgeWeight,
@@ -274,8 +280,8 @@ void bindGeometry(py::module_& m) {
              py::kw_only(), py::arg("milestones") = 1000, py::arg("k_neighbors") = 10, py::arg("star") = false,
              py::arg("uniform_weight") = 0.5, py::arg("bridge_weight") = 0.3, py::arg("gaussian_weight") = 0.2,
              py::arg("obstacle_weight") = 0.0, py::arg("sampler_stddev") = 0.0, py::arg("sampler_attempts") = 20,
-             py::arg("expansion_milestones") = 2000, py::arg("expansion_step") = 100,
-             py::arg("bridge_attempts") = 30, py::arg("seed") = 1)
+             py::arg("expansion_milestones") = 2000, py::arg("expansion_step") = 100, py::arg("bridge_attempts") = 30,
+             py::arg("seed") = 1)
         .def_readwrite("milestones", &RoadmapParams::milestones)
         .def_readwrite("k_neighbors", &RoadmapParams::kNeighbors)
         .def_readwrite("star", &RoadmapParams::star)
@@ -298,13 +304,14 @@ void bindGeometry(py::module_& m) {
                           "sampler_attempts=%d, expansion_milestones=%d, expansion_step=%d, bridge_attempts=%d, "
                           "seed=%u)",
                           p.milestones, p.kNeighbors, p.star ? "True" : "False", p.uniformWeight, p.bridgeWeight,
-                          p.gaussianWeight, p.obstacleWeight, p.samplerStdDev, p.samplerAttempts,
-                          p.expansionMilestones, p.expansionStep, p.bridgeAttempts, p.seed);
+                          p.gaussianWeight, p.obstacleWeight, p.samplerStdDev, p.samplerAttempts, p.expansionMilestones,
+                          p.expansionStep, p.bridgeAttempts, p.seed);
             return std::string(buf);
         });
 
     py::class_<Roadmap>(m, "Roadmap", "A roadmap as plain data: vertices (N, 2), edges (M, 2) and their lengths.")
-        .def(py::init([](const py::handle& vertices, const py::array_t<long long, py::array::c_style | py::array::forcecast>& edges,
+        .def(py::init([](const py::handle& vertices,
+                         const py::array_t<long long, py::array::c_style | py::array::forcecast>& edges,
                          const py::handle& lengths) {
                  std::vector<Point2> v = toPoints(vertices, "vertices");
                  if (edges.size() > 0 && (edges.ndim() != 2 || edges.shape(1) != 2))
@@ -319,24 +326,28 @@ void bindGeometry(py::module_& m) {
                      e[i].b = static_cast<int>(edges.data()[2 * i + 1]);
                      const bool ok = e[i].a >= 0 && e[i].b >= 0 && static_cast<std::size_t>(e[i].a) < v.size() &&
                                      static_cast<std::size_t>(e[i].b) < v.size();
-                     if (!ok) throw InputError("edges[" + std::to_string(i) + "]", "names a vertex that does not exist");
-                     e[i].length = len.empty() ? distance(v[static_cast<std::size_t>(e[i].a)], v[static_cast<std::size_t>(e[i].b)]) : len[i];
+                     if (!ok)
+                         throw InputError("edges[" + std::to_string(i) + "]", "names a vertex that does not exist");
+                     e[i].length = len.empty() ? distance(v[static_cast<std::size_t>(e[i].a)],
+                                                          v[static_cast<std::size_t>(e[i].b)])
+                                               : len[i];
                  }
                  return Roadmap(std::move(v), std::move(e));
              }),
              py::arg("vertices"), py::arg("edges"), py::arg("lengths") = py::none(),
              "Lengths default to the Euclidean ones.")
         .def_property_readonly("vertices", [](const Roadmap& r) { return pointsArray(r.vertices()); })
-        .def_property_readonly("edges",
-                               [](const Roadmap& r) {
-                                   py::array_t<std::int64_t> a({static_cast<py::ssize_t>(r.numEdges()), static_cast<py::ssize_t>(2)});
-                                   std::int64_t* p = a.mutable_data();
-                                   for (const RoadmapEdge& e : r.edges()) {
-                                       *p++ = e.a;
-                                       *p++ = e.b;
-                                   }
-                                   return a;
-                               })
+        .def_property_readonly(
+            "edges",
+            [](const Roadmap& r) {
+                py::array_t<std::int64_t> a({static_cast<py::ssize_t>(r.numEdges()), static_cast<py::ssize_t>(2)});
+                std::int64_t* p = a.mutable_data();
+                for (const RoadmapEdge& e : r.edges()) {
+                    *p++ = e.a;
+                    *p++ = e.b;
+                }
+                return a;
+            })
         .def_property_readonly("edge_lengths",
                                [](const Roadmap& r) {
                                    std::vector<double> len;
@@ -345,18 +356,20 @@ void bindGeometry(py::module_& m) {
                                })
         .def_property_readonly("num_vertices", &Roadmap::numVertices)
         .def_property_readonly("num_edges", &Roadmap::numEdges)
-        .def_property_readonly("stats", [](const Roadmap& r) { return statsDict(r.stats()); },
-                               "sampled_milestones, expansion_milestones, bridge_edges, expansion_rounds, "
-                               "build_seconds, unconnected (names of required points not joined to the start)")
-        .def("component_labels", [](const Roadmap& r) {
-            const std::vector<int> l = r.componentLabels();
-            return py::array_t<int>(static_cast<py::ssize_t>(l.size()), l.data());
-        })
+        .def_property_readonly(
+            "stats", [](const Roadmap& r) { return statsDict(r.stats()); },
+            "sampled_milestones, expansion_milestones, bridge_edges, expansion_rounds, "
+            "build_seconds, unconnected (names of required points not joined to the start)")
+        .def("component_labels",
+             [](const Roadmap& r) {
+                 const std::vector<int> l = r.componentLabels();
+                 return py::array_t<int>(static_cast<py::ssize_t>(l.size()), l.data());
+             })
         .def("save", &Roadmap::save, py::arg("path"), "Writes the text format missionplan.roadmap/1 (exact).")
         .def_static("load", &Roadmap::load, py::arg("path"))
         .def("to_bytes", [](const Roadmap& r) { return py::bytes(r.serialize()); })
-        .def_static("from_bytes", [](const py::bytes& b) { return Roadmap::deserialize(std::string(b)); },
-                    py::arg("data"))
+        .def_static(
+            "from_bytes", [](const py::bytes& b) { return Roadmap::deserialize(std::string(b)); }, py::arg("data"))
         .def(py::pickle([](const Roadmap& r) { return py::bytes(r.serialize()); },
                         [](const py::bytes& b) { return Roadmap::deserialize(std::string(b)); }))
         .def("__repr__", [](const Roadmap& r) {
@@ -426,8 +439,8 @@ void bindGeometry(py::module_& m) {
             py::gil_scoped_release release;
             return checkRoadmap(roadmap, ws, edgeSamples, req);
         },
-        py::arg("roadmap"), py::arg("workspace"), py::arg("edge_samples") = 0,
-        py::arg("required_points") = py::none(), py::arg("names") = py::none(),
+        py::arg("roadmap"), py::arg("workspace"), py::arg("edge_samples") = 0, py::arg("required_points") = py::none(),
+        py::arg("names") = py::none(),
         "'' when every vertex is valid in the workspace, every edge length is the distance between its ends "
         "and the sampled edges (edge_samples of them spread over the list; 0 = all) are collision-free, "
         "and each required point is a vertex; else the first reason the roadmap does not fit.");
@@ -454,7 +467,8 @@ void bindGeometry(py::module_& m) {
                                    py::list rows;
                                    for (std::size_t i = 0; i < n; ++i) {
                                        py::list row;
-                                       for (std::size_t j = 0; j < n; ++j) row.append(pointsArray(r.paths[i * n + j].points()));
+                                       for (std::size_t j = 0; j < n; ++j)
+                                           row.append(pointsArray(r.paths[i * n + j].points()));
                                        rows.append(row);
                                    }
                                    return rows;
@@ -470,8 +484,8 @@ void bindGeometry(py::module_& m) {
 
     m.def(
         "compute_costs",
-        [](const Workspace& ws, const Roadmap& roadmap, const py::handle& start, const py::handle& sites,
-           int kAttach, bool shortcut, bool tighten, const std::vector<std::string>& avoid, double avoidRadius,
+        [](const Workspace& ws, const Roadmap& roadmap, const py::handle& start, const py::handle& sites, int kAttach,
+           bool shortcut, bool tighten, const std::vector<std::string>& avoid, double avoidRadius,
            const py::handle& keepoutDiscs, int threads) {
             const Point2 s = toPoint(start, "start");
             const std::vector<NamedPoint> named = toSites(sites);
@@ -485,8 +499,7 @@ void bindGeometry(py::module_& m) {
                 std::vector<double> v;
                 try {
                     v = d.cast<std::vector<double>>();
-                } catch (const py::cast_error&) {
-                }
+                } catch (const py::cast_error&) {}
                 if (v.size() != 3) throw InputError("keepout_discs", "expected (x, y, radius) triples");
                 options.keepoutDiscs.push_back({{v[0], v[1]}, v[2]});
             }

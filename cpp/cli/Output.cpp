@@ -16,8 +16,8 @@ void printJson(const nlohmann::ordered_json& j) {
     if (!std::cout) {
         const int err = errno;
         std::cout.clear();
-        throw InputError("stdout", std::string("cannot write the output: ") +
-                                       (err != 0 ? std::strerror(err) : "write failed"));
+        throw InputError("stdout",
+                         std::string("cannot write the output: ") + (err != 0 ? std::strerror(err) : "write failed"));
     }
 }
 
@@ -28,6 +28,8 @@ void printWarnings(const Problem& problem) {
     std::cerr << std::flush;
 }
 
-void printError(const std::string& message) { std::cerr << "missionplan-cli: error: " << message << '\n' << std::flush; }
+void printError(const std::string& message) {
+    std::cerr << "missionplan-cli: error: " << message << '\n' << std::flush;
+}
 
 }  // namespace missionplan::cli

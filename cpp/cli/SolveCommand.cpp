@@ -31,8 +31,8 @@ bool decimalNumber(const std::string& t) {
 // conversion (and rejects an integer out of the option's range); 64-bit
 // options are checked here, as CLI11 saturates them.
 CLI::Validator numberAtLeast(double lo, bool strict, bool integer, const std::string& desc) {
-    const std::string requirement =
-        std::string(integer ? "an integer " : "a finite number ") + (strict ? "> " : ">= ") + CLI::detail::to_string(lo);
+    const std::string requirement = std::string(integer ? "an integer " : "a finite number ") +
+                                    (strict ? "> " : ">= ") + CLI::detail::to_string(lo);
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             double v = 0;
@@ -54,8 +54,8 @@ CLI::Validator numberAtLeast(double lo, bool strict, bool integer, const std::st
 CLI::Validator seedRange() {
     return CLI::Validator(
         [](std::string& text) -> std::string {
-            const std::string why = "must be an integer between 0 and " + std::to_string(limits::kMaxSeed) +
-                                    " (got " + text + ")";
+            const std::string why =
+                "must be an integer between 0 and " + std::to_string(limits::kMaxSeed) + " (got " + text + ")";
             if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return why;
             errno = 0;
             const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
@@ -75,9 +75,7 @@ SolveCommand::SolveCommand(CLI::App& app) {
                      "ga, exact or ucs")
         ->check(CLI::IsMember({"auto", "ga", "exact", "ucs"}))
         ->capture_default_str();
-    cmd_->add_option("--seed", options_.seed, "Random seed (ga)")
-        ->check(seedRange())
-        ->capture_default_str();
+    cmd_->add_option("--seed", options_.seed, "Random seed (ga)")->check(seedRange())->capture_default_str();
     cmd_->add_option("--time-limit", options_.timeLimit, "Time limit in seconds (default: none)")
         ->check(numberAtLeast(0, true, false, "> 0"));
     cmd_->add_option("--generations", options_.generations, "Generations (ga; default: the preset's)")

@@ -23,9 +23,9 @@ int VerifyCommand::run() {
     for (std::size_t i = 0; i < plan_.size(); ++i) {
         const int s = problem.siteIndex(plan_[i]);
         if (s < 0)
-            throw InputError("SITE " + std::to_string(i + 1),
-                             "unknown site '" + plan_[i] + "' (not in " + path_ + "'s \"sites\")" +
-                                 didYouMean(plan_[i], problem.sites()));
+            throw InputError("SITE " + std::to_string(i + 1), "unknown site '" + plan_[i] + "' (not in " + path_ +
+                                                                  "'s \"sites\")" +
+                                                                  didYouMean(plan_[i], problem.sites()));
         plan.push_back(s);
     }
 
@@ -37,7 +37,8 @@ int VerifyCommand::run() {
     out["cost"] = v.valid ? nlohmann::ordered_json(v.cost) : nlohmann::ordered_json(nullptr);
     out["tasks_completed"] = v.tasksCompleted;
     nlohmann::ordered_json completion = nlohmann::ordered_json::array();
-    for (long c : v.completion) completion.push_back(c < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c));
+    for (long c : v.completion)
+        completion.push_back(c < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c));
     out["completion"] = std::move(completion);
     // The trimmed plan (up to v_k) when valid; the plan as given otherwise.
     if (v.valid) plan.resize(v.length);

@@ -20,8 +20,7 @@
 int main(int argc, char** argv) {
     using namespace missionplan::cli;
     try {
-        CLI::App app{"missionplan-cli: mission planning for service robots (matrix-level problems)",
-                     "missionplan-cli"};
+        CLI::App app{"missionplan-cli: mission planning for service robots (matrix-level problems)", "missionplan-cli"};
         app.set_version_flag("--version", std::string("missionplan-cli ") + MISSIONPLAN_VERSION);
         app.require_subcommand(1);
         SolveCommand solve(app);

@@ -31,8 +31,7 @@ private:
 class SyntaxError : public InputError {
 public:
     SyntaxError(int column, const std::string& reason, std::string field = "mission")
-        : InputError(std::move(field), "column " + std::to_string(column) + ": " + reason),
-          column_(column) {}
+        : InputError(std::move(field), "column " + std::to_string(column) + ": " + reason), column_(column) {}
 
     int column() const noexcept { return column_; }
 

@@ -37,9 +37,8 @@ int editDistance(std::string_view a, std::string_view b) {
 std::string closestName(std::string_view name, const std::vector<std::string>& candidates) {
     if (name.size() > kMaxLength) return "";
     for (const std::string& s : candidates)
-        if (s.size() == name.size() && std::equal(s.begin(), s.end(), name.begin(), [](char x, char y) {
-                return lower(x) == lower(y);
-            }))
+        if (s.size() == name.size() &&
+            std::equal(s.begin(), s.end(), name.begin(), [](char x, char y) { return lower(x) == lower(y); }))
             return s;
     const int limit = std::max(1, static_cast<int>(name.size()) / 3);
     // (distance, -common prefix, gap at the first difference, index): smaller is better.

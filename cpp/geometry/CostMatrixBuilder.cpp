@@ -1,6 +1,7 @@
 #include "geometry/CostMatrixBuilder.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,7 +9,6 @@
 #include <numeric>
 #include <queue>
 #include <thread>
-#include <atomic>
 #include <unordered_map>
 
 #include "common/Error.h"
@@ -218,7 +218,8 @@ CostMatrixResult CostMatrixBuilder::compute(Point2 start, const std::vector<Name
         const std::string where = what + " at (" + fmt(pts[t].x) + ", " + fmt(pts[t].y) + ")";
         if (ws.keepout().contains(pts[t])) throw InputError(name, where + " is inside a keep-out region");
         for (int i = 0; i < n; ++i)
-            if (res.avoided[static_cast<std::size_t>(i)] && distance(pts[t], pts[static_cast<std::size_t>(i) + 1]) < options_.avoidRadius)
+            if (res.avoided[static_cast<std::size_t>(i)] &&
+                distance(pts[t], pts[static_cast<std::size_t>(i) + 1]) < options_.avoidRadius)
                 throw InputError(name, where + " is within the keep-out radius (" + fmt(options_.avoidRadius) +
                                            ") of the avoided site " + sites[static_cast<std::size_t>(i)].name);
     }
@@ -236,7 +237,8 @@ CostMatrixResult CostMatrixBuilder::compute(Point2 start, const std::vector<Name
         const Point2 p = pts[t];
         std::iota(order.begin(), order.end(), 0);
         auto closer = [&](int a, int b) {
-            const double da = distance(p, verts[static_cast<std::size_t>(a)]), db = distance(p, verts[static_cast<std::size_t>(b)]);
+            const double da = distance(p, verts[static_cast<std::size_t>(a)]),
+                         db = distance(p, verts[static_cast<std::size_t>(b)]);
             return da < db || (da == db && a < b);
         };
         std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(shortlist), order.end(), closer);

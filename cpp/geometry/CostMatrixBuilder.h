@@ -51,12 +51,12 @@ struct CostOptions {
 };
 
 struct CostMatrixResult {
-    std::vector<std::string> names;  ///< the sites, in input order
-    std::vector<double> startCosts;  ///< n: c(S, i)
-    std::vector<double> costs;       ///< n*n row-major: c(i, j), 0 on the diagonal
-    std::vector<Path> startPaths;    ///< n: S -> i
-    std::vector<Path> paths;         ///< n*n row-major: i -> j (the diagonal holds one point)
-    std::vector<bool> avoided;       ///< n
+    std::vector<std::string> names;    ///< the sites, in input order
+    std::vector<double> startCosts;    ///< n: c(S, i)
+    std::vector<double> costs;         ///< n*n row-major: c(i, j), 0 on the diagonal
+    std::vector<Path> startPaths;      ///< n: S -> i
+    std::vector<Path> paths;           ///< n*n row-major: i -> j (the diagonal holds one point)
+    std::vector<bool> avoided;         ///< n
     std::vector<bool> startReachable;  ///< n
     std::vector<bool> reachable;       ///< n*n
     double seconds = 0.0;

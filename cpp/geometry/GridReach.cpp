@@ -70,7 +70,9 @@ GridReach gridReach(const Workspace& ws, Point2 from, Point2 to, double cell, st
     const long iMax = static_cast<long>(std::ceil((b.xmax - from.x) / cell)) + 1;
     const long jMin = static_cast<long>(std::floor((b.ymin - from.y) / cell)) - 1;
     const long jMax = static_cast<long>(std::ceil((b.ymax - from.y) / cell)) + 1;
-    auto point = [&](long i, long j) { return Point2{from.x + static_cast<double>(i) * cell, from.y + static_cast<double>(j) * cell}; };
+    auto point = [&](long i, long j) {
+        return Point2{from.x + static_cast<double>(i) * cell, from.y + static_cast<double>(j) * cell};
+    };
 
     std::unordered_map<std::uint64_t, Node> nodes;
     using Entry = std::pair<double, std::uint64_t>;
@@ -133,8 +135,8 @@ GridReach gridReach(const Workspace& ws, Point2 from, Point2 to, double cell, st
     return out;
 }
 
-Roadmap connectByGrid(const Roadmap& roadmap, const Workspace& ws, const std::vector<NamedPoint>& required,
-                      double cell, std::size_t maxNodes, std::vector<std::string>& reasons) {
+Roadmap connectByGrid(const Roadmap& roadmap, const Workspace& ws, const std::vector<NamedPoint>& required, double cell,
+                      std::size_t maxNodes, std::vector<std::string>& reasons) {
     reasons.clear();
     const RoadmapStats& st = roadmap.stats();
     if (st.unconnected.empty() || required.empty()) return roadmap;
@@ -150,7 +152,8 @@ Roadmap connectByGrid(const Roadmap& roadmap, const Workspace& ws, const std::ve
     stats.unconnected.clear();
     const int startVertex = vertexOf(required[0].point);
     for (const std::string& name : st.unconnected) {
-        auto it = std::find_if(required.begin() + 1, required.end(), [&](const NamedPoint& p) { return p.name == name; });
+        auto it =
+            std::find_if(required.begin() + 1, required.end(), [&](const NamedPoint& p) { return p.name == name; });
         if (it == required.end()) {
             stats.unconnected.push_back(name);
             reasons.push_back("");
@@ -162,18 +165,19 @@ Roadmap connectByGrid(const Roadmap& roadmap, const Workspace& ws, const std::ve
             for (std::size_t k = 1; k < r.path.size(); ++k) {
                 const int v = k + 1 == r.path.size() ? vertexOf(it->point) : static_cast<int>(vertices.size());
                 if (k + 1 != r.path.size()) vertices.push_back(r.path[k]);
-                edges.push_back({prev, v, distance(vertices[static_cast<std::size_t>(prev)], vertices[static_cast<std::size_t>(v)])});
+                edges.push_back(
+                    {prev, v,
+                     distance(vertices[static_cast<std::size_t>(prev)], vertices[static_cast<std::size_t>(v)])});
                 prev = v;
             }
             ++stats.bridgeEdges;
             continue;
         }
         stats.unconnected.push_back(name);
-        reasons.push_back(r.exhausted
-                              ? "no way for the robot's disc from the start on a " + metres(cell) +
-                                    " m grid over the whole free space (" + std::to_string(r.nodes) +
-                                    " free grid points reachable from the start)"
-                              : "");
+        reasons.push_back(r.exhausted ? "no way for the robot's disc from the start on a " + metres(cell) +
+                                            " m grid over the whole free space (" + std::to_string(r.nodes) +
+                                            " free grid points reachable from the start)"
+                                      : "");
     }
     return Roadmap(std::move(vertices), std::move(edges), std::move(stats));
 }

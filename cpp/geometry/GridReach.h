@@ -38,7 +38,7 @@ GridReach gridReach(const Workspace& ws, Point2 from, Point2 to, double cell, st
 /// component connected to required[0] along a gridReach path, where one
 /// exists; stats.unconnected then lists only the others, and `reasons[name]`
 /// (same order as stats.unconnected) says why each is unreachable.
-Roadmap connectByGrid(const Roadmap& roadmap, const Workspace& ws, const std::vector<NamedPoint>& required,
-                      double cell, std::size_t maxNodes, std::vector<std::string>& reasons);
+Roadmap connectByGrid(const Roadmap& roadmap, const Workspace& ws, const std::vector<NamedPoint>& required, double cell,
+                      std::size_t maxNodes, std::vector<std::string>& reasons);
 
 }  // namespace missionplan::geometry

@@ -42,8 +42,7 @@ MixtureValidStateSampler::MixtureValidStateSampler(const ob::SpaceInformation* s
 bool MixtureValidStateSampler::sample(ob::State* state) {
     const double r = rng_.uniform01() * cumulative_.back();
     std::size_t k = 0;
-    while (k + 1 < cumulative_.size() && (r >= cumulative_[k] || cumulative_[k] == (k ? cumulative_[k - 1] : 0.0)))
-        ++k;
+    while (k + 1 < cumulative_.size() && (r >= cumulative_[k] || cumulative_[k] == (k ? cumulative_[k - 1] : 0.0))) ++k;
     ++drawn_[k];
     if (samplers_[k]->sample(state)) return true;
     if (k == 3) return false;

@@ -18,8 +18,7 @@ class MixtureValidStateSampler : public ompl::base::ValidStateSampler {
 public:
     /// Weights, standard deviation and attempts from `params`; a standard
     /// deviation of 0 there means `defaultStdDev`.
-    MixtureValidStateSampler(const ompl::base::SpaceInformation* si, const RoadmapParams& params,
-                             double defaultStdDev);
+    MixtureValidStateSampler(const ompl::base::SpaceInformation* si, const RoadmapParams& params, double defaultStdDev);
 
     bool sample(ompl::base::State* state) override;
     bool sampleNear(ompl::base::State* state, const ompl::base::State* near, double distance) override;

@@ -152,8 +152,7 @@ RoadmapBuilder::RoadmapBuilder(const Workspace& workspace, RoadmapParams params)
 Roadmap RoadmapBuilder::build(const std::vector<NamedPoint>& required) const {
     if (required.empty()) throw InputError("required points", "need at least the start");
     for (std::size_t i = 0; i < required.size(); ++i)
-        workspace_.requireValid(required[i].name, i == 0 ? "the start" : "site " + required[i].name,
-                                required[i].point);
+        workspace_.requireValid(required[i].name, i == 0 ? "the start" : "site " + required[i].name, required[i].point);
 
     static std::mutex seedMutex;  // OMPL's seed is global; a build must not interleave with another
     std::lock_guard<std::mutex> lock(seedMutex);
@@ -235,8 +234,10 @@ Roadmap RoadmapBuilder::build(const std::vector<NamedPoint>& required) const {
             std::vector<Vertex> comp = components();
             const Vertex c = comp[req[i]], s = comp[req[0]];
             if (c == s || !tried.insert(c).second) continue;
-            if (bridge(*prm, ws, comp, c, [s](Vertex x) { return x == s; }, params.bridgeAttempts) ||
-                bridge(*prm, ws, comp, c, [c](Vertex x) { return x != c; }, params.bridgeAttempts))
+            if (bridge(
+                    *prm, ws, comp, c, [s](Vertex x) { return x == s; }, params.bridgeAttempts) ||
+                bridge(
+                    *prm, ws, comp, c, [c](Vertex x) { return x != c; }, params.bridgeAttempts))
                 ++stats.bridgeEdges;
         }
     };
@@ -268,8 +269,8 @@ Roadmap RoadmapBuilder::build(const std::vector<NamedPoint>& required) const {
         // A round that adds nothing still costs its share, so the loop ends.
         spent += std::max(static_cast<int>(prm->milestoneCount() - before), step);
     }
-    stats.expansionMilestones = static_cast<int>(prm->milestoneCount()) - stats.sampledMilestones -
-                                static_cast<int>(required.size());
+    stats.expansionMilestones =
+        static_cast<int>(prm->milestoneCount()) - stats.sampledMilestones - static_cast<int>(required.size());
     for (std::size_t i : unconnected()) stats.unconnected.push_back(required[i].name);
 
     const og::PRM::Graph& g = prm->getRoadmap();

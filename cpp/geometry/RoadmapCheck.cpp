@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <utility>
 #include <vector>
@@ -36,7 +36,8 @@ std::string checkRoadmap(const Roadmap& roadmap, const Workspace& workspace, std
         std::sort(xs.begin(), xs.end());
         for (const NamedPoint& r : required)
             if (!std::binary_search(xs.begin(), xs.end(), std::make_pair(bits(r.point.x), bits(r.point.y))))
-                return r.name + " at " + at(r.point) + " is not a vertex of the roadmap (it was built for other points)";
+                return r.name + " at " + at(r.point) +
+                       " is not a vertex of the roadmap (it was built for other points)";
     }
     for (std::size_t i = 0; i < v.size(); ++i) {
         if (!std::isfinite(v[i].x) || !std::isfinite(v[i].y)) return "vertex " + std::to_string(i) + " is not finite";
@@ -49,8 +50,8 @@ std::string checkRoadmap(const Roadmap& roadmap, const Workspace& workspace, std
         // digits, so a faithful file gives back the same double.
         const double d = distance(v[static_cast<std::size_t>(e[i].a)], v[static_cast<std::size_t>(e[i].b)]);
         if (std::abs(d - e[i].length) > 1e-9 * (1.0 + d))
-            return "edge " + std::to_string(i) + " has length " + std::to_string(e[i].length) +
-                   " but its ends are " + std::to_string(d) + " apart";
+            return "edge " + std::to_string(i) + " has length " + std::to_string(e[i].length) + " but its ends are " +
+                   std::to_string(d) + " apart";
     }
     const std::size_t m = e.size();
     const std::size_t samples = edgeSamples == 0 || edgeSamples > m ? m : edgeSamples;

@@ -12,7 +12,8 @@ void RoadmapParams::validate() const {
     const std::string maxMilestones = std::to_string(limits::kMaxMilestones);
     if (milestones < 1) throw InputError("milestones", "must be at least 1");
     if (milestones > limits::kMaxMilestones)
-        throw InputError("milestones", "must be at most " + maxMilestones + " (got " + std::to_string(milestones) + ")");
+        throw InputError("milestones",
+                         "must be at most " + maxMilestones + " (got " + std::to_string(milestones) + ")");
     if (kNeighbors < 1) throw InputError("k_neighbors", "must be at least 1");
     if (kNeighbors > limits::kMaxNeighbors)
         throw InputError("k_neighbors", "must be at most " + std::to_string(limits::kMaxNeighbors) + " (got " +
@@ -27,8 +28,8 @@ void RoadmapParams::validate() const {
     if (samplerAttempts < 1) throw InputError("sampler_attempts", "must be at least 1");
     if (expansionMilestones < 0) throw InputError("expansion_milestones", "must be >= 0");
     if (expansionMilestones > limits::kMaxMilestones)
-        throw InputError("expansion_milestones", "must be at most " + maxMilestones + " (got " +
-                                                     std::to_string(expansionMilestones) + ")");
+        throw InputError("expansion_milestones",
+                         "must be at most " + maxMilestones + " (got " + std::to_string(expansionMilestones) + ")");
     if (expansionStep < 1) throw InputError("expansion_step", "must be at least 1");
     if (bridgeAttempts < 0) throw InputError("bridge_attempts", "must be >= 0");
 }

@@ -42,9 +42,8 @@ std::string oneLine(std::string s) {
 }
 
 std::size_t codePoints(std::string_view s) {
-    return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) {
-        return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
-    }));
+    return static_cast<std::size_t>(
+        std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
 
 class TaskBuilder {
@@ -61,7 +60,7 @@ public:
     // segment is in the nested form, none when it only avoids (`G !WET`).
     void segment(const language::Segment& seg, std::vector<Task>& out) {
         int group = seg.root;
-        bool whole = true;  // the task is the segment as written (its text is the segment)
+        bool whole = true;                           // the task is the segment as written (its text is the segment)
         if (node(group).kind == NodeKind::Always) {  // `G !WET` as an item of its own
             takeAvoid(group);
             return;
@@ -134,9 +133,11 @@ private:
             if (nd.kind == NodeKind::Next) {
                 if (it.under >= 0) misplacedNext(it.n, it.under);
                 if (found.next >= 0)
-                    throw SyntaxError(column(nd.token), "a task can be followed by only one nested task, but the "
-                                                        "one at column " + std::to_string(column(node(found.next).token)) +
-                                                        " already opens the next one" + atomHint(it.n));
+                    throw SyntaxError(column(nd.token),
+                                      "a task can be followed by only one nested task, but the "
+                                      "one at column " +
+                                          std::to_string(column(node(found.next).token)) +
+                                          " already opens the next one" + atomHint(it.n));
                 found.next = it.n;
                 continue;  // its inside belongs to the next task
             }
@@ -252,10 +253,11 @@ private:
         else
             where = "inside atleast(...)";
         const std::string clause = oneLine(text_.substr(a.begin, a.end - a.begin));
-        throw SyntaxError(column(a.token),
-                          language::quoted(clause) + " avoids sites for the whole mission, so it cannot appear " + where +
-                              " (column " + std::to_string(column(u.token)) + "); write it as a task of its own ('" +
-                              clause + " ; ...') or join it to the first task with '&'");
+        throw SyntaxError(column(a.token), language::quoted(clause) +
+                                               " avoids sites for the whole mission, so it cannot appear " + where +
+                                               " (column " + std::to_string(column(u.token)) +
+                                               "); write it as a task of its own ('" + clause +
+                                               " ; ...') or join it to the first task with '&'");
     }
 
     [[noreturn]] void laterAlways(int always, std::size_t taskNumber) {
@@ -264,7 +266,8 @@ private:
         throw SyntaxError(column(a.token),
                           language::quoted(clause) + " inside task " + std::to_string(taskNumber) +
                               " would mean 'from here on', which the mission language does not have: avoid sites for "
-                              "the whole mission with a task of its own ('" + clause +
+                              "the whole mission with a task of its own ('" +
+                              clause +
                               " ; ...') or in the first task, or keep them out of this task only with '!' (for "
                               "example 'B & !A')");
     }
@@ -285,15 +288,25 @@ private:
         const Node& u = node(under);
         std::string where;
         switch (u.derived ? NodeKind::Always : u.kind) {
-            case NodeKind::Always: where = "under " + language::quoted(spelled(u.token)); break;
-            case NodeKind::Or: where = "under '|'"; break;
-            case NodeKind::Not: where = "under '!'"; break;
-            default: where = "inside atleast(...)"; break;
+            case NodeKind::Always:
+                where = "under " + language::quoted(spelled(u.token));
+                break;
+            case NodeKind::Or:
+                where = "under '|'";
+                break;
+            case NodeKind::Not:
+                where = "under '!'";
+                break;
+            default:
+                where = "inside atleast(...)";
+                break;
         }
-        throw SyntaxError(column(node(next).token),
-                          marker(next) + " opens the next task (the nested form), so it cannot appear " + where + " (column " +
-                              std::to_string(column(u.token)) + "); it must be a conjunct of its task, as in "
-                              "(phi_1) & <>(phi_2)" + atomHint(next));
+        throw SyntaxError(column(node(next).token), marker(next) +
+                                                        " opens the next task (the nested form), so it cannot appear " +
+                                                        where + " (column " + std::to_string(column(u.token)) +
+                                                        "); it must be a conjunct of its task, as in "
+                                                        "(phi_1) & <>(phi_2)" +
+                                                        atomHint(next));
     }
 
     // Postfix program of the tree at `root` (Next nodes already cut out).
@@ -324,14 +337,19 @@ private:
                     program.push_back({Op::Atom, l});
                     break;
                 }
-                case NodeKind::Not: program.push_back({Op::Not}); break;
+                case NodeKind::Not:
+                    program.push_back({Op::Not});
+                    break;
                 case NodeKind::AtLeast:
                     program.push_back({Op::AtLeast, nd.k, static_cast<int>(nd.children.size())});
                     break;
                 case NodeKind::And:
-                case NodeKind::Or: break;  // emitted between the operands, below
-                case NodeKind::Next: throw SyntaxError(1, "internal error: nested task left in a task");
-                case NodeKind::Always: throw SyntaxError(1, "internal error: 'always' left in a task");
+                case NodeKind::Or:
+                    break;  // emitted between the operands, below
+                case NodeKind::Next:
+                    throw SyntaxError(1, "internal error: nested task left in a task");
+                case NodeKind::Always:
+                    throw SyntaxError(1, "internal error: 'always' left in a task");
             }
             stack.pop_back();
             if (!stack.empty()) {
@@ -385,9 +403,11 @@ std::vector<std::string> mixedPrecedenceWarnings(const std::string& text, const 
             pos = ch.end;
         }
         if (column == 0) continue;
-        std::string msg = "column " + std::to_string(column) + ": '&' and '|' are mixed without parentheses; '&' binds "
+        std::string msg = "column " + std::to_string(column) +
+                          ": '&' and '|' are mixed without parentheses; '&' binds "
                           "tighter than '|', so ";
-        if (!reading.empty() && codePoints(reading) + codePoints(std::string_view(text).substr(pos, nd.innerEnd - pos)) <= 160)
+        if (!reading.empty() &&
+            codePoints(reading) + codePoints(std::string_view(text).substr(pos, nd.innerEnd - pos)) <= 160)
             msg += "this reads as " + oneLine(reading + text.substr(pos, nd.innerEnd - pos));
         else
             msg += oneLine(language::quoted(firstAnd)) + " is read as one operand of '|'";
@@ -409,7 +429,8 @@ std::vector<std::string> mixedPrecedenceWarnings(const std::string& text, const 
 
 }  // namespace
 
-Mission compileMission(const std::string& text, const std::vector<std::string>& siteNames, const std::vector<int>& avoid) {
+Mission compileMission(const std::string& text, const std::vector<std::string>& siteNames,
+                       const std::vector<int>& avoid) {
     if (text.size() > kMaxMissionBytes)
         throw InputError("mission", "the mission text is too long (" + std::to_string(text.size()) +
                                         " bytes; the limit is " + std::to_string(kMaxMissionBytes) + ")");
@@ -430,8 +451,9 @@ Mission compileMission(const std::string& text, const std::vector<std::string>& 
                               "a mission may have at most " + std::to_string(kMaxTasks) + " tasks");
     }
     if (tasks.empty())
-        throw SyntaxError(1, "the mission has no task: 'G !A' only avoids A for the whole mission; add the tasks, as "
-                             "in 'G !A ; B ; C'");
+        throw SyntaxError(1,
+                          "the mission has no task: 'G !A' only avoids A for the whole mission; add the tasks, as "
+                          "in 'G !A ; B ; C'");
     warnings.insert(warnings.begin(), builder.notes().begin(), builder.notes().end());
     std::vector<int> allAvoided = avoid;
     for (int s : builder.avoided())

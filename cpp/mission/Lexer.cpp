@@ -94,8 +94,9 @@ std::vector<Token> tokenize(const std::string& text) {
             if (i + 1 < n && text[i + 1] == ']') {
                 push(Tok::Box, 2, 2);
             } else {
-                throw SyntaxError(col, "unexpected character '[' in the mission ('[]' is 'always', accepted only "
-                                       "as in '[] !WET': avoid WET for the whole mission)");
+                throw SyntaxError(col,
+                                  "unexpected character '[' in the mission ('[]' is 'always', accepted only "
+                                  "as in '[] !WET': avoid WET for the whole mission)");
             }
         } else if (c == ']') {
             throw SyntaxError(col, "unexpected character ']' in the mission");
@@ -118,12 +119,22 @@ std::vector<Token> tokenize(const std::string& text) {
             const std::size_t len = decodeUtf8(text, i, cp);
             if (len == 0) throw SyntaxError(col, "the text is not valid UTF-8 here");
             switch (cp) {
-                case 0x25C7: push(Tok::Diamond, len, 1); break;  // ◇
-                case 0x00AC: push(Tok::Not, len, 1); break;      // ¬
-                case 0x2227: push(Tok::And, len, 1); break;      // ∧
-                case 0x2228: push(Tok::Or, len, 1); break;       // ∨
-                case 0x00A0: i += len, ++col; break;             // no-break space, as pasted from documents
-                case 0x2192:                                     // → ⇒ ⟶ ⟹
+                case 0x25C7:
+                    push(Tok::Diamond, len, 1);
+                    break;  // ◇
+                case 0x00AC:
+                    push(Tok::Not, len, 1);
+                    break;  // ¬
+                case 0x2227:
+                    push(Tok::And, len, 1);
+                    break;  // ∧
+                case 0x2228:
+                    push(Tok::Or, len, 1);
+                    break;  // ∨
+                case 0x00A0:
+                    i += len, ++col;
+                    break;    // no-break space, as pasted from documents
+                case 0x2192:  // → ⇒ ⟶ ⟹
                 case 0x21D2:
                 case 0x27F6:
                 case 0x27F9:
@@ -147,7 +158,8 @@ std::vector<Token> tokenize(const std::string& text) {
         } else if (c < 0x20 || c == 0x7F) {
             throw SyntaxError(col, "unexpected control character " + codePointName(c) + " in the mission");
         } else {
-            throw SyntaxError(col, "unexpected character '" + std::string(1, static_cast<char>(c)) + "' in the mission");
+            throw SyntaxError(col,
+                              "unexpected character '" + std::string(1, static_cast<char>(c)) + "' in the mission");
         }
     }
     out.push_back({Tok::End, n, n, col});

@@ -24,7 +24,7 @@ enum class Tok : std::uint8_t {
     Box,      // "[]": "always" (spec: Spellings from temporal logic); the word "always" is a Word
     Implies,  // "->" "=>" (the word "implies" is a Word)
     Iff,      // "<->" "<=>" (the word "iff" is a Word)
-    End,  // end of the text; always the last token
+    End,      // end of the text; always the last token
 };
 
 struct Token {

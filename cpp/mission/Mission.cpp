@@ -40,7 +40,8 @@ Mission::Mission(std::vector<Task> tasks, std::vector<int> avoid, std::vector<st
 std::vector<std::uint8_t> Mission::forcedFalse(int t) const {
     const Task& task = this->task(t);
     std::vector<std::uint8_t> f(static_cast<std::size_t>(task.numAtoms()), 0);
-    for (int i = 0; i < task.numAtoms(); ++i) f[static_cast<std::size_t>(i)] = isAvoided(task.atoms()[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < task.numAtoms(); ++i)
+        f[static_cast<std::size_t>(i)] = isAvoided(task.atoms()[static_cast<std::size_t>(i)]);
     return f;
 }
 

@@ -24,12 +24,18 @@ int precedence(FrameKind k) {
     switch (k) {
         case FrameKind::Not:
         case FrameKind::Next:
-        case FrameKind::Always: return 5;
-        case FrameKind::And: return 4;
-        case FrameKind::Or: return 3;
-        case FrameKind::Implies: return 2;
-        case FrameKind::Iff: return 1;
-        default: return 0;  // groups: never popped by an operator
+        case FrameKind::Always:
+            return 5;
+        case FrameKind::And:
+            return 4;
+        case FrameKind::Or:
+            return 3;
+        case FrameKind::Implies:
+            return 2;
+        case FrameKind::Iff:
+            return 1;
+        default:
+            return 0;  // groups: never popped by an operator
     }
 }
 
@@ -75,9 +81,10 @@ public:
                         } else if ((w == "G" || w == "always") && startsOperand(i + 1)) {
                             ops_.push_back({FrameKind::Always, i});
                         } else if (w == "X" && startsOperand(i + 1)) {
-                            throw SyntaxError(t.column, "'X' (next) is not part of the mission language: a plan is an "
-                                                        "order of visits, not of time steps; " +
-                                                            std::string(kInstead));
+                            throw SyntaxError(t.column,
+                                              "'X' (next) is not part of the mission language: a plan is an "
+                                              "order of visits, not of time steps; " +
+                                                  std::string(kInstead));
                         } else if (w == "and" || w == "or" || w == "then") {
                             if (w == "then" && i == segStart) emptyTask(i, prevSep);
                             expectedOperand(i, segStart);
@@ -92,16 +99,23 @@ public:
                         }
                         break;
                     }
-                    case Tok::Diamond: expectOperand = !eventually(i); break;
-                    case Tok::Not: ops_.push_back({FrameKind::Not, i}); break;
+                    case Tok::Diamond:
+                        expectOperand = !eventually(i);
+                        break;
+                    case Tok::Not:
+                        ops_.push_back({FrameKind::Not, i});
+                        break;
                     case Tok::Box:
                         if (!startsOperand(i + 1))
-                            throw SyntaxError(tok(i + 1).column, "expected a negated site after '[]' (always), as in "
-                                                                 "'[] !WET' (avoid WET for the whole mission), found " +
-                                                                     describeToken(text_, tok(i + 1)));
+                            throw SyntaxError(tok(i + 1).column,
+                                              "expected a negated site after '[]' (always), as in "
+                                              "'[] !WET' (avoid WET for the whole mission), found " +
+                                                  describeToken(text_, tok(i + 1)));
                         ops_.push_back({FrameKind::Always, i});
                         break;
-                    case Tok::LParen: openGroup(i), ops_.push_back({FrameKind::LParen, i}); break;
+                    case Tok::LParen:
+                        openGroup(i), ops_.push_back({FrameKind::LParen, i});
+                        break;
                     default:
                         if ((t.kind == Tok::Semi || t.kind == Tok::End) && i == segStart) emptyTask(i, prevSep);
                         expectedOperand(i, segStart);
@@ -157,8 +171,10 @@ private:
             case Tok::Not:
             case Tok::LParen:
             case Tok::Diamond:
-            case Tok::Box: return true;
-            default: return false;
+            case Tok::Box:
+                return true;
+            default:
+                return false;
         }
     }
     int popOperand() {
@@ -188,11 +204,14 @@ private:
         std::string reason = "expected a site name or '(' after " + describeToken(text_, tok(i)) + ", found " +
                              describeToken(text_, next);
         if (next.kind == Tok::Not)
-            reason += ": 'eventually not' is not part of the mission language; to keep a site out of a task write "
-                      "'!A' in it, to keep it out of the whole mission use avoid (or 'G !A')";
+            reason +=
+                ": 'eventually not' is not part of the mission language; to keep a site out of a task write "
+                "'!A' in it, to keep it out of the whole mission use avoid (or 'G !A')";
         else if (next.kind == Tok::Box || (next.kind == Tok::Word && tokenText(text_, next) == "G"))
-            reason += ": 'eventually always' is not part of the mission language (a plan is a finite order of "
-                      "visits); " + std::string(kInstead);
+            reason +=
+                ": 'eventually always' is not part of the mission language (a plan is a finite order of "
+                "visits); " +
+                std::string(kInstead);
         throw SyntaxError(next.column, reason);
     }
 
@@ -249,8 +268,8 @@ private:
         openGroup(i);
         const Token& kt = tok(i + 2);
         if (kt.kind != Tok::Number)
-            throw SyntaxError(kt.column, "expected the count k (a whole number) after 'atleast(', found " +
-                                             describeToken(text_, kt));
+            throw SyntaxError(
+                kt.column, "expected the count k (a whole number) after 'atleast(', found " + describeToken(text_, kt));
         const std::string_view digits = tokenText(text_, kt);
         int k = 0;
         for (char c : digits) k = k > 100000000 ? 1000000000 : k * 10 + (c - '0');  // saturates: far above any m
@@ -258,7 +277,8 @@ private:
         if (ct.kind == Tok::RParen)
             throw SyntaxError(ct.column, "atleast(k, e1, ..., em) needs at least one operand after the count");
         if (ct.kind != Tok::Comma)
-            throw SyntaxError(ct.column, "expected ',' after the count in 'atleast(', found " + describeToken(text_, ct));
+            throw SyntaxError(ct.column,
+                              "expected ',' after the count in 'atleast(', found " + describeToken(text_, ct));
         Frame f{FrameKind::AtLeast, i};
         f.k = k;
         f.kToken = i + 2;
@@ -270,7 +290,7 @@ private:
     void apply(const Frame& f) {
         if (f.kind == FrameKind::Not || f.kind == FrameKind::Next || f.kind == FrameKind::Always) {
             const int c = popOperand();
-            Node n{f.kind == FrameKind::Not ? NodeKind::Not
+            Node n{f.kind == FrameKind::Not    ? NodeKind::Not
                    : f.kind == FrameKind::Next ? NodeKind::Next
                                                : NodeKind::Always};
             n.token = f.token;
@@ -333,9 +353,11 @@ private:
         const int neither = junction(NodeKind::And, token, negation(token, l), negation(token, r), true);
         const int n = junction(NodeKind::Or, token, both, neither, true);
         if (node(n).size > kMaxExpandedSize)
-            throw SyntaxError(tok(token).column, "the task is too large once '<->' is expanded (each '<->' repeats "
-                                                 "both sides; the limit is " + std::to_string(kMaxExpandedSize) +
-                                                 " operations): split it or write it without nesting '<->'");
+            throw SyntaxError(tok(token).column,
+                              "the task is too large once '<->' is expanded (each '<->' repeats "
+                              "both sides; the limit is " +
+                                  std::to_string(kMaxExpandedSize) +
+                                  " operations): split it or write it without nesting '<->'");
         return n;
     }
 
@@ -356,9 +378,10 @@ private:
         const bool left = kind == FrameKind::And || kind == FrameKind::Or;
         reduce(precedence(kind) + (left ? 0 : 1));
         if (kind == FrameKind::Iff && !ops_.empty() && ops_.back().kind == FrameKind::Iff)
-            throw SyntaxError(tok(i).column, "'<->' does not chain: add parentheses to say which is meant, as in "
-                                             "'(a <-> b) <-> c' (the first one is at column " +
-                                                 std::to_string(tok(ops_.back().token).column) + ")");
+            throw SyntaxError(tok(i).column,
+                              "'<->' does not chain: add parentheses to say which is meant, as in "
+                              "'(a <-> b) <-> c' (the first one is at column " +
+                                  std::to_string(tok(ops_.back().token).column) + ")");
         ops_.push_back({kind, i});
     }
 
@@ -413,8 +436,9 @@ private:
             // At the '(' itself: in a scenario the task may go on for lines after it.
             const Frame& f = ops_.back();
             const Token& t = tok(i);
-            const std::string where = t.kind == Tok::End ? "the end of the text"
-                                                         : describeToken(text_, t) + " at column " + std::to_string(t.column);
+            const std::string where = t.kind == Tok::End
+                                          ? "the end of the text"
+                                          : describeToken(text_, t) + " at column " + std::to_string(t.column);
             throw SyntaxError(tok(f.token).column,
                               "this " + std::string(f.kind == FrameKind::AtLeast ? "'atleast('" : "'('") +
                                   " is never closed: missing ')' before " + where);
@@ -430,7 +454,8 @@ private:
             if (t.kind == Tok::End) throw SyntaxError(1, "the mission is empty: expected at least one task");
             throw SyntaxError(t.column, "empty task before " + describeToken(text_, t));
         }
-        const std::string sep = describeToken(text_, tok(prevSep)) + " at column " + std::to_string(tok(prevSep).column);
+        const std::string sep =
+            describeToken(text_, tok(prevSep)) + " at column " + std::to_string(tok(prevSep).column);
         if (t.kind == Tok::End) throw SyntaxError(t.column, "empty task after " + sep + " (nothing follows it)");
         throw SyntaxError(t.column, "empty task between " + sep + " and " + describeToken(text_, t));
     }
@@ -458,8 +483,9 @@ private:
                              describeToken(text_, tok(i));
         const std::string_view w = tokenText(text_, tok(i));
         if (tok(i).kind == Tok::Box || w == "G" || w == "always")
-            reason += " ('G !A', avoid A for the whole mission, stands as a task of its own, 'G !A ; ...', or is "
-                      "joined to the first task with '&')";
+            reason +=
+                " ('G !A', avoid A for the whole mission, stands as a task of its own, 'G !A ; ...', or is "
+                "joined to the first task with '&')";
         else if (w == "X")
             reason += " ('X' (next) is not part of the mission language; " + std::string(kInstead) + ")";
         throw SyntaxError(tok(i).column, reason);

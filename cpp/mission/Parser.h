@@ -40,11 +40,11 @@ struct Node {
     int k = 0;       // AtLeast: the count
     int token = -1;  // Atom: name; Not/Next: operator; And/Or: first operator; AtLeast: the word
     std::vector<int> children;
-    std::vector<int> ops;  // And/Or: operator token between children[i] and children[i + 1]
-    int parens = 0;        // parentheses directly around this node
-    bool derived = false;  // built from `->` or `<->` (no mixed-precedence warning; not a chain to extend)
-    std::uint64_t size = 1;  // postfix instructions the node expands to
-    std::size_t begin = 0, end = 0;            // source bytes, with the node's own parentheses
+    std::vector<int> ops;            // And/Or: operator token between children[i] and children[i + 1]
+    int parens = 0;                  // parentheses directly around this node
+    bool derived = false;            // built from `->` or `<->` (no mixed-precedence warning; not a chain to extend)
+    std::uint64_t size = 1;          // postfix instructions the node expands to
+    std::size_t begin = 0, end = 0;  // source bytes, with the node's own parentheses
     std::size_t innerBegin = 0, innerEnd = 0;  // without them
 };
 

@@ -17,7 +17,9 @@ Task::Task(std::vector<Instr> program, std::vector<int> atoms, std::string text)
                 if (in.a < 0 || in.a >= numAtoms()) throw std::invalid_argument("task: atom index out of range");
                 ++depth;
                 break;
-            case Op::Const: ++depth; break;
+            case Op::Const:
+                ++depth;
+                break;
             case Op::Not:
                 if (depth < 1) throw std::invalid_argument("task: malformed postfix program");
                 break;
@@ -118,7 +120,7 @@ void Task::buildCircuit() {
     // Phase 2: number the reachable non-atom nodes in post-order (inputs
     // before the gate they feed) and record each atom's gates.
     std::vector<int> gateOf(nodes.size(), -1);
-    std::vector<std::pair<int, int>> atomEdges;  // (atom, gate)
+    std::vector<std::pair<int, int>> atomEdges;    // (atom, gate)
     std::vector<int> atomMark(atoms_.size(), -1);  // the last gate each atom was added to
     std::vector<std::pair<int, std::size_t>> work{{root, 0}};
     while (!work.empty()) {
@@ -150,12 +152,24 @@ void Task::buildCircuit() {
         }
         Gate g;
         switch (n.kind) {
-            case Op::And: g.threshold = inputs; break;
-            case Op::Or: g.threshold = 1; break;
-            case Op::AtLeast: g.threshold = n.k; break;
-            case Op::Not: g.threshold = 1; g.negate = true; break;
-            case Op::Const: g.threshold = n.k ? 0 : 1; break;
-            case Op::Atom: break;
+            case Op::And:
+                g.threshold = inputs;
+                break;
+            case Op::Or:
+                g.threshold = 1;
+                break;
+            case Op::AtLeast:
+                g.threshold = n.k;
+                break;
+            case Op::Not:
+                g.threshold = 1;
+                g.negate = true;
+                break;
+            case Op::Const:
+                g.threshold = n.k ? 0 : 1;
+                break;
+            case Op::Atom:
+                break;
         }
         gates_.push_back(g);
         work.pop_back();
@@ -178,9 +192,15 @@ bool Task::evaluate(const std::uint8_t* seen, std::uint8_t* stack) const noexcep
     std::size_t sp = 0;
     for (const Instr& in : program_) {
         switch (in.op) {
-            case Op::Atom: stack[sp++] = seen[in.a] ? 1 : 0; break;
-            case Op::Const: stack[sp++] = in.a ? 1 : 0; break;
-            case Op::Not: stack[sp - 1] = !stack[sp - 1]; break;
+            case Op::Atom:
+                stack[sp++] = seen[in.a] ? 1 : 0;
+                break;
+            case Op::Const:
+                stack[sp++] = in.a ? 1 : 0;
+                break;
+            case Op::Not:
+                stack[sp - 1] = !stack[sp - 1];
+                break;
             case Op::And:
                 --sp;
                 stack[sp - 1] = stack[sp - 1] & stack[sp];
@@ -210,8 +230,12 @@ int Task::evaluate3(const std::uint8_t* value, std::uint8_t* stack) const noexce
     std::size_t sp = 0;
     for (const Instr& in : program_) {
         switch (in.op) {
-            case Op::Atom: stack[sp++] = value[in.a]; break;
-            case Op::Const: stack[sp++] = in.a ? 1 : 0; break;
+            case Op::Atom:
+                stack[sp++] = value[in.a];
+                break;
+            case Op::Const:
+                stack[sp++] = in.a ? 1 : 0;
+                break;
             case Op::Not: {
                 std::uint8_t& v = stack[sp - 1];
                 v = v == 2 ? 2 : static_cast<std::uint8_t>(1 - v);
@@ -290,11 +314,21 @@ std::string Task::postfixString(const std::vector<std::string>& siteNames) const
                          : "#" + std::to_string(site);
                 break;
             }
-            case Op::Const: s += in.a ? "true" : "false"; break;
-            case Op::Not: s += '!'; break;
-            case Op::And: s += '&'; break;
-            case Op::Or: s += '|'; break;
-            case Op::AtLeast: s += "atleast(" + std::to_string(in.a) + "," + std::to_string(in.b) + ")"; break;
+            case Op::Const:
+                s += in.a ? "true" : "false";
+                break;
+            case Op::Not:
+                s += '!';
+                break;
+            case Op::And:
+                s += '&';
+                break;
+            case Op::Or:
+                s += '|';
+                break;
+            case Op::AtLeast:
+                s += "atleast(" + std::to_string(in.a) + "," + std::to_string(in.b) + ")";
+                break;
         }
     }
     return s;

@@ -25,7 +25,7 @@ struct Instr {
 /// or the opposite when `negate`. And over n inputs has threshold n, Or 1,
 /// atleast(k, ...) k, Not is a negated gate of threshold 1 over one input.
 struct Gate {
-    int parent = -1;          ///< the gate this one feeds, -1 for the root
+    int parent = -1;  ///< the gate this one feeds, -1 for the root
     int threshold = 1;
     bool negate = false;
     bool initialValue = false;  ///< value on the empty segment
@@ -81,8 +81,12 @@ public:
     /// atom, so a conjunction of m sites costs O(m) per segment, not O(m^2).
     const std::vector<Gate>& gates() const noexcept { return gates_; }
     /// The gates local atom `a` feeds (with multiplicity).
-    const int* atomGatesBegin(int a) const noexcept { return atomGates_.data() + atomGateStart_[static_cast<std::size_t>(a)]; }
-    const int* atomGatesEnd(int a) const noexcept { return atomGates_.data() + atomGateStart_[static_cast<std::size_t>(a) + 1]; }
+    const int* atomGatesBegin(int a) const noexcept {
+        return atomGates_.data() + atomGateStart_[static_cast<std::size_t>(a)];
+    }
+    const int* atomGatesEnd(int a) const noexcept {
+        return atomGates_.data() + atomGateStart_[static_cast<std::size_t>(a) + 1];
+    }
     /// The root gate, or -1 when the whole task is one atom (then rootAtom()).
     int rootGate() const noexcept { return rootGate_; }
     int rootAtom() const noexcept { return rootAtom_; }

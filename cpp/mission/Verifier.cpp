@@ -4,8 +4,7 @@
 
 namespace missionplan {
 
-Verifier::Verifier(const Mission& mission, const CostMatrix& costs)
-    : mission_(&mission), costs_(&costs) {
+Verifier::Verifier(const Mission& mission, const CostMatrix& costs) : mission_(&mission), costs_(&costs) {
     std::size_t maxAtoms = 0, maxGates = 0;
     for (const Task& t : mission.tasks()) {
         maxAtoms = std::max(maxAtoms, static_cast<std::size_t>(t.numAtoms()));

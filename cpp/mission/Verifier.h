@@ -40,8 +40,7 @@ public:
 
     /// Verifies plan[0..len) repeated `repeats` times (the genome decoding of
     /// the spec uses 1, 2 and 3). Fills `completion` only when asked.
-    void verify(const int* plan, std::size_t len, Verification& out, int repeats = 1,
-                bool recordCompletion = true);
+    void verify(const int* plan, std::size_t len, Verification& out, int repeats = 1, bool recordCompletion = true);
 
     Verification verify(const std::vector<int>& plan, int repeats = 1) {
         Verification v;

@@ -37,8 +37,8 @@ void checkCost(double c, const std::string& field) {
     if (!std::isfinite(c)) throw InputError(field, "cost must be finite");
     if (c < 0) throw InputError(field, "cost must be >= 0 (got " + number(c) + ")");
     if (c > kMaxCost)
-        throw InputError(field, "cost must be at most 1e15 (got " + number(c) +
-                                    "); to forbid a site, list it in avoid");
+        throw InputError(field,
+                         "cost must be at most 1e15 (got " + number(c) + "); to forbid a site, list it in avoid");
 }
 
 // Before any n x n allocation.
@@ -50,16 +50,16 @@ void checkSiteCount(std::size_t n) {
 
 }  // namespace
 
-Problem::Problem(std::vector<std::string> sites, std::vector<double> startCosts,
-                 std::vector<std::vector<double>> costs, std::string mission, std::vector<std::string> avoid) {
+Problem::Problem(std::vector<std::string> sites, std::vector<double> startCosts, std::vector<std::vector<double>> costs,
+                 std::string mission, std::vector<std::string> avoid) {
     const std::size_t n = sites.size();
     checkSiteCount(n);
     if (startCosts.size() != n)
         throw InputError("start_costs", "expected " + std::to_string(n) + " entries (one per site), got " +
                                             std::to_string(startCosts.size()));
     if (costs.size() != n)
-        throw InputError("costs", "expected " + std::to_string(n) + " rows (one per site), got " +
-                                      std::to_string(costs.size()));
+        throw InputError("costs",
+                         "expected " + std::to_string(n) + " rows (one per site), got " + std::to_string(costs.size()));
     std::vector<double> flat;
     flat.reserve(n * n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -114,10 +114,13 @@ void Problem::init(std::vector<std::string> sites, std::vector<double> startCost
     for (std::size_t i = 0; i < n; ++i) {
         const std::string field = "sites[" + std::to_string(i) + "]";
         if (!validName(sites[i]))
-            throw InputError(field, "'" + sites[i] + "' is not a valid site name (letters, digits and _, not starting with a digit)");
+            throw InputError(
+                field,
+                "'" + sites[i] + "' is not a valid site name (letters, digits and _, not starting with a digit)");
         auto [it, inserted] = seen.emplace(sites[i], i);
         if (!inserted)
-            throw InputError(field, "duplicate site name '" + sites[i] + "' (also sites[" + std::to_string(it->second) + "])");
+            throw InputError(field,
+                             "duplicate site name '" + sites[i] + "' (also sites[" + std::to_string(it->second) + "])");
     }
     for (std::size_t i = 0; i < n; ++i) checkCost(startCosts[i], "start_costs[" + std::to_string(i) + "]");
     // The field's name only for a bad cost: building it for each of the n^2
@@ -133,8 +136,9 @@ void Problem::init(std::vector<std::string> sites, std::vector<double> startCost
     std::vector<int> avoidIdx;
     for (std::size_t i = 0; i < avoid.size(); ++i) {
         auto it = seen.find(avoid[i]);
-        if (it == seen.end()) throw InputError("avoid[" + std::to_string(i) + "]",
-                                                  "unknown site '" + avoid[i] + "'" + didYouMean(avoid[i], sites));
+        if (it == seen.end())
+            throw InputError("avoid[" + std::to_string(i) + "]",
+                             "unknown site '" + avoid[i] + "'" + didYouMean(avoid[i], sites));
         avoidIdx.push_back(static_cast<int>(it->second));
     }
     mission_ = compileMission(mission, sites, avoidIdx);

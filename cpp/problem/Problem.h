@@ -18,8 +18,8 @@ public:
     /// "start_costs" (wrong length), "costs[2][1]" (negative, non-finite, a
     /// non-zero diagonal), "avoid[0]" (unknown site), "mission" (syntax error
     /// with column, unknown site with a suggestion).
-    Problem(std::vector<std::string> sites, std::vector<double> startCosts,
-            std::vector<std::vector<double>> costs, std::string mission, std::vector<std::string> avoid = {});
+    Problem(std::vector<std::string> sites, std::vector<double> startCosts, std::vector<std::vector<double>> costs,
+            std::string mission, std::vector<std::string> avoid = {});
 
     /// Euclidean costs from coordinates ("start": [x, y], "coordinates").
     static Problem fromCoordinates(std::vector<std::string> sites, std::array<double, 2> start,

@@ -1,9 +1,9 @@
 #include "problem/ProblemIO.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
-#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -23,8 +23,8 @@ using nlohmann::ordered_json;
 
 namespace {
 
-const char* const kKnownKeys[] = {"schema", "sites", "start_costs", "costs", "start", "coordinates",
-                                  "mission", "avoid", "name", "description", "comment"};
+const char* const kKnownKeys[] = {"schema",  "sites", "start_costs", "costs",       "start",  "coordinates",
+                                  "mission", "avoid", "name",        "description", "comment"};
 
 std::string inQuotes(const std::string& s) { return "\"" + s + "\""; }
 
@@ -276,7 +276,8 @@ Problem problemFromJson(const json& j) {
                                 ": give either \"start_costs\" and \"costs\", or \"start\" and \"coordinates\"");
     }
     if (!matrix && !coords)
-        throw InputError("costs", "missing: give either \"start_costs\" and \"costs\", or \"start\" and \"coordinates\"");
+        throw InputError("costs",
+                         "missing: give either \"start_costs\" and \"costs\", or \"start\" and \"coordinates\"");
 
     const json* missionJ = find(j, "mission");
     const json* avoidJ = find(j, "avoid");
@@ -314,8 +315,8 @@ Problem problemFromJson(const json& j) {
 
     array(*costsJ, "costs", "an array of rows (an n x n matrix)");
     if (costsJ->size() != n)
-        throw InputError("costs", "expected " + std::to_string(n) + " rows (one per site), got " +
-                                      std::to_string(costsJ->size()));
+        throw InputError(
+            "costs", "expected " + std::to_string(n) + " rows (one per site), got " + std::to_string(costsJ->size()));
     std::vector<std::vector<double>> costs(n);
     for (std::size_t i = 0; i < n; ++i) {
         const json& row = (*costsJ)[i];
@@ -366,17 +367,21 @@ Problem readProblemFile(const std::string& path) {
     if (in.bad()) throw InputError(path, std::string("cannot read file: ") + std::strerror(errno));
 
     if (looksLikeScenario(path, text))
-        throw InputError(path, "this is a scenario file (sites on a map and a mission), not a problem JSON: plan it "
-                               "with 'missionplan plan " + path + "' (solve reads missionplan.problem/1 JSON files; "
-                               "'missionplan export " + path + "' writes one from the scenario)");
+        throw InputError(path,
+                         "this is a scenario file (sites on a map and a mission), not a problem JSON: plan it "
+                         "with 'missionplan plan " +
+                             path +
+                             "' (solve reads missionplan.problem/1 JSON files; "
+                             "'missionplan export " +
+                             path + "' writes one from the scenario)");
     json j;
     LocatingParser parser(j);
     json::sax_parse(text, &parser);
     if (parser.structural) throw InputError(path, parser.reason);
     if (parser.failed) {
         const auto [line, column] = lineColumn(text, parser.offset(text));
-        throw InputError(path, "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
-                                   parser.reason);
+        throw InputError(path,
+                         "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + parser.reason);
     }
     try {
         return problemFromJson(j);
@@ -468,7 +473,9 @@ Result resultFromJson(const json& j, const Problem& p) {
     }
     for (const std::string& name : names(required(j, "plan"), "plan")) {
         const int s = p.siteIndex(name);
-        if (s < 0) throw InputError(idx("plan", r.plan.size()), "unknown site " + inQuotes(name) + didYouMean(name, p.sites()));
+        if (s < 0)
+            throw InputError(idx("plan", r.plan.size()),
+                             "unknown site " + inQuotes(name) + didYouMean(name, p.sites()));
         r.plan.push_back(s);
     }
     const json& solver = required(j, "solver");

@@ -59,14 +59,12 @@ bool Construction::stillPossible(int t, int extraAtom) const {
     return task.canStillHold(seenScratch_, forcedFalse_[static_cast<std::size_t>(t)]);
 }
 
-bool Construction::repair(std::vector<int>& plan, std::vector<int>& owner, Rng& rng, double noise,
-                          Deadline* deadline) {
+bool Construction::repair(std::vector<int>& plan, std::vector<int>& owner, Rng& rng, double noise, Deadline* deadline) {
     return insert(plan, owner, &rng, noise, deadline);
 }
 
 // rng == nullptr: buildFast's rule (only the end of the segment, no noise).
-bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* rng, double noise,
-                          Deadline* deadline) {
+bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* rng, double noise, Deadline* deadline) {
     const Mission& m = *mission_;
     const CostMatrix& c = *costs_;
     const int k = m.numTasks();

@@ -29,8 +29,7 @@ public:
     /// (0: always the cheapest insertion). Returns whether the plan is valid;
     /// `insertions` counts the sites inserted. When `deadline` expires the
     /// repair stops and returns false, the plan left unfinished.
-    bool repair(std::vector<int>& plan, std::vector<int>& owner, Rng& rng, double noise,
-                Deadline* deadline = nullptr);
+    bool repair(std::vector<int>& plan, std::vector<int>& owner, Rng& rng, double noise, Deadline* deadline = nullptr);
 
     /// A plan built from nothing.
     bool build(std::vector<int>& plan, Rng& rng, double noise, Deadline* deadline = nullptr);

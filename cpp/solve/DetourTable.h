@@ -59,7 +59,9 @@ public:
     /// Pairs (p, q) listed, and distinct sites q among them.
     std::size_t size() const noexcept { return sites_.size(); }
     std::size_t distinctSites() const noexcept { return distinct_; }
-    std::size_t bytes() const noexcept { return sites_.capacity() * sizeof(int) + start_.capacity() * sizeof(std::size_t); }
+    std::size_t bytes() const noexcept {
+        return sites_.capacity() * sizeof(int) + start_.capacity() * sizeof(std::size_t);
+    }
 
 private:
     std::vector<int> sites_;

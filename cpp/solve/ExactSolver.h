@@ -36,10 +36,10 @@ class DetourTable;
 /// The exact search's size on a problem, from counts alone (no clock), for
 /// solve="auto".
 struct ExactEstimate {
-    bool complete = false;       ///< counted to the end within the move budget
+    bool complete = false;        ///< counted to the end within the move budget
     std::uint64_t residuals = 0;  ///< residuals enumerated (all of them when complete)
-    std::uint64_t states = 0;    ///< bound on the product states (residual, position)
-    std::uint64_t moves = 0;     ///< bound on the moves the search examines
+    std::uint64_t states = 0;     ///< bound on the product states (residual, position)
+    std::uint64_t moves = 0;      ///< bound on the moves the search examines
 };
 
 /// Dijkstra over product states (last position, task index, residual of the

@@ -37,8 +37,7 @@ bool fitterThan(const GaFitness& a, const GaFitness& b, bool graded) noexcept;
 /// Decodes genome[0..len) as itself, then repeated twice, ..., up to
 /// `maxRepeats` times, and returns the fitness of the first valid decoding.
 /// `scratch` is reused between calls (no allocation once warm).
-GaFitness evaluateGenome(Verifier& verifier, const int* genome, std::size_t len, int maxRepeats,
-                         Verification& scratch);
+GaFitness evaluateGenome(Verifier& verifier, const int* genome, std::size_t len, int maxRepeats, Verification& scratch);
 
 /// Writes the decoded plan of a valid fitness (genome repeated, then trimmed
 /// to fit.length) into `plan`.
@@ -96,7 +95,7 @@ void initialPopulation(std::size_t count, std::size_t len, const std::vector<int
 /// randomness). `plan` must be valid and trimmed on entry; `cost` is its
 /// cost and is updated. Returns the number of plans verified. When
 /// `deadline` expires it stops between two moves (the plan stays valid).
-std::size_t postProcessPlan(Verifier& verifier, const std::vector<int>& alphabet, std::vector<int>& plan,
-                            double& cost, Deadline* deadline = nullptr);
+std::size_t postProcessPlan(Verifier& verifier, const std::vector<int>& alphabet, std::vector<int>& plan, double& cost,
+                            Deadline* deadline = nullptr);
 
 }  // namespace missionplan

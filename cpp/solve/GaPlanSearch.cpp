@@ -124,7 +124,8 @@ void GaPlanSearch::crossover(const PlanIndividual& a, const PlanIndividual& b, s
     long startA = 0, startB = 0;
     const int k = problem_->mission().numTasks();
     // One or two crossing points, so long runs of tasks stay together.
-    int cut1 = static_cast<int>(rng_.below(static_cast<std::uint64_t>(k))), cut2 = static_cast<int>(rng_.below(static_cast<std::uint64_t>(k)));
+    int cut1 = static_cast<int>(rng_.below(static_cast<std::uint64_t>(k))),
+        cut2 = static_cast<int>(rng_.below(static_cast<std::uint64_t>(k)));
     if (cut1 > cut2) std::swap(cut1, cut2);
     for (int t = 0; t < k; ++t) {
         const long endA = va.completion[static_cast<std::size_t>(t)], endB = vb.completion[static_cast<std::size_t>(t)];
@@ -147,8 +148,10 @@ bool GaPlanSearch::doubleBridge(std::vector<int>& plan) {
     std::vector<int> out;
     out.reserve(L);
     out.insert(out.end(), plan.begin(), plan.begin() + static_cast<std::ptrdiff_t>(c[0]));
-    out.insert(out.end(), plan.begin() + static_cast<std::ptrdiff_t>(c[1]), plan.begin() + static_cast<std::ptrdiff_t>(c[2]));
-    out.insert(out.end(), plan.begin() + static_cast<std::ptrdiff_t>(c[0]), plan.begin() + static_cast<std::ptrdiff_t>(c[1]));
+    out.insert(out.end(), plan.begin() + static_cast<std::ptrdiff_t>(c[1]),
+               plan.begin() + static_cast<std::ptrdiff_t>(c[2]));
+    out.insert(out.end(), plan.begin() + static_cast<std::ptrdiff_t>(c[0]),
+               plan.begin() + static_cast<std::ptrdiff_t>(c[1]));
     out.insert(out.end(), plan.begin() + static_cast<std::ptrdiff_t>(c[2]), plan.end());
     ++evaluations_;
     verifier_.verify(out.data(), out.size(), check_, 1, false);

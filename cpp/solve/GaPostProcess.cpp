@@ -31,8 +31,7 @@ public:
     /// can also pay off by finishing the mission earlier (trimming more).
     void run() {
         for (;;) {
-            while (pass(false)) {
-            }
+            while (pass(false)) {}
             if (!pass(true)) break;
         }
         if (!expired()) tidy();
@@ -175,8 +174,8 @@ private:
 
 }  // namespace
 
-std::size_t postProcessPlan(Verifier& verifier, const std::vector<int>& alphabet, std::vector<int>& plan,
-                            double& cost, Deadline* deadline) {
+std::size_t postProcessPlan(Verifier& verifier, const std::vector<int>& alphabet, std::vector<int>& plan, double& cost,
+                            Deadline* deadline) {
     PlanImprover improver(verifier, alphabet, plan, cost, deadline);
     improver.run();
     return improver.evaluations();

@@ -8,8 +8,8 @@
 
 #include "common/Error.h"
 #include "common/Limits.h"
-#include "solve/GaOperators.h"
 #include "solve/Deadline.h"
+#include "solve/GaOperators.h"
 #include "solve/Islands.h"
 #include "solve/Rng.h"
 
@@ -101,15 +101,13 @@ void GaParams::validate() const {
 }
 
 std::int64_t GaParams::genomeCells(const Problem& problem) const {
-    const std::int64_t g = genomeLength > 0 ? genomeLength
-                                            : std::max<std::int64_t>(static_cast<std::int64_t>(
-                                                                         problem.mission().namedSites().size()),
-                                                                     1);
+    const std::int64_t g =
+        genomeLength > 0 ? genomeLength
+                         : std::max<std::int64_t>(static_cast<std::int64_t>(problem.mission().namedSites().size()), 1);
     return static_cast<std::int64_t>(populationSize) * g * std::max(threads, 1);
 }
 
-GeneticAlgorithm::GeneticAlgorithm(const Problem& problem, GaParams params)
-    : problem_(&problem), params_(params) {
+GeneticAlgorithm::GeneticAlgorithm(const Problem& problem, GaParams params) : problem_(&problem), params_(params) {
     params_.validate();
     if (params_.genomeCells(problem) > limits::kMaxGenomeCells)
         throw InputError("population_size", "population x genome length x threads is " +

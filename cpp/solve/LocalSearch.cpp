@@ -45,7 +45,8 @@ const int* LocalSearch::vias(int from, int to) {
     // Up to kVias sites through which from -> to is cheaper than directly,
     // best first; -1 ends the list.
     const int n = costs_->numSites();
-    int* v = via_.data() + (static_cast<std::size_t>(from + 1) * static_cast<std::size_t>(n) + static_cast<std::size_t>(to)) * kVias;
+    int* v = via_.data() +
+             (static_cast<std::size_t>(from + 1) * static_cast<std::size_t>(n) + static_cast<std::size_t>(to)) * kVias;
     if (v[0] != -2) return v;
     std::fill(v, v + kVias, -1);
     double gain[kVias];
@@ -116,8 +117,8 @@ bool LocalSearch::improve(std::vector<int>& plan, double& cost, Deadline* deadli
     for (bool improved = true; improved && !stopped;) {
         improved = false;
         for (std::size_t i = 0; i < plan_->size() && !(stopped = tick(deadline, work())); ++i) {
-            while (i < plan_->size() && (deleteAt(i) || replaceAt(i) || orOptAt(i) || twoOptAt(i) ||
-                                        swapAt(i) || (!metric_ && insertAt(i)))) {
+            while (i < plan_->size() && (deleteAt(i) || replaceAt(i) || orOptAt(i) || twoOptAt(i) || swapAt(i) ||
+                                         (!metric_ && insertAt(i)))) {
                 improved = true;
                 if ((stopped = tick(deadline, work()))) break;
             }

@@ -58,10 +58,10 @@ private:
     double cost_ = 0.0;
     double tolerance_ = 0.0;
     std::vector<int> buf_;
-    std::vector<int> owner_;                 // task of each position
+    std::vector<int> owner_;                      // task of each position
     std::vector<std::vector<int>> alternatives_;  // per task: its sites (not avoided)
-    std::vector<std::uint8_t> inSegment_;    // tasks x sites: the site occurs in the task's segment
-    std::vector<std::size_t> marked_;        // entries of inSegment_ set
+    std::vector<std::uint8_t> inSegment_;         // tasks x sites: the site occurs in the task's segment
+    std::vector<std::size_t> marked_;             // entries of inSegment_ set
     bool metric_ = true;
     std::vector<int> via_;  // (n + 1) x n x kVias, -2 = not computed
     std::uint64_t evaluations_ = 0;

@@ -29,8 +29,7 @@ public:
 
     /// Verifies candidate[0..len) as described above. On a valid candidate
     /// sets `cost` and `length` (the trimmed ones) and returns true.
-    bool verify(const int* candidate, std::size_t len, std::size_t first, long last, double& cost,
-                std::size_t& length);
+    bool verify(const int* candidate, std::size_t len, std::size_t first, long last, double& cost, std::size_t& length);
 
     /// End of task t's segment in the reference (v_t, a count of positions).
     long completion(int t) const noexcept { return completion_[static_cast<std::size_t>(t)]; }
@@ -45,9 +44,9 @@ private:
     const CostMatrix* costs_;
     TaskCircuit circuit_;
     std::vector<int> ref_;
-    std::vector<long> completion_;     // per task: v_t of the reference
-    std::vector<int> owner_;           // per position: its task
-    std::vector<double> prefix_;       // prefix_[q]: cost of S, ref[0..q)
+    std::vector<long> completion_;       // per task: v_t of the reference
+    std::vector<int> owner_;             // per position: its task
+    std::vector<double> prefix_;         // prefix_[q]: cost of S, ref[0..q)
     std::vector<std::size_t> segStart_;  // per task: where its segment starts
 };
 

@@ -39,9 +39,8 @@ public:
             // Without negation the task is monotone in the seen set: once it
             // is satisfiable from the empty set, it stays reachable from any
             // set of visited (hence not avoided) atoms.
-            monotone_[static_cast<std::size_t>(t)] =
-                std::none_of(task.program().begin(), task.program().end(),
-                             [](const Instr& in) { return in.op == Op::Not; });
+            monotone_[static_cast<std::size_t>(t)] = std::none_of(task.program().begin(), task.program().end(),
+                                                                  [](const Instr& in) { return in.op == Op::Not; });
         }
         setWords_ = std::max<std::size_t>(1, (maxAtoms + 63) / 64);
         cache_ = KeyTable(1 + setWords_);
@@ -105,9 +104,15 @@ private:
         std::size_t sp = 0;
         for (const Instr& in : mission_->task(t).program()) {
             switch (in.op) {
-                case Op::Atom: stack[sp++] = static_cast<std::uint8_t>((set[in.a >> 6] >> (in.a & 63)) & 1); break;
-                case Op::Const: stack[sp++] = in.a ? 1 : 0; break;
-                case Op::Not: stack[sp - 1] = !stack[sp - 1]; break;
+                case Op::Atom:
+                    stack[sp++] = static_cast<std::uint8_t>((set[in.a >> 6] >> (in.a & 63)) & 1);
+                    break;
+                case Op::Const:
+                    stack[sp++] = in.a ? 1 : 0;
+                    break;
+                case Op::Not:
+                    stack[sp - 1] = !stack[sp - 1];
+                    break;
                 case Op::And:
                     --sp;
                     stack[sp - 1] = stack[sp - 1] & stack[sp];

@@ -153,8 +153,8 @@ bool ResidualModel::canonicalise(TaskModel& tm, const std::uint64_t* set) {
     // Top down: a gate matters when every gate above it is undecided.
     for (int g = tm.numGates - 1; g >= 0; --g) {
         const int p = gates[static_cast<std::size_t>(g)].parent;
-        matters_[static_cast<std::size_t>(g)] =
-            g == tm.root || (p >= 0 && matters_[static_cast<std::size_t>(p)] && value3_[static_cast<std::size_t>(p)] == 2);
+        matters_[static_cast<std::size_t>(g)] = g == tm.root || (p >= 0 && matters_[static_cast<std::size_t>(p)] &&
+                                                                 value3_[static_cast<std::size_t>(p)] == 2);
     }
     for (int g = 0; g < tm.numGates; ++g) {
         const std::uint64_t code = matters_[static_cast<std::size_t>(g)] ? value3_[static_cast<std::size_t>(g)] : 3;
@@ -223,8 +223,9 @@ std::pair<const ResidualModel::Step*, const ResidualModel::Step*> ResidualModel:
     if (info_[r].stepsBegin == kNotYet) {
         const int t = static_cast<int>(info_[r].task);
         TaskModel& tm = tasks_[static_cast<std::size_t>(t)];
-        std::vector<std::uint64_t> rep(tm.reps.begin() + static_cast<std::ptrdiff_t>(info_[r].local * tm.setWords),
-                                       tm.reps.begin() + static_cast<std::ptrdiff_t>((info_[r].local + 1) * tm.setWords));
+        std::vector<std::uint64_t> rep(
+            tm.reps.begin() + static_cast<std::ptrdiff_t>(info_[r].local * tm.setWords),
+            tm.reps.begin() + static_cast<std::ptrdiff_t>((info_[r].local + 1) * tm.setWords));
         canonicalise(tm, rep.data());
         std::vector<int> changing;
         for (int a = 0; a < tm.numAtoms; ++a)

@@ -53,9 +53,7 @@ public:
     std::uint32_t initial();
 
     /// Tasks completed when residual r is current (kGoal: all of them).
-    int task(std::uint32_t r) const noexcept {
-        return r == kGoal ? numTasks() : static_cast<int>(info_[r].task);
-    }
+    int task(std::uint32_t r) const noexcept { return r == kGoal ? numTasks() : static_cast<int>(info_[r].task); }
     /// The tasks completed once task t is done (the trivially true tasks
     /// after it count as done at once).
     int completedAfter(int t) const noexcept { return nextNontrivial_[static_cast<std::size_t>(t) + 1]; }
@@ -104,7 +102,7 @@ private:
         const Task* task = nullptr;
         int numAtoms = 0;
         int numGates = 0;
-        int root = -1;      // root gate, or -1 when the task is one atom
+        int root = -1;  // root gate, or -1 when the task is one atom
         int rootAtom = -1;
         bool monotone = true;
         std::size_t setWords = 1;  // words of a seen set

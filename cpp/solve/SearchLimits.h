@@ -21,9 +21,7 @@ public:
     SearchLimits(const ExactParams& params, const ProgressCallback& progress)
         : params_(params), progress_(progress), start_(std::chrono::steady_clock::now()) {}
 
-    double elapsed() const {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
+    double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
     /// The state limit, clamped to what 32-bit ids can hold.
     std::uint64_t maxStates() const noexcept { return std::min<std::uint64_t>(params_.maxStates, KeyTable::maxSize); }
@@ -58,10 +56,17 @@ public:
         if (stop == Stop::Interrupted) return "interrupted";
         s << "gave up after " << states << " states (limit: ";
         switch (stop) {
-            case Stop::States: s << "max_states = " << params_.maxStates; break;
-            case Stop::Memory: s << "memory_limit_mb = " << params_.memoryLimitMb << " MiB"; break;
-            case Stop::Time: s << "time_limit = " << params_.timeLimit << " s"; break;
-            default: break;
+            case Stop::States:
+                s << "max_states = " << params_.maxStates;
+                break;
+            case Stop::Memory:
+                s << "memory_limit_mb = " << params_.memoryLimitMb << " MiB";
+                break;
+            case Stop::Time:
+                s << "time_limit = " << params_.timeLimit << " s";
+                break;
+            default:
+                break;
         }
         s << ")";
         return s.str();

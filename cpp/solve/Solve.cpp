@@ -23,8 +23,8 @@ void SolveOptions::validate() const {
                                              std::to_string(population) + ")");
     if (genomeLength < -1) throw InputError("--genome-length", "must be >= 0 (0 = automatic)");
     if (genomeLength > limits::kMaxGenomeLength)
-        throw InputError("--genome-length", "must be at most " + std::to_string(limits::kMaxGenomeLength) +
-                                                " (got " + std::to_string(genomeLength) + ")");
+        throw InputError("--genome-length", "must be at most " + std::to_string(limits::kMaxGenomeLength) + " (got " +
+                                                std::to_string(genomeLength) + ")");
     if (noImprovement != -1 && noImprovement < 1) throw InputError("--no-improvement", "must be at least 1");
     if (threads < 1 || threads > 1024) throw InputError("--threads", "must be between 1 and 1024");
     gaParams().validate();

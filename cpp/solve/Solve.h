@@ -25,16 +25,16 @@ inline constexpr std::uint64_t kExactDefaultMoves = 100'000'000;
 inline constexpr double kExactBytesPerState = 100.0;
 
 struct SolveOptions {
-    std::string solver = "auto";  ///< "auto", "ga", "exact" or "ucs"
+    std::string solver = "auto";     ///< "auto", "ga", "exact" or "ucs"
     std::string preset = "default";  ///< "default" or "paper" (GA)
     std::uint64_t seed = 1;
     double timeLimit = std::numeric_limits<double>::infinity();  ///< seconds; inf = none
-    int generations = -1;         ///< -1 = the preset's
-    int population = -1;          ///< -1 = the preset's
-    int genomeLength = -1;        ///< -1 = the preset's (auto)
-    int noImprovement = -1;       ///< -1 = off
-    std::uint64_t maxStates = 0;  ///< 0 = ExactParams' default
-    int threads = 1;              ///< GA default preset: islands in parallel threads
+    int generations = -1;                                        ///< -1 = the preset's
+    int population = -1;                                         ///< -1 = the preset's
+    int genomeLength = -1;                                       ///< -1 = the preset's (auto)
+    int noImprovement = -1;                                      ///< -1 = off
+    std::uint64_t maxStates = 0;                                 ///< 0 = ExactParams' default
+    int threads = 1;                                             ///< GA default preset: islands in parallel threads
 
     /// Throws InputError naming the option ("--solver", "--seed", ...).
     void validate() const;

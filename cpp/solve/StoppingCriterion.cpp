@@ -17,7 +17,8 @@ MaxEvaluations::MaxEvaluations(std::uint64_t n) : n_(n) {}
 std::string MaxEvaluations::describe() const { return std::to_string(n_) + " evaluations"; }
 
 MaxRuntime::MaxRuntime(double seconds) : seconds_(seconds) {
-    if (!(seconds >= 0) || !std::isfinite(seconds)) throw InputError("max_runtime", "must be a finite number of seconds >= 0");
+    if (!(seconds >= 0) || !std::isfinite(seconds))
+        throw InputError("max_runtime", "must be a finite number of seconds >= 0");
 }
 std::string MaxRuntime::describe() const {
     std::ostringstream os;

@@ -12,9 +12,9 @@ namespace missionplan {
 
 /// What a criterion may look at, updated by the solver once per generation.
 struct SearchStatus {
-    int generation = 0;                 ///< generations completed
-    std::uint64_t evaluations = 0;      ///< plan evaluations so far
-    double elapsed = 0.0;               ///< seconds since the start
+    int generation = 0;             ///< generations completed
+    std::uint64_t evaluations = 0;  ///< plan evaluations so far
+    double elapsed = 0.0;           ///< seconds since the start
     int generationsWithoutImprovement = 0;
 };
 

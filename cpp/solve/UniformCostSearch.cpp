@@ -36,8 +36,7 @@ struct Later {
 
 }  // namespace
 
-UniformCostSearch::UniformCostSearch(const Problem& problem, ExactParams params)
-    : problem_(&problem), params_(params) {
+UniformCostSearch::UniformCostSearch(const Problem& problem, ExactParams params) : problem_(&problem), params_(params) {
     params_.validate();
 }
 

@@ -16,9 +16,9 @@ using namespace missionplan;
 namespace {
 
 // The paper's sites, plus a few with awkward names.
-const std::vector<std::string> kSites{"L1", "L2", "L3", "R1", "R2", "H",  "A1", "A2",  "A3",      "S1", "S2",
-                                      "P1", "P2", "M1", "M2", "O",  "C",  "L",  "F",   "and",     "not", "atleast",
-                                      "then", "or", "Lab", "lab", "_x9"};
+const std::vector<std::string> kSites{"L1", "L2",  "L3",  "R1",      "R2",   "H",  "A1",  "A2",  "A3",
+                                      "S1", "S2",  "P1",  "P2",      "M1",   "M2", "O",   "C",   "L",
+                                      "F",  "and", "not", "atleast", "then", "or", "Lab", "lab", "_x9"};
 
 int site(const std::string& name) {
     for (std::size_t i = 0; i < kSites.size(); ++i)
@@ -44,11 +44,11 @@ int errorColumn(const std::string& text, std::string* message = nullptr) {
     return 0;
 }
 
-#define EXPECT_SYNTAX_ERROR(text, column, fragment)                                           \
-    do {                                                                                      \
-        std::string msg_;                                                                     \
-        EXPECT_EQ(errorColumn(text, &msg_), column) << (text) << " -> " << msg_;              \
-        EXPECT_NE(msg_.find(fragment), std::string::npos) << (text) << " -> " << msg_;         \
+#define EXPECT_SYNTAX_ERROR(text, column, fragment)                                    \
+    do {                                                                               \
+        std::string msg_;                                                              \
+        EXPECT_EQ(errorColumn(text, &msg_), column) << (text) << " -> " << msg_;       \
+        EXPECT_NE(msg_.find(fragment), std::string::npos) << (text) << " -> " << msg_; \
     } while (0)
 
 // Truth of a task when exactly the named sites were visited.
@@ -91,7 +91,10 @@ void expectSameMission(const std::string& a, const std::string& b) {
 // Atoms, operators, precedence
 
 TEST(Compiler, AtomSpellings) {
-    for (const char* s : {"A1", "<>A1", "<> A1", "F A1", "F  A1", "\xE2\x97\x87" "A1", "(A1)", "((<>A1))"}) {
+    for (const char* s : {"A1", "<>A1", "<> A1", "F A1", "F  A1",
+                          "\xE2\x97\x87"
+                          "A1",
+                          "(A1)", "((<>A1))"}) {
         const Mission m = compile(s);
         ASSERT_EQ(m.numTasks(), 1) << s;
         EXPECT_EQ(m.task(0).program(), (std::vector<Instr>{{Op::Atom, 0}})) << s;
@@ -104,7 +107,11 @@ TEST(Compiler, OperatorSpellings) {
         EXPECT_EQ(postfix(s), "A1 A2 &") << s;
     for (const char* s : {"A1 | A2", "A1 || A2", "A1 or A2", "A1 \xE2\x88\xA8 A2", "A1|A2"})
         EXPECT_EQ(postfix(s), "A1 A2 |") << s;
-    for (const char* s : {"!A1", "~A1", "not A1", "\xC2\xAC" "A1", "! <>A1", "not(A1)"}) EXPECT_EQ(postfix(s), "A1 !") << s;
+    for (const char* s : {"!A1", "~A1", "not A1",
+                          "\xC2\xAC"
+                          "A1",
+                          "! <>A1", "not(A1)"})
+        EXPECT_EQ(postfix(s), "A1 !") << s;
 }
 
 TEST(Compiler, Precedence) {
@@ -124,8 +131,10 @@ TEST(Compiler, DuplicateAtomsShareALocalIndex) {
     const Mission m = compile("A2 & (A1 | !A2) & <>A1");
     const Task& t = m.task(0);
     EXPECT_EQ(t.atoms(), (std::vector<int>{site("A2"), site("A1")}));
-    EXPECT_EQ(t.program(), (std::vector<Instr>{{Op::Atom, 0}, {Op::Atom, 1}, {Op::Atom, 0}, {Op::Not},
-                                               {Op::Or}, {Op::And}, {Op::Atom, 1}, {Op::And}}));
+    EXPECT_EQ(
+        t.program(),
+        (std::vector<Instr>{
+            {Op::Atom, 0}, {Op::Atom, 1}, {Op::Atom, 0}, {Op::Not}, {Op::Or}, {Op::And}, {Op::Atom, 1}, {Op::And}}));
 }
 
 TEST(Compiler, KeywordsAndAwkwardSiteNames) {
@@ -309,8 +318,15 @@ TEST(Compiler, SyntaxErrorsNameTheColumn) {
 
 TEST(Compiler, ColumnsCountCodePoints) {
     // Each of ◇ ∧ ¬ is one column although it is three or two bytes.
-    EXPECT_SYNTAX_ERROR("\xE2\x97\x87" "A1 \xE2\x88\xA7 \xC2\xAC" "R3", 8, "unknown site 'R3'");
-    EXPECT_SYNTAX_ERROR("\xE2\x97\x87" "A1 \xE2\x88\xA7 ", 7, "after '\xE2\x88\xA7'");
+    EXPECT_SYNTAX_ERROR(
+        "\xE2\x97\x87"
+        "A1 \xE2\x88\xA7 \xC2\xAC"
+        "R3",
+        8, "unknown site 'R3'");
+    EXPECT_SYNTAX_ERROR(
+        "\xE2\x97\x87"
+        "A1 \xE2\x88\xA7 ",
+        7, "after '\xE2\x88\xA7'");
     EXPECT_SYNTAX_ERROR("A1 \xE2\x89\xA4 A2", 4, "unexpected character '\xE2\x89\xA4' (U+2264)");
     // Columns run through the whole mission text, across tasks and lines.
     EXPECT_SYNTAX_ERROR("A1 ;\nR1 & R3", 11, "unknown site 'R3'");
@@ -319,15 +335,15 @@ TEST(Compiler, ColumnsCountCodePoints) {
 TEST(Compiler, InvalidUtf8) {
     EXPECT_SYNTAX_ERROR("A1 & \xFF", 6, "not valid UTF-8");
     EXPECT_SYNTAX_ERROR("A1 & \xE2\x97", 6, "not valid UTF-8");
-    EXPECT_SYNTAX_ERROR("A1 & \xC0\x80", 6, "not valid UTF-8");          // overlong
-    EXPECT_SYNTAX_ERROR("A1 & \xED\xA0\x80", 6, "not valid UTF-8");      // surrogate
+    EXPECT_SYNTAX_ERROR("A1 & \xC0\x80", 6, "not valid UTF-8");      // overlong
+    EXPECT_SYNTAX_ERROR("A1 & \xED\xA0\x80", 6, "not valid UTF-8");  // surrogate
 }
 
 TEST(Compiler, UnknownSitesAndSuggestions) {
     EXPECT_SYNTAX_ERROR("A1 & R3", 6, "unknown site 'R3'; did you mean 'R2'?");
-    EXPECT_SYNTAX_ERROR("<>h", 3, "unknown site 'h'; did you mean 'H'?");         // case-insensitive match first
-    EXPECT_SYNTAX_ERROR("LAB", 1, "did you mean 'Lab'?");                         // first of Lab / lab
-    EXPECT_SYNTAX_ERROR("A4 | A1", 1, "did you mean 'A3'?");                      // nearest digit
+    EXPECT_SYNTAX_ERROR("<>h", 3, "unknown site 'h'; did you mean 'H'?");  // case-insensitive match first
+    EXPECT_SYNTAX_ERROR("LAB", 1, "did you mean 'Lab'?");                  // first of Lab / lab
+    EXPECT_SYNTAX_ERROR("A4 | A1", 1, "did you mean 'A3'?");               // nearest digit
     EXPECT_SYNTAX_ERROR("M3", 1, "did you mean 'M2'?");
     EXPECT_SYNTAX_ERROR("Cafeteria", 1, "unknown site 'Cafeteria'");
     std::string msg;
@@ -358,8 +374,10 @@ TEST(Compiler, ErrorsAreInputErrors) {
 // Limits: depth, length
 
 TEST(Compiler, NestingDepthIsBounded) {
-    auto nested = [](int depth) { return std::string(static_cast<std::size_t>(depth), '(') + "A1" +
-                                         std::string(static_cast<std::size_t>(depth), ')'); };
+    auto nested = [](int depth) {
+        return std::string(static_cast<std::size_t>(depth), '(') + "A1" +
+               std::string(static_cast<std::size_t>(depth), ')');
+    };
     EXPECT_EQ(postfix(nested(1000)), "A1");
     EXPECT_SYNTAX_ERROR(nested(1001), 1001, "nested deeper than 1000 levels");
     EXPECT_SYNTAX_ERROR(nested(200000), 1001, "nested deeper than 1000 levels");
@@ -421,9 +439,7 @@ TEST(Compiler, LongChainsAreOneGate) {
     EXPECT_EQ(compile(pairs).task(0).gates().size(), 50001u);
 }
 
-TEST(Compiler, InputLengthIsCapped) {
-    EXPECT_THROW(compile(std::string(2u << 20, 'A')), InputError);
-}
+TEST(Compiler, InputLengthIsCapped) { EXPECT_THROW(compile(std::string(2u << 20, 'A')), InputError); }
 
 TEST(Compiler, AvoidIsPassedThrough) {
     const Mission m = compile("(R1|R2) ; H", {site("L"), site("C")});
@@ -495,9 +511,7 @@ TEST(Paper, Task4LiteralFormUsesUsualPrecedenceAndWarns) {
 
 TEST(Paper, Task4AsMeantAndWithAtLeast) {
     // "two of the three assistants and either professor, never the lab"
-    const auto meant = [](auto v) {
-        return v("A1") + v("A2") + v("A3") >= 2 && (v("R1") || v("R2")) && !v("L");
-    };
+    const auto meant = [](auto v) { return v("A1") + v("A2") + v("A3") >= 2 && (v("R1") || v("R2")) && !v("L"); };
     const Mission a = compile("((A1&A2)|(A1&A3)|(A2&A3)) & (R1|R2) & !L");
     const Mission b = compile("atleast(2, A1, A2, A3) & (R1|R2) & !L");
     EXPECT_TRUE(a.warnings().empty());
@@ -562,7 +576,8 @@ Mission office(const std::string& text, const std::vector<int>& avoid = {}) {
     return compileMission(text, kOffice, avoid);
 }
 
-std::string officeError(const std::string& text, int* column = nullptr, const std::vector<std::string>& sites = kOffice) {
+std::string officeError(const std::string& text, int* column = nullptr,
+                        const std::vector<std::string>& sites = kOffice) {
     try {
         compileMission(text, sites);
     } catch (const SyntaxError& e) {
@@ -596,9 +611,10 @@ TEST(TemporalSpellings, ImplicationIsNotOr) {
     EXPECT_TRUE(m.task(0).trueOnEmpty());  // nothing visited: MAIL was not, so the implication holds
     // `->` is not a mix of '&' and '|' as written; but a user who meant "MAIL, then KITCHEN" is told.
     ASSERT_EQ(m.warnings().size(), 1u);
-    EXPECT_EQ(m.warnings()[0], "column 6: 'MAIL -> KITCHEN' is an implication, true when MAIL is not visited, so this "
-                               "task is done at once, with nothing visited; to visit MAIL and then KITCHEN, write "
-                               "'MAIL ; KITCHEN'");
+    EXPECT_EQ(m.warnings()[0],
+              "column 6: 'MAIL -> KITCHEN' is an implication, true when MAIL is not visited, so this "
+              "task is done at once, with nothing visited; to visit MAIL and then KITCHEN, write "
+              "'MAIL ; KITCHEN'");
     EXPECT_TRUE(office("DOCK ; (MAIL | WET) & (MAIL -> KITCHEN)").warnings().empty());  // not done at once
     EXPECT_EQ(office("MAIL <-> KITCHEN").warnings().size(), 1u);
 }
@@ -665,7 +681,8 @@ TEST(TemporalSpellings, AlwaysNotIsAvoid) {
 }
 
 TEST(TemporalSpellings, AlwaysElsewhereIsAnError) {
-    EXPECT_OFFICE_ERROR("MAIL | G !WET", 8, "'G !WET' avoids sites for the whole mission, so it cannot appear under '|'");
+    EXPECT_OFFICE_ERROR("MAIL | G !WET", 8,
+                        "'G !WET' avoids sites for the whole mission, so it cannot appear under '|'");
     EXPECT_OFFICE_ERROR("!(G !WET) & MAIL", 3, "under '!'");
     EXPECT_OFFICE_ERROR("MAIL -> G !WET", 9, "under '->'");
     EXPECT_OFFICE_ERROR("MAIL ; KITCHEN & G !WET", 18, "inside task 2 would mean 'from here on'");
@@ -684,7 +701,8 @@ TEST(TemporalSpellings, OtherOperatorsAreNamedWithWhatToWrite) {
     EXPECT_OFFICE_ERROR("!KITCHEN U MAIL", 10,
                         "'U' (until) is not part of the mission language; to reach MAIL without visiting KITCHEN on "
                         "the way, write the task 'MAIL & !KITCHEN'");
-    EXPECT_OFFICE_ERROR("MAIL U KITCHEN", 6, "'U' (until) is not part of the mission language; write the tasks in order with ';'");
+    EXPECT_OFFICE_ERROR("MAIL U KITCHEN", 6,
+                        "'U' (until) is not part of the mission language; write the tasks in order with ';'");
     EXPECT_OFFICE_ERROR("MAIL R KITCHEN", 6, "'R' (release) is not part of the mission language");
     EXPECT_OFFICE_ERROR("MAIL W KITCHEN", 6, "'W' (weak until)");
     EXPECT_OFFICE_ERROR("MAIL M KITCHEN", 6, "'M' (strong release)");
@@ -710,10 +728,10 @@ TEST(TemporalSpellings, OperatorLettersMayStillBeSites) {
 }
 
 TEST(MessagesThatTeach, DidYouMeanCaseTranspositionAndEditDistance) {
-    EXPECT_OFFICE_ERROR("MIAL", 1, "unknown site 'MIAL'; did you mean 'MAIL'?");          // transposition
-    EXPECT_OFFICE_ERROR("DOCK ; mail", 8, "unknown site 'mail'; did you mean 'MAIL'?");   // case
+    EXPECT_OFFICE_ERROR("MIAL", 1, "unknown site 'MIAL'; did you mean 'MAIL'?");         // transposition
+    EXPECT_OFFICE_ERROR("DOCK ; mail", 8, "unknown site 'mail'; did you mean 'MAIL'?");  // case
     EXPECT_OFFICE_ERROR("KITCEHN", 1, "did you mean 'KITCHEN'?");
-    EXPECT_OFFICE_ERROR("KICHEN", 1, "did you mean 'KITCHEN'?");                         // deletion
+    EXPECT_OFFICE_ERROR("KICHEN", 1, "did you mean 'KITCHEN'?");  // deletion
     EXPECT_OFFICE_ERROR("off_e", 1, "did you mean 'OFF_E'?");
     EXPECT_EQ(officeError("GARDEN").find("did you mean"), std::string::npos);
 }

@@ -296,7 +296,8 @@ TEST_P(BothSolvers, ProgressCallbackCanInterrupt) {
 TEST_P(BothSolvers, Deterministic) {
     // A square of sites around the start: several optimal plans tie.
     std::vector<std::array<double, 2>> xy = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}, {2, 0}};
-    Problem p = Problem::fromCoordinates({"A", "B", "C", "D", "E"}, {0, 0}, xy, "(A | B | C | D) ; atleast(2, A, B, C, D)");
+    Problem p =
+        Problem::fromCoordinates({"A", "B", "C", "D", "E"}, {0, 0}, xy, "(A | B | C | D) ; atleast(2, A, B, C, D)");
     Result first = solveWith(GetParam(), p);
     for (int i = 0; i < 3; ++i) {
         Result again = solveWith(GetParam(), p);
@@ -337,9 +338,12 @@ std::string randomFormula(std::mt19937& rng, const std::vector<std::string>& ato
         return pick(4) == 0 ? "<>" + a : a;
     }
     switch (pick(4)) {
-        case 0: return "!" + randomFormula(rng, atoms, depth - 1);
-        case 1: return "(" + randomFormula(rng, atoms, depth - 1) + " & " + randomFormula(rng, atoms, depth - 1) + ")";
-        case 2: return "(" + randomFormula(rng, atoms, depth - 1) + " | " + randomFormula(rng, atoms, depth - 1) + ")";
+        case 0:
+            return "!" + randomFormula(rng, atoms, depth - 1);
+        case 1:
+            return "(" + randomFormula(rng, atoms, depth - 1) + " & " + randomFormula(rng, atoms, depth - 1) + ")";
+        case 2:
+            return "(" + randomFormula(rng, atoms, depth - 1) + " | " + randomFormula(rng, atoms, depth - 1) + ")";
         default: {
             int m = 2 + pick(2);
             int k = 1 + pick(m);
@@ -393,11 +397,13 @@ TEST(ExactSolverRandom, AgreesWithBruteForceAndUcs) {
         std::string mission;
         for (int t = 0; t < tasks; ++t) mission += (t ? " ; " : "") + randomFormula(rng, atoms, 3);
         std::vector<double> start(static_cast<std::size_t>(n));
-        std::vector<std::vector<double>> c(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n)));
+        std::vector<std::vector<double>> c(static_cast<std::size_t>(n),
+                                           std::vector<double>(static_cast<std::size_t>(n)));
         for (int a = 0; a < n; ++a) {
             start[static_cast<std::size_t>(a)] = static_cast<double>(rng() % 10);
             for (int b = 0; b < n; ++b)
-                c[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = a == b ? 0.0 : static_cast<double>(rng() % 10);
+                c[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
+                    a == b ? 0.0 : static_cast<double>(rng() % 10);
         }
         std::vector<std::string> avoid;
         if (rng() % 5 == 0) avoid.push_back(sites[rng() % static_cast<unsigned>(n)]);
@@ -513,11 +519,13 @@ TEST(ExactSolverRandom, ResidualKeysAgreeWithSeenSetKeys) {
                 ++metric;
             } else {
                 std::vector<double> start(static_cast<std::size_t>(n));
-                std::vector<std::vector<double>> c(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n)));
+                std::vector<std::vector<double>> c(static_cast<std::size_t>(n),
+                                                   std::vector<double>(static_cast<std::size_t>(n)));
                 for (int a = 0; a < n; ++a) {
                     start[static_cast<std::size_t>(a)] = static_cast<double>(rng() % 10);
                     for (int b = 0; b < n; ++b)
-                        c[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = a == b ? 0.0 : static_cast<double>(rng() % 10);
+                        c[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
+                            a == b ? 0.0 : static_cast<double>(rng() % 10);
                 }
                 p.emplace(sites, start, c, mission, avoid);
             }
@@ -585,7 +593,8 @@ TEST(ExactSolver, GtspLikeMissionWithDetours) {
     std::vector<std::vector<double>> c(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n)));
     for (int a = 0; a < n; ++a) {
         start[static_cast<std::size_t>(a)] = std::floor(base.costs().startCost(a) * 0.7);
-        for (int b = 0; b < n; ++b) c[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = std::floor(base.costs().at(a, b) * 0.7);
+        for (int b = 0; b < n; ++b)
+            c[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = std::floor(base.costs().at(a, b) * 0.7);
     }
     Problem p(base.sites(), start, c, base.missionText());
     Result seen = solveWith("exact", p, seenSetKeys());
@@ -648,6 +657,8 @@ TEST(SolveAuto, FallsBackToTheGaWhenExactGivesUp) {
     EXPECT_EQ(r.solver, "ga");
     EXPECT_EQ(r.selectedBy, "auto");
     EXPECT_FALSE(r.optimal);
-    EXPECT_EQ(r.stopReason.rfind("exact gave up after 50 states (limit: max_states = 50); then the genetic algorithm: ", 0), 0u)
+    EXPECT_EQ(
+        r.stopReason.rfind("exact gave up after 50 states (limit: max_states = 50); then the genetic algorithm: ", 0),
+        0u)
         << r.stopReason;
 }

@@ -211,7 +211,8 @@ TEST(GaOperators, InitialPopulationHalfShufflesHalfRandom) {
         ASSERT_EQ(pop.size(), 9 * len);
         bool someRepeat = false;
         for (std::size_t p = 0; p < 9; ++p) {
-            std::vector<int> g(pop.begin() + static_cast<long>(p * len), pop.begin() + static_cast<long>((p + 1) * len));
+            std::vector<int> g(pop.begin() + static_cast<long>(p * len),
+                               pop.begin() + static_cast<long>((p + 1) * len));
             for (int x : g) EXPECT_NE(std::find(alphabet.begin(), alphabet.end(), x), alphabet.end());
             std::vector<int> head(g.begin(), g.begin() + static_cast<long>(std::min(len, alphabet.size())));
             std::sort(head.begin(), head.end());

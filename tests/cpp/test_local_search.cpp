@@ -64,11 +64,13 @@ Problem randomMission(int n, std::uint64_t seed, bool metric = true) {
     std::vector<std::string> names;
     for (int i = 0; i < n; ++i) names.push_back(site(i));
     std::vector<double> start(static_cast<std::size_t>(n));
-    std::vector<std::vector<double>> costs(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n)));
+    std::vector<std::vector<double>> costs(static_cast<std::size_t>(n),
+                                           std::vector<double>(static_cast<std::size_t>(n)));
     std::vector<std::array<double, 2>> xy;
     for (int i = 0; i < n; ++i) xy.push_back({rng.uniform() * 100.0, rng.uniform() * 100.0});
     for (int a = 0; a < n; ++a) {
-        start[static_cast<std::size_t>(a)] = std::hypot(xy[static_cast<std::size_t>(a)][0] - 50.0, xy[static_cast<std::size_t>(a)][1] - 50.0);
+        start[static_cast<std::size_t>(a)] =
+            std::hypot(xy[static_cast<std::size_t>(a)][0] - 50.0, xy[static_cast<std::size_t>(a)][1] - 50.0);
         for (int b = 0; b < n; ++b) {
             double d = a == b ? 0.0
                               : std::hypot(xy[static_cast<std::size_t>(a)][0] - xy[static_cast<std::size_t>(b)][0],
@@ -104,12 +106,14 @@ TEST(PrefixVerifier, AgreesWithTheVerifierOnLocalChanges) {
             const std::uint64_t kind = rng.below(3);
             if (kind == 0 && first < L) {
                 const std::size_t w = 1 + rng.below(std::min<std::size_t>(3, L - first));
-                for (std::size_t q = first; q < first + w; ++q) cand[q] = rng.index(static_cast<std::size_t>(p.numSites()));
+                for (std::size_t q = first; q < first + w; ++q)
+                    cand[q] = rng.index(static_cast<std::size_t>(p.numSites()));
                 last = static_cast<long>(first + w - 1);
             } else if (kind == 1 && first < L) {
                 cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(first));
             } else {
-                cand.insert(cand.begin() + static_cast<std::ptrdiff_t>(first), rng.index(static_cast<std::size_t>(p.numSites())));
+                cand.insert(cand.begin() + static_cast<std::ptrdiff_t>(first),
+                            rng.index(static_cast<std::size_t>(p.numSites())));
                 last = static_cast<long>(first);
             }
             double c = 0.0;
@@ -163,8 +167,8 @@ TEST(Construction, BuildsAndRepairsValidPlans) {
 TEST(Construction, ChoosesTheCheapestAlternative) {
     // On a line: A1 at 1, A2 at 9, R at 10, start at 0. "A1 | A2 ; R": the
     // greedy choice for the first task is the nearer A1.
-    const Problem p = Problem::fromCoordinates({"A1", "A2", "R"}, {0.0, 0.0}, {{1.0, 0.0}, {9.0, 0.0}, {10.0, 0.0}},
-                                               "A1 | A2 ; R");
+    const Problem p =
+        Problem::fromCoordinates({"A1", "A2", "R"}, {0.0, 0.0}, {{1.0, 0.0}, {9.0, 0.0}, {10.0, 0.0}}, "A1 | A2 ; R");
     Construction build(p.mission(), p.costs());
     Rng rng(1);
     std::vector<int> plan;
@@ -229,7 +233,8 @@ TEST(PlanSearch, FindsTheProvenOptimumOnSmallMissions) {
         hits[metric] += hit;
         ++runs[metric];
         if (!hit) {
-            misses += "\n  " + p.missionText() + ": " + std::to_string(r.cost) + " vs " + std::to_string(exact.cost) + " [";
+            misses +=
+                "\n  " + p.missionText() + ": " + std::to_string(r.cost) + " vs " + std::to_string(exact.cost) + " [";
             for (int x : exact.plan) misses += " " + p.sites()[static_cast<std::size_t>(x)];
             misses += " ] got [";
             for (int x : r.plan) misses += " " + p.sites()[static_cast<std::size_t>(x)];

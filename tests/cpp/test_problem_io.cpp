@@ -84,11 +84,11 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-#define EXPECT_FIELD_ERROR(j, expectedField, reasonPart)                                  \
-    do {                                                                                  \
-        const Caught c_ = fromJson(j);                                                    \
-        ASSERT_TRUE(c_.thrown) << "no error for " << (j).dump();                          \
-        EXPECT_EQ(c_.field, expectedField) << c_.what;                                    \
+#define EXPECT_FIELD_ERROR(j, expectedField, reasonPart)                                     \
+    do {                                                                                     \
+        const Caught c_ = fromJson(j);                                                       \
+        ASSERT_TRUE(c_.thrown) << "no error for " << (j).dump();                             \
+        EXPECT_EQ(c_.field, expectedField) << c_.what;                                       \
         EXPECT_TRUE(contains(c_.reason, reasonPart)) << c_.what << " lacks: " << reasonPart; \
     } while (0)
 
@@ -336,8 +336,8 @@ TEST(ProblemIO, SyntaxErrorPositions) {
         {"{\"a\": [1, 2,]}", "line 1, column 13: "},
         {"{}\n}", "line 2, column 1: "},
         {"{\n \"costs\": [1e400]\n}", "line 2, column 12: "},  // overflow: points at the number
-        {"{\"é\": x}", "line 1, column 7: "},                   // columns count code points
-        {"{\"a\": \"\xff\"}", "line 1, column "},               // invalid UTF-8
+        {"{\"é\": x}", "line 1, column 7: "},                  // columns count code points
+        {"{\"a\": \"\xff\"}", "line 1, column "},              // invalid UTF-8
     };
     int i = 0;
     for (const Case& k : cases) {
@@ -382,9 +382,9 @@ TEST(ResultIO, ValidGaResultKeysInOrder) {
     r.tasksCompleted = 2;
     r.stopReason = "100 generations";
     const ordered_json o = missionplan::resultToJson(r, p);
-    EXPECT_EQ(keys(o), (std::vector<std::string>{"schema", "valid", "cost", "plan", "solver", "optimal", "seed", "time_s",
-                                                 "evaluations", "tasks_completed", "generations", "interrupted",
-                                                 "stop_reason"}));
+    EXPECT_EQ(keys(o), (std::vector<std::string>{"schema", "valid", "cost", "plan", "solver", "optimal", "seed",
+                                                 "time_s", "evaluations", "tasks_completed", "generations",
+                                                 "interrupted", "stop_reason"}));
     EXPECT_EQ(o["schema"], "missionplan.result/1");
     EXPECT_EQ(o["plan"], ordered_json({"A2", "R1"}));
     EXPECT_EQ(o["cost"], 4.5);
@@ -416,9 +416,9 @@ TEST(ResultIO, InvalidExactResultHasNullCostAndProof) {
     r.evaluations = 9;
     r.interrupted = true;
     const ordered_json o = missionplan::resultToJson(r, p);
-    EXPECT_EQ(keys(o), (std::vector<std::string>{"schema", "valid", "cost", "plan", "solver", "optimal", "seed", "time_s",
-                                                 "evaluations", "tasks_completed", "proved_infeasible", "states",
-                                                 "interrupted", "stop_reason"}));
+    EXPECT_EQ(keys(o), (std::vector<std::string>{"schema", "valid", "cost", "plan", "solver", "optimal", "seed",
+                                                 "time_s", "evaluations", "tasks_completed", "proved_infeasible",
+                                                 "states", "interrupted", "stop_reason"}));
     EXPECT_TRUE(o["cost"].is_null());
     EXPECT_EQ(o["proved_infeasible"], true);
     EXPECT_EQ(o["interrupted"], true);

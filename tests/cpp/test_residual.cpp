@@ -48,9 +48,12 @@ std::string randomFormula(std::mt19937& rng, int atoms, int depth) {
     auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
     if (depth == 0 || pick(10) < 3) return "s" + std::to_string(pick(atoms));
     switch (pick(4)) {
-        case 0: return "!" + randomFormula(rng, atoms, depth - 1);
-        case 1: return "(" + randomFormula(rng, atoms, depth - 1) + " & " + randomFormula(rng, atoms, depth - 1) + ")";
-        case 2: return "(" + randomFormula(rng, atoms, depth - 1) + " | " + randomFormula(rng, atoms, depth - 1) + ")";
+        case 0:
+            return "!" + randomFormula(rng, atoms, depth - 1);
+        case 1:
+            return "(" + randomFormula(rng, atoms, depth - 1) + " & " + randomFormula(rng, atoms, depth - 1) + ")";
+        case 2:
+            return "(" + randomFormula(rng, atoms, depth - 1) + " | " + randomFormula(rng, atoms, depth - 1) + ")";
         default: {
             const int m = 2 + pick(3);
             std::string s = "atleast(" + std::to_string(1 + pick(m));

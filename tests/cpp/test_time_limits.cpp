@@ -126,8 +126,8 @@ TEST(TimeLimits, ExpiredDeadlineStopsConstructionAndLocalSearch) {
 TEST(TimeLimits, StoppingCriteriaReportTheirTimeLimit) {
     EXPECT_TRUE(std::isinf(MaxGenerations(5).timeLimit()));
     EXPECT_EQ(MaxRuntime(2.5).timeLimit(), 2.5);
-    const AnyOf any({std::make_shared<MaxGenerations>(5), std::make_shared<MaxRuntime>(3.0),
-                     std::make_shared<MaxRuntime>(1.5)});
+    const AnyOf any(
+        {std::make_shared<MaxGenerations>(5), std::make_shared<MaxRuntime>(3.0), std::make_shared<MaxRuntime>(1.5)});
     EXPECT_EQ(any.timeLimit(), 1.5);
 }
 

@@ -41,8 +41,8 @@ Workspace clutter() {
     return ws;
 }
 
-const std::vector<NamedPoint> kClutterSites{{"A", {1, 1}}, {"B", {5, 5}}, {"C", {9, 2}}, {"D", {8.5, 9}},
-                                            {"E", {1.5, 5}}, {"F", {5, 8.5}}};
+const std::vector<NamedPoint> kClutterSites{{"A", {1, 1}},   {"B", {5, 5}},   {"C", {9, 2}},
+                                            {"D", {8.5, 9}}, {"E", {1.5, 5}}, {"F", {5, 8.5}}};
 
 void expectPathValid(const Workspace& ws, const Path& path, Point2 from, Point2 to) {
     ASSERT_FALSE(path.empty());
@@ -314,10 +314,11 @@ TEST(CostMatrix, PerformanceOnA200x200GridWith20Sites) {
     const auto t2 = std::chrono::steady_clock::now();
     const double build = std::chrono::duration<double>(t1 - t0).count();
     const double costs = std::chrono::duration<double>(t2 - t1).count();
-    std::printf("[perf] %zu boxes; roadmap %zu vertices, %zu edges (+%d expansion, %d bridges) in %.3f s; "
-                "cost matrix for %zu sites in %.3f s\n",
-                boxes, roadmap.numVertices(), roadmap.numEdges(), roadmap.stats().expansionMilestones,
-                roadmap.stats().bridgeEdges, build, sites.size(), costs);
+    std::printf(
+        "[perf] %zu boxes; roadmap %zu vertices, %zu edges (+%d expansion, %d bridges) in %.3f s; "
+        "cost matrix for %zu sites in %.3f s\n",
+        boxes, roadmap.numVertices(), roadmap.numEdges(), roadmap.stats().expansionMilestones,
+        roadmap.stats().bridgeEdges, build, sites.size(), costs);
     EXPECT_TRUE(roadmap.stats().unconnected.empty());
     EXPECT_LT(build + costs, 10.0);  // the target is ~2 s; the bound leaves room for a loaded machine
 }

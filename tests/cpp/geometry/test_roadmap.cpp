@@ -50,8 +50,10 @@ TEST(Roadmap, SameSeedSameRoadmap) {
     // Every vertex is valid and every edge collision-free.
     for (const Point2& v : a.vertices()) EXPECT_TRUE(ws.isValid(v));
     for (const RoadmapEdge& e : a.edges()) {
-        EXPECT_TRUE(ws.segmentFree(a.vertices()[static_cast<std::size_t>(e.a)], a.vertices()[static_cast<std::size_t>(e.b)]));
-        EXPECT_DOUBLE_EQ(e.length, distance(a.vertices()[static_cast<std::size_t>(e.a)], a.vertices()[static_cast<std::size_t>(e.b)]));
+        EXPECT_TRUE(
+            ws.segmentFree(a.vertices()[static_cast<std::size_t>(e.a)], a.vertices()[static_cast<std::size_t>(e.b)]));
+        EXPECT_DOUBLE_EQ(e.length, distance(a.vertices()[static_cast<std::size_t>(e.a)],
+                                            a.vertices()[static_cast<std::size_t>(e.b)]));
     }
 }
 

@@ -20,7 +20,8 @@ OccupancyGrid gridFromText(const std::vector<std::string>& rowsTopFirst, double 
     std::vector<std::uint8_t> cells(static_cast<std::size_t>(rows * cols));
     for (int i = 0; i < rows; ++i)
         for (int j = 0; j < cols; ++j)
-            cells[static_cast<std::size_t>(i * cols + j)] = rowsTopFirst[static_cast<std::size_t>(rows - 1 - i)][static_cast<std::size_t>(j)] == '#';
+            cells[static_cast<std::size_t>(i * cols + j)] =
+                rowsTopFirst[static_cast<std::size_t>(rows - 1 - i)][static_cast<std::size_t>(j)] == '#';
     return OccupancyGrid(cells, rows, cols, res, origin);
 }
 
@@ -44,13 +45,8 @@ void expectExactCover(const OccupancyGrid& g) {
 }  // namespace
 
 TEST(OccupancyGrid, MergedBlocksCoverOccupiedCellsExactly) {
-    const OccupancyGrid g = gridFromText({"##########",
-                                          "#........#",
-                                          "#..##....#",
-                                          "#..##..#.#",
-                                          "#......#.#",
-                                          "##########"},
-                                         0.5);
+    const OccupancyGrid g =
+        gridFromText({"##########", "#........#", "#..##....#", "#..##..#.#", "#......#.#", "##########"}, 0.5);
     expectExactCover(g);
     // The frame and two blocks need far fewer boxes than the 34 cells.
     EXPECT_LE(g.mergeIntoBlocks().size(), 8u);
@@ -88,7 +84,8 @@ TEST(Workspace, ValidityNearAWall) {
     // A wall x in [5, 5.2) over the full height of a 10 x 10 map.
     Workspace ws({0, 0, 10, 10}, 0.3);
     std::vector<std::uint8_t> cells(100 * 100, 0);
-    for (int i = 0; i < 100; ++i) cells[static_cast<std::size_t>(i * 100 + 50)] = cells[static_cast<std::size_t>(i * 100 + 51)] = 1;
+    for (int i = 0; i < 100; ++i)
+        cells[static_cast<std::size_t>(i * 100 + 50)] = cells[static_cast<std::size_t>(i * 100 + 51)] = 1;
     EXPECT_EQ(ws.addOccupancyGrid(OccupancyGrid(cells, 100, 100, 0.1, {0, 0})), 1u);
     EXPECT_TRUE(ws.isValid({4.69, 5}));
     EXPECT_FALSE(ws.isValid({4.71, 5}));
