@@ -478,7 +478,11 @@ def test_robot_key_given_twice_is_an_error(tmp_path):
         ),
         (
             ["export", "x.mission", "--gen", "5"],
-            "unknown option '--gen'; did you mean '--generations'?",
+            "unknown option '--gen'; did you mean '--generations' or '--genome-length'?",
+        ),
+        (
+            ["plan", "x.mission", "--genom", "5"],
+            "unknown option '--genom'; did you mean '--genome-length'?",
         ),
         (["slove", "x.json"], "unknown command 'slove'; did you mean 'solve'?"),
         (["solve", "x.json", "--solver", "exakt"], "did you mean 'exact'?"),

@@ -6,6 +6,9 @@ import argparse
 import math
 import re
 import sys
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
 
 from ..problem import Problem
 
@@ -106,9 +109,12 @@ class Parser(argparse.ArgumentParser):
         options = [o for o in self._option_string_actions if o.startswith("--") or not long]
         bare = {o.lstrip("-"): o for o in options}
         guess = closest(name.lstrip("-"), list(bare))
-        if guess is None:  # a unique prefix (flags are not abbreviated: say which one)
-            prefixed = [o for o in options if o.startswith(name) and long]
-            guess = prefixed[0].lstrip("-") if len(prefixed) == 1 else None
+        if guess is None:  # a prefix (flags are not abbreviated: say which ones)
+            prefixed = sorted(o for o in options if o.startswith(name) and long)
+            if len(prefixed) == 1:
+                guess = prefixed[0].lstrip("-")
+            elif 1 < len(prefixed) <= 4:
+                return "; did you mean " + " or ".join(f"'{o}'" for o in prefixed) + "?"
         if guess is None:
             return f" (see {self.prog} --help)"
         return f"; did you mean '{bare[guess]}'?"
@@ -162,6 +168,92 @@ def read_config(args: argparse.Namespace, input_path: str | None):
     config = load_config(args.config, input_path, discover=not getattr(args, "no_config", True))
     args.settings = config
     return config
+
+
+@dataclass(frozen=True)
+class SolverOption:
+    """One solver option of the command line: ``keyword`` (solve()'s keyword
+    argument and the settings file's ``[solver]`` key), its ``flag``, how
+    the value is read (``kind``: :func:`integer`, :func:`number`, or None
+    with ``choices``), and its help."""
+
+    keyword: str
+    flag: str
+    kind: Callable[[str], Any] | None
+    help: str
+    metavar: str | None = None
+    choices: tuple[str, ...] | None = None
+
+
+# Every solver option, declared once: solve, plan and export take all of them
+# (missionplan-cli the same flags, onto the core's SolveOptions, so the same
+# flags give the same plan).
+SOLVER_OPTIONS = (
+    SolverOption(
+        "solver",
+        "--solver",
+        None,
+        "solver (default: auto, the exact solver when its state space fits the time limit "
+        "or a default budget, else ga)",
+        choices=("auto", "ga", "exact", "ucs"),
+    ),
+    SolverOption("seed", "--seed", integer, "random seed, an integer >= 0 (default: 1)"),
+    SolverOption(
+        "time_limit", "--time-limit", number, "time limit in seconds (default: none)", "S"
+    ),
+    SolverOption(
+        "generations", "--generations", integer, "generations (ga; default: the preset's)", "N"
+    ),
+    SolverOption(
+        "population",
+        "--population",
+        integer,
+        "population size (ga; default: the preset's; 1 = local search alone)",
+        "N",
+    ),
+    SolverOption(
+        "preset", "--preset", None, "GA preset (default: default)", choices=("default", "paper")
+    ),
+    SolverOption(
+        "genome_length",
+        "--genome-length",
+        integer,
+        "genome length (ga; 0 or default: the number of distinct sites the mission names)",
+        "N",
+    ),
+    SolverOption(
+        "no_improvement",
+        "--no-improvement",
+        integer,
+        "stop after N generations without improvement (ga)",
+        "N",
+    ),
+    SolverOption(
+        "max_states", "--max-states", integer, "give up after storing N states (exact, ucs)", "N"
+    ),
+    SolverOption(
+        "threads",
+        "--threads",
+        integer,
+        "parallel islands of the default GA (same seed and thread count: same plan)",
+        "N",
+    ),
+)
+# solve()'s keyword argument -> its flag (for messages in the caller's words).
+SOLVER_FLAGS = {o.keyword: o.flag for o in SOLVER_OPTIONS}
+
+
+def add_solver_flags(p: argparse.ArgumentParser) -> None:
+    """Every solver option as a flag (see :data:`SOLVER_OPTIONS`)."""
+    for o in SOLVER_OPTIONS:
+        extra: dict[str, Any] = {"help": o.help}
+        if o.kind is not None:
+            extra["type"] = o.kind
+        if o.metavar is not None:
+            extra["metavar"] = o.metavar
+        if o.choices is not None:
+            extra["choices"] = list(o.choices)
+        p.add_argument(o.flag, dest=o.keyword, **extra)
 
 
 def resolve_solver(args: argparse.Namespace, config, flags: dict[str, str]) -> dict:

@@ -12,9 +12,9 @@ from ..errors import InputError
 from ..export import FORMATS, NAV2_LAYOUTS, export, export_text
 from ..export.files import check_writable, write_text
 from ..export.vda5050 import DEFAULT_VERSION, VERSIONS
-from .common import EXIT_OK, add_config_flags
+from .common import EXIT_OK, add_config_flags, add_solver_flags
 from .outputs import Output, check_outputs, write_stdout
-from .plan import add_roadmap_flags, add_solver_flags, make_planner, solve_planner
+from .plan import add_roadmap_flags, make_planner, solve_planner
 
 # Option names of the Python exports -> the flags that set them.
 _FLAGS = {

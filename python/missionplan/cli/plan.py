@@ -16,9 +16,10 @@ from ..scenario import load_scenario
 from .common import (
     EXIT_INTERRUPTED,
     EXIT_OK,
+    SOLVER_FLAGS,
     add_config_flags,
+    add_solver_flags,
     integer,
-    number,
     read_config,
     resolve_solver,
     solver_input_error,
@@ -27,7 +28,6 @@ from .common import (
 from .interrupt import InterruptGuard
 from .outputs import Output, check_outputs, replace_atomically, write_stdout
 from .progress import ProgressLine
-from .solve import _ARG_TO_FLAG  # the solve command's flag names, shared
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -45,49 +45,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print the result JSON alone on stdout")
     add_config_flags(p)
     p.set_defaults(run=run)
-
-
-# The solver flags of plan and export: solve()'s keyword argument -> attribute.
-SOLVER_FLAGS = {
-    k: k
-    for k in (
-        "solver",
-        "seed",
-        "time_limit",
-        "generations",
-        "population",
-        "preset",
-        "no_improvement",
-        "max_states",
-    )
-}
-
-
-def add_solver_flags(p: argparse.ArgumentParser) -> None:
-    p.add_argument(
-        "--solver",
-        choices=["auto", "ga", "exact", "ucs"],
-        help="solver (default: auto: exact when it fits the time, else the GA)",
-    )
-    p.add_argument("--seed", type=integer, help="the solver's random seed (default: 1)")
-    p.add_argument("--time-limit", type=number, metavar="S", help="solver time limit in seconds")
-    p.add_argument("--generations", type=integer, metavar="N", help="generations (ga)")
-    p.add_argument(
-        "--population",
-        type=integer,
-        metavar="N",
-        help="population size (ga; 1 = local search alone)",
-    )
-    p.add_argument("--preset", choices=["default", "paper"], help="GA preset (default: default)")
-    p.add_argument(
-        "--no-improvement",
-        type=integer,
-        metavar="N",
-        help="stop after N generations without improvement (ga)",
-    )
-    p.add_argument(
-        "--max-states", type=integer, metavar="N", help="give up after N states (exact, ucs)"
-    )
 
 
 def add_roadmap_flags(p: argparse.ArgumentParser) -> None:
@@ -183,13 +140,13 @@ def run(args: argparse.Namespace) -> int:
 def solve_planner(planner: ScenarioPlanner, args: argparse.Namespace) -> PlannedMission:
     """Solves with the solver flags (see :func:`add_solver_flags`), showing
     progress on a terminal; warns when interrupted."""
-    kwargs = resolve_solver(args, args.settings, SOLVER_FLAGS)
+    kwargs = resolve_solver(args, args.settings, {k: k for k in SOLVER_FLAGS})
     display = ProgressLine(args.solver)
     try:
         planned = planner.plan(**kwargs, progress=display if display.enabled else None)
     except InputError as e:
-        if e.field in _ARG_TO_FLAG:
-            raise solver_input_error(e, args, _ARG_TO_FLAG) from None
+        if e.field in SOLVER_FLAGS:
+            raise solver_input_error(e, args, SOLVER_FLAGS) from None
         raise
     finally:
         display.clear()
