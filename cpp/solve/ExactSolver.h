@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "problem/Problem.h"
-#include "solve/GeneticAlgorithm.h"
 #include "solve/Result.h"
 
 namespace missionplan {

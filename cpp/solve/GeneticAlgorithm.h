@@ -12,10 +12,6 @@
 
 namespace missionplan {
 
-/// Called once per generation; return false to stop the run (the best plan so
-/// far is returned, with Result::interrupted set).
-using ProgressCallback = std::function<bool(const Progress&)>;
-
 /// GA parameters. validate() throws InputError naming the bad field. The
 /// member defaults are the default preset (GaParams::defaults()); the rates,
 /// elite count, local search iterations and repeats apply to the genome GA

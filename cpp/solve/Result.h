@@ -2,6 +2,7 @@
 // What a solver returns.
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -17,6 +18,11 @@ struct Progress {
     double elapsed = 0.0;                                       ///< seconds since the start of the solve
     std::uint64_t evaluations = 0;                              ///< plan evaluations (GA) or states expanded (exact)
 };
+
+/// Every solver calls it as it goes (once per GA generation, every so many
+/// states of the exact searches); return false to stop the run (the best
+/// plan so far is returned, with Result::interrupted set).
+using ProgressCallback = std::function<bool(const Progress&)>;
 
 struct Result {
     std::string solver;                                     ///< "ga", "exact" or "ucs"
