@@ -170,8 +170,8 @@ class Config:
             return cfg
         for k in loose:
             home = [s for s in SECTIONS if k in _keys(s) or (s == "simulation" and k in sim_fields)]
-            names = [f"[{h}]" for h in home]
-            names = ", ".join(names[:-1]) + " or " + names[-1] if len(names) > 1 else "".join(names)
+            homes = [f"[{h}]" for h in home]
+            names = ", ".join(homes[:-1]) + " or " + homes[-1] if len(homes) > 1 else "".join(homes)
             every = sorted({key for s in SECTIONS for key in _keys(s)})
             where = f"; put it in {names}" if home else _did_you_mean(k, every)
             raise cfg._error(None, k, f"a setting outside any section{where}")

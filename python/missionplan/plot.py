@@ -319,7 +319,7 @@ START_LABEL = {
     "zorder": 9,
     "bbox": {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.75},
 }
-_START = {
+_START: dict[str, Any] = {
     "marker": "*",
     "s": 160,
     "color": START,

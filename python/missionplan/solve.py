@@ -79,7 +79,7 @@ def _options(
             raise InputError.of(
                 "time_limit", f"must be a number of seconds, got {type(time_limit).__name__}"
             )
-        if not (time_limit > 0) or math.isinf(time_limit):
+        if not (float(time_limit) > 0) or math.isinf(time_limit):
             raise InputError.of("time_limit", "must be a positive, finite number of seconds")
         o.time_limit = float(time_limit)
     if generations is not None:

@@ -17,6 +17,7 @@ import sys
 import threading
 import time
 from types import FrameType
+from typing import Any
 
 from .common import EXIT_INTERRUPTED
 
@@ -30,7 +31,7 @@ class InterruptGuard:
 
     def __init__(self) -> None:
         self.first: float | None = None
-        self._old = None
+        self._old: Any = None  # the handler before ours
         self._active = False
 
     @property
