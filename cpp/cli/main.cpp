@@ -7,8 +7,11 @@
 // 1 an internal error, 130 stopped by Ctrl-C (the best plan so far is
 // printed first, marked "interrupted": true; the same as `missionplan`).
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -16,6 +19,46 @@
 #include "cli/SolveCommand.h"
 #include "cli/VerifyCommand.h"
 #include "common/Error.h"
+#include "common/Suggest.h"
+
+namespace {
+
+/// "unknown command 'slove'; did you mean 'solve'?" or "unknown option
+/// '--time-limt'; did you mean '--time-limit'?" for the first argument that
+/// names no command or no flag of the command given; "" when every name is
+/// known (the error is about something else: a value, a missing argument).
+std::string unknownNameHint(CLI::App& app, int argc, char** argv) {
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+        commands.push_back(sub->get_name());
+    if (argc < 2) return "";
+    const std::string first = argv[1];
+    if (first.empty() || first[0] == '-') return "";
+    CLI::App* cmd = nullptr;
+    for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+        if (sub->get_name() == first) cmd = sub;
+    if (cmd == nullptr) {
+        std::string all;
+        for (const auto& c : commands) all += (all.empty() ? "" : ", ") + c;
+        return "unknown command '" + first + "'" + missionplan::didYouMean(first, commands) + " (commands: " + all +
+               ")";
+    }
+    std::vector<std::string> flags;
+    for (const CLI::Option* opt : cmd->get_options())
+        for (const std::string& name : opt->get_lnames()) flags.push_back("--" + name);
+    for (int i = 2; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (arg == "--") break;
+        if (arg.rfind("--", 0) != 0 || arg.size() < 3) continue;
+        arg = arg.substr(0, arg.find('='));
+        if (std::find(flags.begin(), flags.end(), arg) != flags.end()) continue;
+        return "unknown option '" + arg + "'" + missionplan::didYouMean(arg, flags) + " (see missionplan-cli " + first +
+               " --help)";
+    }
+    return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace missionplan::cli;
@@ -28,6 +71,12 @@ int main(int argc, char** argv) {
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError& e) {
+            // An unknown command or flag: say which one was meant (the rule of
+            // common/Suggest.h, as `missionplan` does).
+            if (const std::string hint = unknownNameHint(app, argc, argv); !hint.empty()) {
+                printError(hint);
+                return kExitBadInput;
+            }
             // CLI11's own codes (105, 106, 109, ...) all mean "bad input" here.
             return app.exit(e) == 0 ? kExitOk : kExitBadInput;
         }

@@ -38,6 +38,14 @@ if(TARGET missionplan-cli)
   missionplan_cli_test(cli_version 0 "--version" "-DEXPECT_STDOUT=^missionplan-cli [0-9]")
   missionplan_cli_test(cli_warning 0 "solve|${cli_data}/cli_warning.json|--solver|exact"
     "-DEXPECT_STDERR=^missionplan-cli: warning: mission: column " "-DEXPECT_STDOUT=\"valid\": true")
+  # A misspelt flag or command: exit 2 and the name it meant (common/Suggest.h;
+  # "." stands for the ";" a CMake list cannot hold).
+  missionplan_cli_test(cli_flag_suggestion 2 "solve|${cli_data}/cli_small.json|--time-limt|3"
+    "-DEXPECT_STDERR=^missionplan-cli: error: unknown option '--time-limt'. did you mean '--time-limit'\\?")
+  missionplan_cli_test(cli_flag_suggestion_equals 2 "solve|${cli_data}/cli_small.json|--sed=3"
+    "-DEXPECT_STDERR=unknown option '--sed'. did you mean '--seed'\\?")
+  missionplan_cli_test(cli_command_suggestion 2 "slove|${cli_data}/cli_small.json"
+    "-DEXPECT_STDERR=^missionplan-cli: error: unknown command 'slove'. did you mean 'solve'\\?")
   missionplan_cli_test(cli_bad_cost 2 "solve|${cli_data}/cli_bad_cost.json"
     "-DEXPECT_STDERR=^missionplan-cli: error: [^\n]*cli_bad_cost.json: costs\\[2\\]\\[1\\]: cost must be >= 0")
   missionplan_cli_test(cli_syntax_error 2 "solve|${cli_data}/io_syntax_error.json"
