@@ -195,7 +195,8 @@ def test_ctrl_c_prints_the_metrics_so_far_and_exits_130(scenario_file, tmp_path)
     import time
 
     env = dict(os.environ, MISSIONPLAN_CACHE_DIR=str(tmp_path / "c"))
-    # A crawling robot: the run lasts minutes unless interrupted.
+    # A crawling robot and a time limit of 10^6 steps: the run lasts minutes
+    # unless interrupted (the default limit, 5,774 s here, took only 4 s).
     cmd = [
         sys.executable,
         "-m",
@@ -206,6 +207,8 @@ def test_ctrl_c_prints_the_metrics_so_far_and_exits_130(scenario_file, tmp_path)
         "2",
         "--max-speed",
         "0.01",
+        "--max-time",
+        "100000",
         "--log",
         str(tmp_path / "run.csv"),
     ]
