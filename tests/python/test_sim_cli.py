@@ -212,10 +212,17 @@ def test_ctrl_c_prints_the_metrics_so_far_and_exits_130(scenario_file, tmp_path)
         "--log",
         str(tmp_path / "run.csv"),
     ]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-    time.sleep(4.0)
-    proc.send_signal(signal.SIGINT)
-    out, err = proc.communicate(timeout=60)
+    with subprocess.Popen(
+        cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env
+    ) as proc:
+        time.sleep(4.0)
+        proc.send_signal(signal.SIGINT)
+        try:
+            out, err = proc.communicate(timeout=60)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            out, err = proc.communicate()
+            raise AssertionError(f"still running 60 s after Ctrl-C: {out} {err}") from None
     assert proc.returncode == 130, (out, err)
     assert "Result: FAILED (interrupted (Ctrl-C))" in out
     assert "Traceback" not in err

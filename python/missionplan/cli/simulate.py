@@ -26,6 +26,7 @@ from .common import (
     solver_input_error,
     warn,
 )
+from .interrupt import InterruptGuard
 from .outputs import Output, check_outputs, write_stdout
 from .plan import add_roadmap_flags, scenario_inputs
 
@@ -210,6 +211,14 @@ def _check_pictures(args: argparse.Namespace) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    # Ctrl-C as for plan and solve: the first stops the run (the metrics so
+    # far are printed), also where SIGINT was ignored at start (a job started
+    # in the background by a script); another within a second is ignored.
+    with InterruptGuard():
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
     from ..scenario import load_scenario
     from ..sim import simulate
 
