@@ -280,3 +280,45 @@ def test_bench_navigation_rows_and_summary(tmp_path, capsys):
     assert main(["bench", "navigation", "--scenarios", "nope"]) == 2
     assert main(["bench", "navigation", "--set", "predict_time=-1"]) == 2
     assert "--set predict_time: must be >= 0" in capsys.readouterr().err
+
+
+def test_bench_navigation_ctrl_c_keeps_the_finished_runs(tmp_path, monkeypatch, capsys):
+    """Ctrl-C during the sweep: the runs that finished are written and
+    summarised (the header says how many of how many), none counted as a
+    failure, and the command exits 130."""
+    import csv
+
+    from missionplan.bench import navigation
+    from missionplan.cli.main import main
+
+    real = navigation.run_job
+    calls = []
+
+    def run_job(job):
+        calls.append(job)
+        if len(calls) == 3:
+            raise KeyboardInterrupt  # as Ctrl-C does, inside the third run
+        return real(job)
+
+    monkeypatch.setattr(navigation, "run_job", run_job)
+    args = [
+        "bench",
+        "navigation",
+        "--scenarios",
+        "office8",
+        "--people",
+        "3",
+        "--seeds",
+        "4",
+        "--models",
+        "social-force",
+        "--out",
+        str(tmp_path),
+    ]
+    assert main(args) == 130
+    out = capsys.readouterr().out
+    assert "interrupted by Ctrl-C: 2 of 4 runs" in out and "Targets (issue 10):" in out
+    with open(tmp_path / "navigation.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [r["seed"] for r in rows] == ["1", "2"] and all(r["success"] == "True" for r in rows)
+    assert "2 of 4 runs" in (tmp_path / "navigation.md").read_text()

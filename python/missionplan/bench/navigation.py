@@ -108,6 +108,8 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
     t0 = time.perf_counter()
     m = simulate(planned.scenario, cfg, planned=planned, baseline=False).metrics
     wall = time.perf_counter() - t0
+    if m.stop_reason.startswith("interrupted"):
+        raise KeyboardInterrupt  # Ctrl-C: not a failed run (the sweep stops)
     own = m.collisions_by_robot
     towards = m.collisions_robot_moving_towards
     stuck = (not m.success) and "stuck" in m.stop_reason
@@ -208,16 +210,33 @@ def _run_all(job_list: list[dict[str, Any]], opts: Options) -> list[dict[str, An
         with Client(opts.dask_scheduler) as client:
             rows = list(client.gather(client.map(run_job, job_list, pure=False)))
         return rows
-    if opts.workers <= 1:
-        for i, job in enumerate(job_list):
-            rows.append(run_job(job))
-            progress(i, rows[-1])
-        return rows
-    with ProcessPoolExecutor(max_workers=opts.workers) as pool:
-        for i, row in enumerate(pool.map(run_job, job_list)):
-            rows.append(row)
-            progress(i, row)
+    try:
+        if opts.workers <= 1:
+            for i, job in enumerate(job_list):
+                rows.append(run_job(job))
+                progress(i, rows[-1])
+            return rows
+        with ProcessPoolExecutor(max_workers=opts.workers) as pool:
+            try:
+                for i, row in enumerate(pool.map(run_job, job_list)):
+                    rows.append(row)
+                    progress(i, row)
+            except KeyboardInterrupt:
+                pool.shutdown(wait=True, cancel_futures=True)
+                raise
+    except KeyboardInterrupt:
+        # Ctrl-C: the runs finished so far are kept (written by run()).
+        raise Interrupted(rows) from None
     return rows
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C during the sweep, with the ``rows`` of the runs that finished."""
+
+    def __init__(self, rows: list[dict[str, Any]]) -> None:
+        super().__init__()
+        self.rows = rows
+        self.report = ""  # the summary of those rows, set by run()
 
 
 def _median(xs: list[float]) -> float:
@@ -389,20 +408,31 @@ def run(
         f"{', '.join(map(str, people))} x {n_seeds} seeds x {len(models)} models)",
     )
     t0 = time.perf_counter()
-    rows = _run_all(job_list, opts)
+    interrupted = None
+    try:
+        rows = _run_all(job_list, opts)
+    except Interrupted as e:
+        rows, interrupted = e.rows, e
     text = summarise(rows)
     settings = "".join(f", {k} = {v!r}" for k, v in (config or {}).items())
+    stopped = (
+        f" (interrupted by Ctrl-C: {len(rows)} of {len(job_list)} runs)" if interrupted else ""
+    )
     header = (
         f"missionplan bench navigation ({'quick' if opts.quick else 'full'}{settings}), "
-        f"{len(rows)} runs in {time.perf_counter() - t0:.0f} s; {machine()}\n\n"
+        f"{len(rows)} runs in {time.perf_counter() - t0:.0f} s{stopped}; {machine()}\n\n"
     )
     write_csv(opts.out / "navigation.csv", rows)
     (opts.out / "navigation.md").write_text(header + text)
-    png = plot(rows, opts.images / "bench_navigation.png")
-    return (
+    png = plot(rows, opts.images / "bench_navigation.png") if rows else None
+    report = (
         header
         + text
         + f"\nWrote {opts.out / 'navigation.csv'}, {opts.out / 'navigation.md'}"
         + (f", {png}" if png else "")
         + "\n"
     )
+    if interrupted is not None:
+        interrupted.report = report
+        raise interrupted
+    return report

@@ -9,7 +9,7 @@ import math
 from pathlib import Path
 
 from ..errors import InputError
-from .common import EXIT_OK, add_config_flags
+from .common import EXIT_INTERRUPTED, EXIT_OK, add_config_flags
 from .outputs import write_stdout
 
 NAMES = ("convergence", "runtime", "deviation", "exact", "public", "deap", "navigation")
@@ -191,9 +191,13 @@ def run(args: argparse.Namespace) -> int:
         except InputError as e:
             raise e.with_field(f"--set {e.field}") from None
         config = {**settings, **config}
-        write_stdout(
-            navigation.run(opts, scenarios=scen, people=people, models=models, config=config)
-        )
+        try:
+            text = navigation.run(opts, scenarios=scen, people=people, models=models, config=config)
+        except navigation.Interrupted as e:
+            # The runs that finished are written and summarised; exit 130.
+            write_stdout(e.report)
+            return EXIT_INTERRUPTED
+        write_stdout(text)
         return EXIT_OK
     if args.name in ("public", "deap"):
         from ..bench import public
