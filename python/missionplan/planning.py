@@ -571,7 +571,7 @@ class ScenarioPlanner:
         solver: str = "auto",
         seed: int = 1,
         time_limit: float | None = None,
-        progress: Callable[[Any], None] | None = None,
+        progress: Callable[[Any], bool | None] | None = None,
         **solve_kwargs: Any,
     ) -> PlannedMission:
         """Solves the scenario's problem (keyword arguments as for

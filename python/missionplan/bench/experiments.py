@@ -66,7 +66,7 @@ def convergence(opts: Options) -> str:
     # (unchanged paper algorithm); the default preset (a different, stronger
     # search) for reference, over fewer generations (it is far slower per
     # generation).
-    methods = {
+    methods: dict[str, tuple[dict[str, Any], int]] = {
         "ga (paper)": ({"preset": "paper", "population": 150}, generations),
         "local search alone (paper, pop. 1)": ({"preset": "paper", "population": 1}, generations),
         "ga (default preset)": ({"population": 150}, min(generations, 200)),
@@ -87,7 +87,7 @@ def convergence(opts: Options) -> str:
         f"convergence: {len(jobs)} runs, size 100, {shape} missions, {generations} generations",
     )
     rows = _sweep(opts, jobs)
-    best = {}
+    best: dict[Any, Any] = {}
     for r in rows:
         if r["valid"]:
             key = r["problem_seed"]

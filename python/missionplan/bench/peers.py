@@ -73,8 +73,8 @@ def run_peer(
         cost = int(sum(m[tour[k], tour[k + 1]] for k in range(len(tour) - 1)))
         return {"valid": True, "cost": float(cost), "time_s": time.perf_counter() - t0}
     if peer == "ortools":
-        cost = _ortools(inst, m, spec, time_limit)
-        return {"valid": cost is not None, "cost": cost, "time_s": time.perf_counter() - t0}
+        found = _ortools(inst, m, spec, time_limit)
+        return {"valid": found is not None, "cost": found, "time_s": time.perf_counter() - t0}
     raise ValueError(f"peer: unknown peer {peer!r} (expected one of {', '.join(PEERS)})")
 
 
@@ -236,7 +236,7 @@ def solve_mission(peer: str, problem, time_limit: float = 1.0, seed: int = 1) ->
     v = verify(problem, plan)
     return {
         "valid": bool(v.valid),
-        "cost": float(v.cost) if v.valid else None,
+        "cost": float(v.cost) if v.valid and v.cost is not None else None,
         "plan": plan,
         "time_s": elapsed,
         "time_to_best_s": t_best if t_best is not None else elapsed,

@@ -59,9 +59,10 @@ def public(opts: Options, instances=(), budgets=()) -> str:
         row = optima[name]
         path = str(root / row["file"])
         if row["family"] == "tsp":
-            specs = [{"kind": "tsp", "file": path}]
+            specs: list[dict[str, Any]] = [{"kind": "tsp", "file": path}]
         else:
             inst = tsplib.read(path)
+            assert inst.sets is not None  # a GTSPLIB instance has its clusters
             specs = [
                 {"kind": "gtsp", "file": path, "start": s}
                 for s in sorted(inst.sets[tsplib.gtsp_start_cluster(inst)])

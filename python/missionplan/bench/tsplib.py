@@ -31,6 +31,7 @@ import csv
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -227,7 +228,7 @@ def _explicit(inst: Instance) -> np.ndarray:
     # A column-wise upper triangle is a row-wise lower one, and vice versa.
     if not rows:
         upper = not upper
-    pairs = []
+    pairs: list[Any] = []
     for i in range(n):
         js = range(i if diag else i + 1, n) if upper else range(i + 1 if diag else i)
         pairs.extend((i, j) for j in js)
@@ -335,8 +336,9 @@ def tsp_problem(inst: Instance) -> Problem:
 
 def gtsp_start_cluster(inst: Instance) -> int:
     """The index of the smallest cluster (the first of the smallest)."""
-    assert inst.sets is not None
-    return min(range(len(inst.sets)), key=lambda k: len(inst.sets[k]))
+    sets = inst.sets
+    assert sets is not None
+    return min(range(len(sets)), key=lambda k: len(sets[k]))
 
 
 def gtsp_problems(inst: Instance) -> list[tuple[int, Problem]]:

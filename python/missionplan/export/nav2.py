@@ -141,6 +141,7 @@ def read_rviz_waypoints(path: str | os.PathLike[str]) -> list[Pose]:
             raise InputError.of(
                 f"waypoints.{key}", "expected pose: [x, y, z] and orientation: [w, x, y, z]", where
             )
+        assert pos is not None and q is not None  # checked just above
         qw, qx, qy, qz = (float(c) for c in q)
         poses.append(Pose(float(pos[0]), float(pos[1]), yaw_from_quaternion(qx, qy, qz, qw)))
     return poses

@@ -271,8 +271,9 @@ def check_text(text: str, name: str, root: str) -> dict[str, Any]:
     except InputError as e:  # the scenario's errors, or the settings file's
         errors = getattr(e, "errors", [e])
         out["errors"] = [_error(x, block, name) for x in errors]
-        if getattr(e, "more", 0):
-            out["errors"].append({"message": f"... and {e.more} more errors (fix these first)"})
+        more = getattr(e, "more", 0)
+        if more:
+            out["errors"].append({"message": f"... and {more} more errors (fix these first)"})
         out["map"] = _lenient_map(text, name, root)
         return out
     out["warnings"] = [_warning(w, block, name) for w in sc.warnings]
