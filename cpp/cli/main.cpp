@@ -28,15 +28,15 @@ namespace {
 /// names no command or no flag of the command given; "" when every name is
 /// known (the error is about something else: a value, a missing argument).
 std::string unknownNameHint(CLI::App& app, int argc, char** argv) {
-    std::vector<std::string> commands;
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
-        commands.push_back(sub->get_name());
     if (argc < 2) return "";
     const std::string first = argv[1];
     if (first.empty() || first[0] == '-') return "";
+    std::vector<std::string> commands;
     CLI::App* cmd = nullptr;
-    for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        commands.push_back(sub->get_name());
         if (sub->get_name() == first) cmd = sub;
+    }
     if (cmd == nullptr) {
         std::string all;
         for (const auto& c : commands) all += (all.empty() ? "" : ", ") + c;

@@ -59,9 +59,15 @@ class _Record:
         self.agent_pos = np.zeros((rows, agents, 2))
         self.done_counts = np.zeros(rows, dtype=int)
 
+    NAMES = ("traj", "headings", "goals", "scans", "agent_pos", "done_counts")
+
+    def arrays(self) -> tuple[np.ndarray, ...]:
+        """The arrays, in the order of NAMES (they are new after grow())."""
+        return tuple(getattr(self, name) for name in self.NAMES)
+
     def grow(self) -> None:
         rows = min(self.limit, 2 * len(self.traj))
-        for name in ("traj", "headings", "goals", "scans", "agent_pos", "done_counts"):
+        for name in self.NAMES:
             old = getattr(self, name)
             fill = np.nan if name == "scans" else 0
             new = np.full((rows, *old.shape[1:]), fill, dtype=old.dtype)
@@ -238,14 +244,7 @@ class Simulation:
                 f"(at most {MAX_RECORD_BYTES / 2**30:.0f} GiB): shorten max_time or raise dt",
             )
         rec = _Record(min(n_steps + 1, 4096), n_steps + 1, len(agents), cfg.num_rays)
-        traj, headings, goals, scans, agent_pos, done_counts = (
-            rec.traj,
-            rec.headings,
-            rec.goals,
-            rec.scans,
-            rec.agent_pos,
-            rec.done_counts,
-        )
+        traj, headings, goals, scans, agent_pos, done_counts = rec.arrays()
         states: list[str] = ["driving"]
         log: list[dict[str, Any]] = []
         guides: list[tuple[float, list[Leg]]] = [(0.0, list(self.legs))]
@@ -367,14 +366,7 @@ class Simulation:
                 event = self._keepouts(t, dt, entries, inside_now, event)
                 if k >= len(traj):
                     rec.grow()
-                    traj, headings, goals, scans, agent_pos, done_counts = (
-                        rec.traj,
-                        rec.headings,
-                        rec.goals,
-                        rec.scans,
-                        rec.agent_pos,
-                        rec.done_counts,
-                    )
+                    traj, headings, goals, scans, agent_pos, done_counts = rec.arrays()
                 traj[k] = (t, robot.x, robot.y, robot.theta, robot.v, robot.w)
                 headings[k] = cmd.heading
                 goals[k] = cmd.goal

@@ -419,9 +419,8 @@ class Agents:
             )
         self.intent_vel = (self.pos - before) / dt
         self._solid(np.asarray(robot_xy, dtype=float), robot_radius)
-        self._robot_xy, self._robot_radius = np.asarray(robot_xy, dtype=float), robot_radius
         self.vel = (self.pos - before) / dt
-        self._unstick(t, moving)
+        self._unstick(t, moving, np.asarray(robot_xy, dtype=float), robot_radius)
 
     def _walk(
         self, t: float, dt: float, moving: np.ndarray, robot_xy: Any, robot_radius: float
@@ -612,7 +611,9 @@ class Agents:
             u = rel[touch] / np.maximum(dist[touch], 1e-9)[:, None]
             pos[touch] = robot_xy + u * (r[touch] + robot_radius)[:, None]
 
-    def _unstick(self, t: float, moving: np.ndarray) -> None:
+    def _unstick(
+        self, t: float, moving: np.ndarray, robot_xy: np.ndarray, robot_radius: float
+    ) -> None:
         """A random walker who has not come 0.3 m nearer its waypoint for
         8 s (pressed against others in a doorway, or pushed off its way), or
         has touched the robot for ROBOT_PATIENCE s on end, picks a new goal
@@ -627,8 +628,8 @@ class Agents:
         # as people do.
         # (Within 5 cm counts as still at the robot: someone wedged between it
         # and a wall is pushed off and back at every other step.)
-        rel = self.pos - self._robot_xy
-        gap = np.hypot(rel[:, 0], rel[:, 1]) - self.radius - self._robot_radius
+        rel = self.pos - robot_xy
+        gap = np.hypot(rel[:, 0], rel[:, 1]) - self.radius - robot_radius
         touching = gap < 1e-3
         self.touch_since[gap > 0.05] = np.nan
         self.touch_since[touching & np.isnan(self.touch_since)] = t
@@ -641,7 +642,7 @@ class Agents:
                 self.at_dest[i] = self.to_dest[i] = -1
                 # Stuck at the robot: a way that does not go through it.
                 away = (
-                    (*self._robot_xy, self._robot_radius + self.radius[i] - 0.02)
+                    (*robot_xy, robot_radius + self.radius[i] - 0.02)
                     if pressed[i] or gap[i] < 0.05
                     else None
                 )
