@@ -108,6 +108,16 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
         int bestAtom = -1;
         std::size_t bestPos = 0;
         double bestKey = std::numeric_limits<double>::infinity();
+        const bool nearOnly = cand_ != nullptr && rng != nullptr;
+        if (nearOnly) {
+            posHead_.assign(static_cast<std::size_t>(c.numSites()), -1);
+            posNext_.assign(plan.size(), -1);
+            for (std::size_t q = plan.size(); q-- > 0;) {
+                int& head = posHead_[static_cast<std::size_t>(plan[q])];
+                posNext_[q] = head;
+                head = static_cast<int>(q);
+            }
+        }
         for (int pass = 0; pass < 2 && bestAtom < 0; ++pass) {
             // First only atoms that help; if none does (an odd formula), any
             // atom after which the task can still hold.
@@ -118,15 +128,30 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
                 if ((!mono || pass == 1) && !stillPossible(t, a)) continue;
                 double best = std::numeric_limits<double>::infinity();
                 std::size_t pos = b;
-                if (tick(deadline, hi - b + 1)) return false;
-                for (std::size_t q = rng ? b : hi; q <= hi; ++q) {
+                const auto consider = [&](std::size_t q) {
                     const int prev = q == 0 ? -1 : plan[q - 1];
                     double d = c.leg(prev, site);
                     if (q < plan.size()) d += c.at(site, plan[q]) - c.leg(prev, plan[q]);
-                    if (d < best) {
+                    if (d < best || (d == best && q < pos)) {
                         best = d;
                         pos = q;
                     }
+                };
+                if (nearOnly) {
+                    if (tick(deadline, 2 * static_cast<std::uint64_t>(cand_->k()) + 2)) return false;
+                    consider(b);
+                    consider(hi);
+                    const int* near = cand_->of(site);
+                    for (int z = 0; z < cand_->count(site); ++z)
+                        for (int j = posHead_[static_cast<std::size_t>(near[z])]; j >= 0;
+                             j = posNext_[static_cast<std::size_t>(j)]) {
+                            const std::size_t J = static_cast<std::size_t>(j);
+                            if (J >= b && J <= hi) consider(J);
+                            if (J + 1 >= b && J + 1 <= hi) consider(J + 1);
+                        }
+                } else {
+                    if (tick(deadline, hi - b + 1)) return false;
+                    for (std::size_t q = rng ? b : hi; q <= hi; ++q) consider(q);
                 }
                 const double key = noise > 0.0 ? best * (1.0 + noise * rng->uniform()) : best;
                 if (key < bestKey) {

@@ -11,6 +11,7 @@
 #include "common/CostMatrix.h"
 #include "mission/Mission.h"
 #include "mission/TaskCircuit.h"
+#include "solve/Candidates.h"
 #include "solve/Deadline.h"
 #include "solve/Rng.h"
 
@@ -49,6 +50,12 @@ public:
 
     std::uint64_t insertions() const noexcept { return insertions_; }
 
+    /// On large missions: a site is tried only at the segment's ends and
+    /// next to its candidate neighbours (not at every position), so an
+    /// insertion costs O(k) per site instead of O(plan length). The lists
+    /// must outlive this object; nullptr (the default) tries every position.
+    void useCandidates(const CandidateLists* candidates) noexcept { cand_ = candidates; }
+
 private:
     /// Reads the plan; returns the first unfinished task (numTasks() when
     /// valid, after trimming), with `segmentStart_` and circuit_ left on its
@@ -65,6 +72,8 @@ private:
     std::size_t segmentStart_ = 0;
     std::uint64_t insertions_ = 0;
     mutable std::vector<std::uint8_t> seenScratch_;
+    const CandidateLists* cand_ = nullptr;
+    std::vector<int> posHead_, posNext_;  // positions of each site (with cand_)
 };
 
 }  // namespace missionplan

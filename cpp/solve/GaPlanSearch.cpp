@@ -27,6 +27,7 @@ GaPlanSearch::GaPlanSearch(const Problem& problem, const GaParams& params, std::
       construction_(problem.mission(), problem.costs()),
       localSearch_(problem.mission(), problem.costs()) {
     for (const Task& t : problem.mission().tasks()) segmentTasks_ += !t.trueOnEmpty();
+    construction_.useCandidates(localSearch_.candidates());
 }
 
 void GaPlanSearch::evaluate(PlanIndividual& ind) {
@@ -141,8 +142,16 @@ void GaPlanSearch::crossover(const PlanIndividual& a, const PlanIndividual& b, s
 bool GaPlanSearch::doubleBridge(std::vector<int>& plan) {
     const std::size_t L = plan.size();
     if (L < 8) return false;
+    // On large missions the three cuts lie within a window of kBridgeWindow
+    // visits (a local double bridge, as for iterated 3-opt and LK on large
+    // tours: a kick across the whole plan is mostly undone or wasted).
     std::size_t c[3];
-    for (std::size_t& x : c) x = 1 + rng_.below(L - 1);
+    if (localSearch_.large() && L > kBridgeWindow) {
+        const std::size_t base = rng_.below(L - kBridgeWindow + 1);
+        for (std::size_t& x : c) x = base + 1 + rng_.below(kBridgeWindow - 1);
+    } else {
+        for (std::size_t& x : c) x = 1 + rng_.below(L - 1);
+    }
     std::sort(c, c + 3);
     if (c[0] == c[1] || c[1] == c[2]) return false;
     std::vector<int> out;
@@ -166,8 +175,12 @@ void GaPlanSearch::ruinAndRecreate(std::vector<int>& plan) {
     if (L == 0) return;
     construction_.owners(plan, owner_);
     // Mostly small ruins (a few sites); one in five up to half the plan.
-    const std::size_t small = std::min<std::size_t>(L, 3 + L / 8);
-    const std::size_t maxRuin = rng_.uniform() < 0.2 ? std::max<std::size_t>(small, L / 2) : small;
+    // On large missions ruins stay local and small (kLargeRuin at most, a
+    // few times that now and then): the search then repairs them in O(ruin).
+    const bool large = localSearch_.large();
+    const std::size_t small = std::min<std::size_t>(L, 3 + std::min(L / 8, large ? kLargeRuin : L));
+    const std::size_t big = large ? std::min(L / 2, 3 * kLargeRuin) : L / 2;
+    const std::size_t maxRuin = rng_.uniform() < 0.2 ? std::max<std::size_t>(small, big) : small;
     const std::size_t k = 1 + rng_.below(std::max<std::size_t>(maxRuin, 1));
     removed_.assign(L, 0);
     const std::uint64_t kind = rng_.below(3);
@@ -246,7 +259,7 @@ bool GaPlanSearch::generation() {
             child_.plan = cur.plan;
         if (!(rng_.uniform() < 0.25 && doubleBridge(child_.plan))) ruinAndRecreate(child_.plan);
         evaluate(child_);
-        if (child_.valid) localSearch_.improve(child_.plan, child_.cost, deadline_);
+        if (child_.valid) localSearch_.improve(child_.plan, child_.cost, deadline_, cur.plan);
         const double tol = 1e-10 * (1.0 + std::abs(cur.cost));
         if (child_.valid && child_.cost < cur.cost - tol) {
             cur.plan.swap(child_.plan);

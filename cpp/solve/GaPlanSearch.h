@@ -60,6 +60,8 @@ public:
     }
 
 private:
+    static constexpr std::size_t kBridgeWindow = 50;
+    static constexpr std::size_t kLargeRuin = 30;
     /// Fills in validity, cost and tasks completed (trimming a valid plan).
     void evaluate(PlanIndividual& ind);
     void build(PlanIndividual& ind, double noise);

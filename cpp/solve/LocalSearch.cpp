@@ -39,6 +39,13 @@ LocalSearch::LocalSearch(const Mission& mission, const CostMatrix& costs)
                 }
         }
     if (!metric_) via_.assign(static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n) * kVias, -2);
+    if (n >= kLargeSites) {
+        std::vector<std::uint8_t> avoided(static_cast<std::size_t>(n), 0);
+        for (int q = 0; q < n; ++q) avoided[static_cast<std::size_t>(q)] = mission.isAvoided(q) ? 1 : 0;
+        cand_ = std::make_unique<CandidateLists>(costs, kCandidates, avoided);
+        queue_.assign(static_cast<std::size_t>(n), 0);
+        queued_.assign(static_cast<std::size_t>(n), 0);
+    }
 }
 
 const int* LocalSearch::vias(int from, int to) {
@@ -71,6 +78,8 @@ const int* LocalSearch::vias(int from, int to) {
 
 bool LocalSearch::accept(std::size_t first, long last, bool freeMove) {
     ++evaluations_;
+    const int pending = pending_;
+    pending_ = 0;
     double cost = 0.0;
     std::size_t length = 0;
     if (!prefix_.verify(buf_.data(), buf_.size(), first, last, cost, length)) return false;
@@ -79,7 +88,17 @@ bool LocalSearch::accept(std::size_t first, long last, bool freeMove) {
     plan_->swap(buf_);
     cost_ = std::min(cost_, cost);
     markSegments();
+    // The ends of the changed edges are looked at again (large missions).
+    if (cand_)
+        for (int q = 0; q < pending; ++q) push(pend_[q]);
     return true;
+}
+
+void LocalSearch::push(int site) {
+    const std::size_t s = static_cast<std::size_t>(site);
+    if (queued_[s]) return;
+    queued_[s] = 1;
+    queue_[(queueHead_ + queueSize_++) % queue_.size()] = site;
 }
 
 void LocalSearch::markSegments() {
@@ -103,6 +122,33 @@ void LocalSearch::markSegments() {
             inSegment_[q] = 1;
         }
     }
+    if (!cand_) return;
+    posHead_.assign(n, -1);
+    posNext_.assign(plan.size(), -1);
+    for (std::size_t q = plan.size(); q-- > 0;) {
+        int& head = posHead_[static_cast<std::size_t>(plan[q])];
+        posNext_[q] = head;
+        head = static_cast<int>(q);
+    }
+    fwd_.assign(plan.size(), 0.0);
+    rev_.assign(plan.size(), 0.0);
+    for (std::size_t q = 1; q < plan.size(); ++q) {
+        fwd_[q] = fwd_[q - 1] + leg(plan[q - 1], plan[q]);
+        rev_[q] = rev_[q - 1] + leg(plan[q], plan[q - 1]);
+    }
+}
+
+bool LocalSearch::improve(std::vector<int>& plan, double& cost, Deadline* deadline,
+                          const std::vector<int>& reference) {
+    if (!cand_) return improve(plan, cost, deadline);
+    plan_ = &plan;
+    cost_ = cost;
+    tolerance_ = 1e-10 * (1.0 + std::abs(cost));
+    markSegments();
+    const bool changed = improveQueued(&reference, deadline);
+    cost = cost_;
+    plan_ = nullptr;
+    return changed;
 }
 
 bool LocalSearch::improve(std::vector<int>& plan, double& cost, Deadline* deadline) {
@@ -110,6 +156,12 @@ bool LocalSearch::improve(std::vector<int>& plan, double& cost, Deadline* deadli
     cost_ = cost;
     tolerance_ = 1e-10 * (1.0 + std::abs(cost));
     markSegments();
+    if (cand_) {
+        const bool changed = improveQueued(nullptr, deadline);
+        cost = cost_;
+        plan_ = nullptr;
+        return changed;
+    }
     bool changed = false;
     // The moves at one position cost O(plan length) deltas; so does a kept move.
     const auto work = [&] { return static_cast<std::uint64_t>(plan_->size()) + 1; };
@@ -139,6 +191,8 @@ bool LocalSearch::deleteAt(std::size_t i) {
     // A free delete (delta 0, a repeated site) is taken too when it stays valid.
     buf_.assign(p.begin(), p.end());
     buf_.erase(buf_.begin() + static_cast<std::ptrdiff_t>(i));
+    pend(prev);
+    pend(p[i + 1]);
     return accept(i, static_cast<long>(i) - 1, true);
 }
 
@@ -157,6 +211,9 @@ bool LocalSearch::replaceAt(std::size_t i) {
         if (!better(delta)) continue;
         buf_.assign(p.begin(), p.end());
         buf_[i] = s;
+        pend(prev);
+        pend(s);
+        if (hasNext) pend(p[i + 1]);
         if (accept(i, static_cast<long>(i))) return true;
     }
     return false;
@@ -169,9 +226,54 @@ bool LocalSearch::insertAt(std::size_t i) {
     for (int q = 0; q < kVias && v[q] >= 0; ++q) {
         buf_.assign(p.begin(), p.end());
         buf_.insert(buf_.begin() + static_cast<std::ptrdiff_t>(i), v[q]);
+        pend(prev);
+        pend(v[q]);
+        pend(p[i]);
         if (accept(i, static_cast<long>(i))) return true;
     }
     return false;
+}
+
+void LocalSearch::buildRunMove(std::size_t i, std::size_t len, std::size_t g, bool rev) {
+    const std::vector<int>& p = *plan_;
+    const std::size_t L = p.size(), last = i + len - 1;
+    const auto run = [&] {
+        if (rev)
+            for (std::size_t z = last + 1; z-- > i;) buf_.push_back(p[z]);
+        else
+            for (std::size_t z = i; z <= last; ++z) buf_.push_back(p[z]);
+    };
+    buf_.clear();
+    for (std::size_t q = 0; q < L; ++q) {
+        if (q >= i && q <= last) continue;
+        if (buf_.size() == g) run();
+        buf_.push_back(p[q]);
+    }
+    if (buf_.size() == g) run();
+}
+
+bool LocalSearch::tryRunMove(std::size_t i, std::size_t len, std::size_t g, bool rev, double removeGain, double inner,
+                             double innerRev) {
+    if (g == i) return false;
+    const std::vector<int>& p = *plan_;
+    const std::size_t L = p.size(), last = i + len - 1, R = L - len;
+    // Gap g of the plan without the run: between r[g-1] and r[g].
+    const int a = g == 0 ? -1 : (g - 1 < i ? p[g - 1] : p[g - 1 + len]);
+    const bool hasB = g < R;
+    const int b = hasB ? (g < i ? p[g] : p[g + len]) : -1;
+    const double base = hasB ? leg(a, b) : 0.0;
+    const int first = rev ? p[last] : p[i], end = rev ? p[i] : p[last];
+    const double add = leg(a, first) + (rev ? innerRev : inner) + (hasB ? leg(end, b) : 0.0) - base;
+    if (!better(add - removeGain)) return false;
+    buildRunMove(i, len, g, rev);
+    if (i > 0) pend(p[i - 1]);
+    if (last + 1 < L) pend(p[last + 1]);
+    pend(p[i]);
+    pend(p[last]);
+    pend(a);
+    pend(b);
+    const long lastChanged = static_cast<long>(g < i ? last : g + len - 1);
+    return accept(std::min(g, i), lastChanged);
 }
 
 bool LocalSearch::orOptAt(std::size_t i) {
@@ -188,39 +290,10 @@ bool LocalSearch::orOptAt(std::size_t i) {
         }
         const double removeGain =
             leg(pp, p[i]) + inner + (hasNext ? leg(p[last], p[last + 1]) - leg(pp, p[last + 1]) : 0.0);
-        // Gaps of the plan without the run: between r[g-1] and r[g].
         const std::size_t R = L - len;
-        for (std::size_t g = 0; g <= R; ++g) {
-            if (g == i) continue;
-            const int a = g == 0 ? -1 : (g - 1 < i ? p[g - 1] : p[g - 1 + len]);
-            const bool hasB = g < R;
-            const int b = hasB ? (g < i ? p[g] : p[g + len]) : -1;
-            const double base = hasB ? leg(a, b) : 0.0;
-            for (int rev = 0; rev < (len > 1 ? 2 : 1); ++rev) {
-                const int first = rev ? p[last] : p[i], end = rev ? p[i] : p[last];
-                const double add = leg(a, first) + (rev ? innerRev : inner) + (hasB ? leg(end, b) : 0.0) - base;
-                if (!better(add - removeGain)) continue;
-                buf_.clear();
-                for (std::size_t q = 0; q < L; ++q) {
-                    if (q >= i && q <= last) continue;
-                    if (buf_.size() == g) {
-                        if (rev)
-                            for (std::size_t z = last + 1; z-- > i;) buf_.push_back(p[z]);
-                        else
-                            for (std::size_t z = i; z <= last; ++z) buf_.push_back(p[z]);
-                    }
-                    buf_.push_back(p[q]);
-                }
-                if (buf_.size() == g) {
-                    if (rev)
-                        for (std::size_t z = last + 1; z-- > i;) buf_.push_back(p[z]);
-                    else
-                        for (std::size_t z = i; z <= last; ++z) buf_.push_back(p[z]);
-                }
-                const long lastChanged = static_cast<long>(g < i ? last : g + len - 1);
-                if (accept(std::min(g, i), lastChanged)) return true;
-            }
-        }
+        for (std::size_t g = 0; g <= R; ++g)
+            for (int rev = 0; rev < (len > 1 ? 2 : 1); ++rev)
+                if (tryRunMove(i, len, g, rev != 0, removeGain, inner, innerRev)) return true;
     }
     return false;
 }
@@ -261,6 +334,182 @@ bool LocalSearch::swapAt(std::size_t i) {
         buf_.assign(p.begin(), p.end());
         std::swap(buf_[i], buf_[j]);
         if (accept(i, static_cast<long>(j))) return true;
+    }
+    return false;
+}
+
+// ---- Large missions: candidate moves driven by a queue of sites ----------
+
+bool LocalSearch::improveQueued(const std::vector<int>* reference, Deadline* deadline) {
+    // An earlier search stopped by its deadline may have left sites queued.
+    for (; queueSize_ > 0; --queueSize_, queueHead_ = (queueHead_ + 1) % queue_.size())
+        queued_[static_cast<std::size_t>(queue_[queueHead_])] = 0;
+    queueHead_ = 0;
+    const std::vector<int>& plan = *plan_;
+    if (reference) {
+        // Sites whose predecessor or successor differs from the reference's
+        // (a site visited more than once is always looked at).
+        const std::size_t n = static_cast<std::size_t>(costs_->numSites());
+        refPred_.assign(n, -2);
+        refSucc_.assign(n, -2);
+        const std::vector<int>& r = *reference;
+        for (std::size_t q = 0; q < r.size(); ++q) {
+            const std::size_t s = static_cast<std::size_t>(r[q]);
+            const int pred = q == 0 ? -1 : r[q - 1], succ = q + 1 < r.size() ? r[q + 1] : -4;
+            if (refPred_[s] == -2) {
+                refPred_[s] = pred;
+                refSucc_[s] = succ;
+            } else {
+                refPred_[s] = refSucc_[s] = -3;
+            }
+        }
+        for (std::size_t q = 0; q < plan.size(); ++q) {
+            const std::size_t s = static_cast<std::size_t>(plan[q]);
+            const int pred = q == 0 ? -1 : plan[q - 1], succ = q + 1 < plan.size() ? plan[q + 1] : -4;
+            if (refPred_[s] != pred || refSucc_[s] != succ) push(plan[q]);
+        }
+    } else {
+        for (int s : plan) push(s);
+    }
+    bool changed = false, stopped = false;
+    const std::uint64_t lookWork = 8 * static_cast<std::uint64_t>(cand_->k()) + 1;
+    while (queueSize_ > 0 && !stopped) {
+        const int x = queue_[queueHead_];
+        queueHead_ = (queueHead_ + 1) % queue_.size();
+        --queueSize_;
+        queued_[static_cast<std::size_t>(x)] = 0;
+        stopped = tick(deadline, lookWork);
+        for (bool again = true; again && !stopped;) {
+            again = false;
+            for (int j = posHead_[static_cast<std::size_t>(x)]; j >= 0; j = posNext_[static_cast<std::size_t>(j)])
+                if (movesAtLarge(static_cast<std::size_t>(j))) {
+                    again = changed = true;
+                    stopped = tick(deadline, static_cast<std::uint64_t>(plan_->size()) + 1);
+                    break;
+                }
+        }
+    }
+    return changed;
+}
+
+bool LocalSearch::movesAtLarge(std::size_t i) {
+    return deleteAt(i) || replaceLarge(i) || orOptLarge(i) || twoOptLarge(i) || (!metric_ && insertAt(i));
+}
+
+bool LocalSearch::replaceLarge(std::size_t i) {
+    const std::size_t t = static_cast<std::size_t>(owner_[i]);
+    // A task of few sites: all of them; of many (a tour's): the candidates
+    // of the neighbours, the only ones likely to be cheaper.
+    if (alternatives_[t].size() <= 2 * static_cast<std::size_t>(cand_->k())) return replaceAt(i);
+    const std::vector<int>& p = *plan_;
+    const int prev = i == 0 ? -1 : p[i - 1];
+    const bool hasNext = i + 1 < p.size();
+    const int here = p[i];
+    const double out = leg(prev, here) + (hasNext ? leg(here, p[i + 1]) : 0.0);
+    const std::size_t row = t * static_cast<std::size_t>(costs_->numSites());
+    for (int side = 0; side < (hasNext ? 2 : 1); ++side) {
+        const int around = side == 0 ? prev : p[i + 1];
+        const int* c = cand_->of(around);
+        for (int q = 0; q < cand_->count(around); ++q) {
+            const int s = c[q];
+            if (s == here || inSegment_[row + static_cast<std::size_t>(s)] ||
+                mission_->localAtom(static_cast<int>(t), s) < 0)
+                continue;
+            const double delta = leg(prev, s) + (hasNext ? leg(s, p[i + 1]) : 0.0) - out;
+            if (!better(delta)) continue;
+            buf_.assign(p.begin(), p.end());
+            buf_[i] = s;
+            pend(prev);
+            pend(s);
+            if (hasNext) pend(p[i + 1]);
+            if (accept(i, static_cast<long>(i))) return true;
+        }
+    }
+    return false;
+}
+
+bool LocalSearch::orOptLarge(std::size_t i) {
+    const std::vector<int>& p = *plan_;
+    const std::size_t L = p.size();
+    for (std::size_t len = 1; len <= 3 && i + len <= L; ++len) {
+        const std::size_t last = i + len - 1;
+        const int pp = i == 0 ? -1 : p[i - 1];
+        const bool hasNext = last + 1 < L;
+        double inner = 0.0, innerRev = 0.0;
+        for (std::size_t q = i; q < last; ++q) {
+            inner += leg(p[q], p[q + 1]);
+            innerRev += leg(p[q + 1], p[q]);
+        }
+        const double removeGain =
+            leg(pp, p[i]) + inner + (hasNext ? leg(p[last], p[last + 1]) - leg(pp, p[last + 1]) : 0.0);
+        const int revs = len > 1 ? 2 : 1;
+        const std::size_t R = L - len;
+        // The ends of the plan, then the gaps next to the candidates of the
+        // run's ends (a new edge to a near site: the gain criterion of
+        // neighbour-list or-opt, d(end, candidate) < the removal's gain).
+        for (std::size_t g : {std::size_t{0}, R})
+            for (int rev = 0; rev < revs; ++rev)
+                if (tryRunMove(i, len, g, rev != 0, removeGain, inner, innerRev)) return true;
+        for (int e = 0; e < (len > 1 ? 2 : 1); ++e) {
+            const int end = e == 0 ? p[i] : p[last];
+            const int* c = cand_->of(end);
+            for (int q = 0; q < cand_->count(end); ++q) {
+                const int s = c[q];
+                if (!(near(end, s) < removeGain)) break;
+                for (int j = posHead_[static_cast<std::size_t>(s)]; j >= 0; j = posNext_[static_cast<std::size_t>(j)]) {
+                    const std::size_t J = static_cast<std::size_t>(j);
+                    if (J >= i && J <= last) continue;
+                    const std::size_t jr = J < i ? J : J - len;
+                    for (std::size_t g : {jr, jr + 1})
+                        for (int rev = 0; rev < revs; ++rev)
+                            if (tryRunMove(i, len, g, rev != 0, removeGain, inner, innerRev)) return true;
+                }
+            }
+        }
+    }
+    return false;
+}
+
+bool LocalSearch::tryReverse(std::size_t l, std::size_t r) {
+    const std::vector<int>& p = *plan_;
+    const std::size_t L = p.size();
+    const int prev = l == 0 ? -1 : p[l - 1];
+    const bool hasNext = r + 1 < L;
+    const double before = leg(prev, p[l]) + forward(l, r) + (hasNext ? leg(p[r], p[r + 1]) : 0.0);
+    const double after = leg(prev, p[r]) + backward(l, r) + (hasNext ? leg(p[l], p[r + 1]) : 0.0);
+    if (!better(after - before)) return false;
+    buf_.assign(p.begin(), p.end());
+    std::reverse(buf_.begin() + static_cast<std::ptrdiff_t>(l), buf_.begin() + static_cast<std::ptrdiff_t>(r + 1));
+    pend(prev);
+    pend(p[l]);
+    pend(p[r]);
+    if (hasNext) pend(p[r + 1]);
+    return accept(l, static_cast<long>(r));
+}
+
+bool LocalSearch::twoOptLarge(std::size_t i) {
+    // 2-opt moves that make the site at i adjacent to one of its candidates
+    // (either way round), and those that make it the first or the last visit.
+    const std::vector<int>& p = *plan_;
+    const std::size_t L = p.size();
+    const int x = p[i];
+    const double dPred = leg(i == 0 ? -1 : p[i - 1], x), dSucc = i + 1 < L ? leg(x, p[i + 1]) : 0.0;
+    const double limit = std::max(dPred, dSucc);
+    if (i > 0 && tryReverse(0, i)) return true;
+    if (i + 1 < L && tryReverse(i, L - 1)) return true;
+    if (i + 2 < L && tryReverse(i + 1, L - 1)) return true;
+    const int* c = cand_->of(x);
+    for (int q = 0; q < cand_->count(x); ++q) {
+        const int s = c[q];
+        if (!(near(x, s) < limit)) break;
+        for (int j = posHead_[static_cast<std::size_t>(s)]; j >= 0; j = posNext_[static_cast<std::size_t>(j)]) {
+            const std::size_t J = static_cast<std::size_t>(j);
+            if (J > i + 1) {
+                if (tryReverse(i + 1, J) || tryReverse(i, J - 1)) return true;
+            } else if (J + 1 < i) {
+                if (tryReverse(J + 1, i) || tryReverse(J, i - 1)) return true;
+            }
+        }
     }
     return false;
 }

@@ -6,12 +6,27 @@
 // A move is verified (by the PrefixVerifier, from the segment of its first
 // change) only when its cost delta is negative; it is kept when the new plan
 // is valid and its trimmed cost is lower.
+//
+// On large missions (kLargeSites sites or more) the moves look only at
+// candidate neighbours (CandidateLists: 2-opt and or-opt create an edge from
+// a site to one of its k nearest, as in Johnson and McGeoch's neighbour-list
+// 2-opt and 3-opt), cost deltas come from prefix sums of the plan's legs in
+// O(1), and a queue of sites (don't-look bits: a site leaves the queue when no
+// move at it improves, and the ends of every kept move go back in) replaces
+// the full passes; after a perturbation only the sites whose neighbours
+// changed are queued. A pass then costs O(n k) instead of O(n^2), and a
+// perturbed plan's repair O(changes k). Small missions keep the full scans
+// (and so their results).
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include <memory>
+
 #include "common/CostMatrix.h"
 #include "mission/Mission.h"
+#include "solve/Candidates.h"
 #include "solve/Deadline.h"
 #include "solve/PrefixVerifier.h"
 
@@ -27,6 +42,19 @@ public:
     /// between two moves: the plan is then valid and no worse, but perhaps
     /// not locally optimal.
     bool improve(std::vector<int>& plan, double& cost, Deadline* deadline = nullptr);
+    /// The same for a plan made from `reference` (a locally optimal plan) by
+    /// a perturbation: on large missions only the sites whose neighbours
+    /// differ from those in `reference` are queued at first.
+    bool improve(std::vector<int>& plan, double& cost, Deadline* deadline, const std::vector<int>& reference);
+
+    /// Sites from which a mission counts as large (candidate moves).
+    static constexpr int kLargeSites = 256;
+    /// Candidate neighbours per site on large missions.
+    static constexpr int kCandidates = 10;
+    /// Whether this search uses the candidate moves (see above).
+    bool large() const noexcept { return cand_ != nullptr; }
+    /// The candidate lists (large missions only, else nullptr).
+    const CandidateLists* candidates() const noexcept { return cand_.get(); }
 
     /// Plans verified so far.
     std::uint64_t evaluations() const noexcept { return evaluations_; }
@@ -44,6 +72,27 @@ private:
     bool orOptAt(std::size_t i);
     bool twoOptAt(std::size_t i);
     bool swapAt(std::size_t i);
+    // Large missions: the queue-driven search and its candidate moves.
+    bool improveQueued(const std::vector<int>* reference, Deadline* deadline);
+    bool movesAtLarge(std::size_t i);
+    bool replaceLarge(std::size_t i);
+    bool orOptLarge(std::size_t i);
+    bool twoOptLarge(std::size_t i);
+    /// Reverses positions [l, r] (l < r) when that is cheaper and valid.
+    bool tryReverse(std::size_t l, std::size_t r);
+    /// Moves the run [i, i + len) to gap g of the plan without it (between
+    /// its positions g - 1 and g), reversed or not, when cheaper and valid.
+    bool tryRunMove(std::size_t i, std::size_t len, std::size_t g, bool rev, double removeGain, double inner,
+                    double innerRev);
+    void buildRunMove(std::size_t i, std::size_t len, std::size_t g, bool rev);
+    double forward(std::size_t l, std::size_t r) const noexcept { return fwd_[r] - fwd_[l]; }
+    double backward(std::size_t l, std::size_t r) const noexcept { return rev_[r] - rev_[l]; }
+    double near(int a, int b) const noexcept { return std::min(costs_->at(a, b), costs_->at(b, a)); }
+    void pend(int site) noexcept {
+        if (site >= 0 && pending_ < kPending) pend_[pending_++] = site;
+    }
+    void push(int site);
+    static constexpr int kPending = 8;
     /// The (up to kVias) best sites to visit between `from` and `to` where
     /// that is cheaper than the direct leg, -1 terminated (cached; only for
     /// costs without the triangle inequality).
@@ -64,6 +113,16 @@ private:
     std::vector<std::size_t> marked_;             // entries of inSegment_ set
     bool metric_ = true;
     std::vector<int> via_;  // (n + 1) x n x kVias, -2 = not computed
+    // Large missions.
+    std::unique_ptr<CandidateLists> cand_;
+    std::vector<int> posHead_, posNext_;  // positions of each site: first, then a chain
+    std::vector<double> fwd_, rev_;       // prefix sums of the legs, forwards and backwards
+    std::vector<int> queue_;              // sites to look at (a ring of capacity n)
+    std::size_t queueHead_ = 0, queueSize_ = 0;
+    std::vector<std::uint8_t> queued_;
+    std::vector<int> refPred_, refSucc_;  // the reference plan's neighbours (-3: several)
+    int pend_[kPending] = {};
+    int pending_ = 0;
     std::uint64_t evaluations_ = 0;
 };
 

@@ -1,0 +1,37 @@
+#pragma once
+// Candidate neighbour lists for the search on large missions: for the start
+// and every site, its k nearest sites (by min(c(a, b), c(b, a)), ties by
+// index), as routing codes keep them (LKH's candidate sets, the neighbour
+// lists of Johnson and McGeoch's 2-opt and 3-opt). Moves that create an edge
+// only towards a candidate cover nearly all improving moves of a good plan at
+// a fraction of the cost: O(n k) per pass instead of O(n^2). Memory: (n + 1)
+// x k ints.
+
+#include <cstdint>
+#include <vector>
+
+#include "common/CostMatrix.h"
+
+namespace missionplan {
+
+class CandidateLists {
+public:
+    /// `k` nearest per row (fewer when there are fewer other sites); sites
+    /// in `skip` (one byte per site, may be empty) are never candidates.
+    CandidateLists(const CostMatrix& costs, int k, const std::vector<std::uint8_t>& skip = {});
+
+    /// Candidates of `site` (-1 = the start), nearest first.
+    const int* of(int site) const noexcept {
+        return list_.data() + static_cast<std::size_t>(site + 1) * static_cast<std::size_t>(k_);
+    }
+    /// Number of candidates of `site` (k, or fewer on small problems).
+    int count(int site) const noexcept { return count_[static_cast<std::size_t>(site + 1)]; }
+    int k() const noexcept { return k_; }
+
+private:
+    int k_ = 0;
+    std::vector<int> list_;   // (n + 1) x k
+    std::vector<int> count_;  // n + 1
+};
+
+}  // namespace missionplan
