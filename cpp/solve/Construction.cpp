@@ -75,12 +75,21 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
     std::size_t totalAtoms = 0;
     for (const Task& task : m.tasks()) totalAtoms += static_cast<std::size_t>(task.numAtoms());
     const std::size_t maxRounds = plan.size() + 4 * totalAtoms + 16;
+    const bool nearOnly = cand_ != nullptr && rng != nullptr;
+    // With candidates, a round that inserted a site for a task without
+    // negations and did not finish it leaves the next round's reading known:
+    // the same task, segment and circuit (with the site seen), the window one
+    // longer. The rescan (O(plan length) per round) is then skipped; the
+    // rounds choose exactly as with it.
+    bool resume = false;
+    int t = 0;
+    std::size_t hi = 0;
     for (std::size_t round = 0;; ++round) {
         if (round > maxRounds) {
             scan(plan, owner);
             return false;
         }
-        const int t = scan(plan, owner);
+        if (!resume) t = scan(plan, owner);
         if (t == k) return true;
         const Task& task = m.task(t);
         const std::size_t b = segmentStart_;
@@ -102,13 +111,21 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
         }
         // Where sites for task t may go: from the segment's start up to just
         // after the last position that worked for task t or earlier.
-        std::size_t hi = b;
-        for (std::size_t q = b; q < plan.size(); ++q)
-            if (owner[q] <= t) hi = q + 1;
+        if (!resume) {
+            hi = b;
+            for (std::size_t q = b; q < plan.size(); ++q)
+                if (owner[q] <= t) hi = q + 1;
+            if (nearOnly) {
+                open_.clear();
+                for (int a = 0; a < task.numAtoms(); ++a)
+                    if (!m.isAvoided(task.atoms()[static_cast<std::size_t>(a)]) && !circuit_.seen(a))
+                        open_.push_back(a);
+            }
+        }
+        resume = false;
         int bestAtom = -1;
         std::size_t bestPos = 0;
         double bestKey = std::numeric_limits<double>::infinity();
-        const bool nearOnly = cand_ != nullptr && rng != nullptr;
         if (nearOnly) {
             posHead_.assign(static_cast<std::size_t>(c.numSites()), -1);
             posNext_.assign(plan.size(), -1);
@@ -121,7 +138,9 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
         for (int pass = 0; pass < 2 && bestAtom < 0; ++pass) {
             // First only atoms that help; if none does (an odd formula), any
             // atom after which the task can still hold.
-            for (int a = 0; a < task.numAtoms(); ++a) {
+            const int count = nearOnly ? static_cast<int>(open_.size()) : task.numAtoms();
+            for (int z = 0; z < count; ++z) {
+                const int a = nearOnly ? open_[static_cast<std::size_t>(z)] : z;
                 const int site = task.atoms()[static_cast<std::size_t>(a)];
                 if (m.isAvoided(site) || circuit_.seen(a)) continue;
                 if (pass == 0 && !circuit_.useful(a)) continue;
@@ -165,6 +184,15 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
         plan.insert(plan.begin() + static_cast<std::ptrdiff_t>(bestPos), bestAtom);
         owner.insert(owner.begin() + static_cast<std::ptrdiff_t>(bestPos), t);
         ++insertions_;
+        if (nearOnly && mono) {
+            const int li = m.localAtom(t, bestAtom);
+            const auto it = std::find(open_.begin(), open_.end(), li);
+            if (li >= 0 && it != open_.end() && !circuit_.seen(li) && !circuit_.see(li)) {
+                resume = true;
+                ++hi;
+                open_.erase(it);
+            }
+        }
     }
 }
 

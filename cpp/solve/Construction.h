@@ -74,6 +74,7 @@ private:
     mutable std::vector<std::uint8_t> seenScratch_;
     const CandidateLists* cand_ = nullptr;
     std::vector<int> posHead_, posNext_;  // positions of each site (with cand_)
+    std::vector<int> open_;               // the task's atoms not yet seen (with cand_)
 };
 
 }  // namespace missionplan

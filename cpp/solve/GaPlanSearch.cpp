@@ -198,7 +198,10 @@ void GaPlanSearch::ruinAndRecreate(std::vector<int>& plan) {
             key_[q] = std::min(c.at(plan[centre], plan[q]), c.at(plan[q], plan[centre]));
             order_[q] = static_cast<int>(q);
         }
-        std::sort(order_.begin(), order_.end(), [&](int x, int y) {
+        // (Only the k nearest are needed; the order is total, so this is the
+        // full sort's prefix.)
+        std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(k), order_.end(),
+                          [&](int x, int y) {
             return key_[static_cast<std::size_t>(x)] < key_[static_cast<std::size_t>(y)] ||
                    (key_[static_cast<std::size_t>(x)] == key_[static_cast<std::size_t>(y)] && x < y);
         });

@@ -43,6 +43,11 @@ LocalSearch::LocalSearch(const Mission& mission, const CostMatrix& costs)
         std::vector<std::uint8_t> avoided(static_cast<std::size_t>(n), 0);
         for (int q = 0; q < n; ++q) avoided[static_cast<std::size_t>(q)] = mission.isAvoided(q) ? 1 : 0;
         cand_ = std::make_unique<CandidateLists>(costs, kCandidates, avoided);
+        for (const Task& task : mission.tasks()) {
+            bool conj = !task.trueOnEmpty();
+            for (const Instr& in : task.program()) conj = conj && (in.op == Op::Atom || in.op == Op::And);
+            conj_.push_back(conj ? 1 : 0);
+        }
         queue_.assign(static_cast<std::size_t>(n), 0);
         queued_.assign(static_cast<std::size_t>(n), 0);
     }
@@ -76,7 +81,55 @@ const int* LocalSearch::vias(int from, int to) {
     return v;
 }
 
-bool LocalSearch::accept(std::size_t first, long last, bool freeMove) {
+bool LocalSearch::keepsCompletions(std::size_t first, std::size_t last) const {
+    // Positions [first, last] lie in the segment of a task that is a
+    // conjunction of sites, and are reordered among themselves: the segment
+    // sees the same sites, so the task holds at its end; it holds no sooner
+    // when the new last visit of the segment is the only visit to a site the
+    // task names. Every other segment is as it was.
+    const std::vector<int>& p = *plan_;
+    if (buf_.size() != p.size() || last >= p.size()) return false;
+    const int t = owner_[first];
+    if (owner_[last] != t || !conj_[static_cast<std::size_t>(t)]) return false;
+    const long end = prefix_.completion(t);
+    if (end < 0 || static_cast<long>(last) >= end) return false;
+    for (std::size_t q = first; q <= last; ++q)
+        if (count_[static_cast<std::size_t>(buf_[q])] != 1) return false;
+    if (static_cast<long>(last) == end - 1 && mission_->localAtom(t, buf_[last]) < 0) return false;
+    return true;
+}
+
+bool LocalSearch::acceptPermutation(std::size_t first, std::size_t last) {
+    ++evaluations_;
+    const int pending = pending_;
+    pending_ = 0;
+    const double cost = prefix_.permutedCost(buf_.data(), first, last);
+    if (!(cost < cost_ - tolerance_)) return false;
+    prefix_.adoptPermutation(buf_.data(), first, last);
+    plan_->swap(buf_);
+    const std::vector<int>& p = *plan_;
+    // Each site of the range is visited once: its chain is its position.
+    for (std::size_t q = first; q <= last; ++q) posHead_[static_cast<std::size_t>(p[q])] = static_cast<int>(q);
+    const std::size_t end = std::min(last + 1, p.size() - 1);
+    const double f0 = fwd_[end], r0 = rev_[end];
+    for (std::size_t q = std::max<std::size_t>(first, 1); q <= end; ++q) {
+        fwd_[q] = fwd_[q - 1] + leg(p[q - 1], p[q]);
+        rev_[q] = rev_[q - 1] + leg(p[q], p[q - 1]);
+    }
+    const double df = fwd_[end] - f0, dr = rev_[end] - r0;
+    for (std::size_t q = end + 1; q < p.size(); ++q) {
+        fwd_[q] += df;
+        rev_[q] += dr;
+    }
+    cost_ = std::min(cost_, cost);
+    for (int q = 0; q < pending; ++q) push(pend_[q]);
+    return true;
+}
+
+bool LocalSearch::accept(std::size_t first, long last, bool freeMove, bool permutation) {
+    if (permutation && cand_ && last >= static_cast<long>(first) &&
+        keepsCompletions(first, static_cast<std::size_t>(last)))
+        return acceptPermutation(first, static_cast<std::size_t>(last));
     ++evaluations_;
     const int pending = pending_;
     pending_ = 0;
@@ -125,7 +178,9 @@ void LocalSearch::markSegments() {
     if (!cand_) return;
     posHead_.assign(n, -1);
     posNext_.assign(plan.size(), -1);
+    count_.assign(n, 0);
     for (std::size_t q = plan.size(); q-- > 0;) {
+        ++count_[static_cast<std::size_t>(plan[q])];
         int& head = posHead_[static_cast<std::size_t>(plan[q])];
         posNext_[q] = head;
         head = static_cast<int>(q);
@@ -273,7 +328,7 @@ bool LocalSearch::tryRunMove(std::size_t i, std::size_t len, std::size_t g, bool
     pend(a);
     pend(b);
     const long lastChanged = static_cast<long>(g < i ? last : g + len - 1);
-    return accept(std::min(g, i), lastChanged);
+    return accept(std::min(g, i), lastChanged, false, true);
 }
 
 bool LocalSearch::orOptAt(std::size_t i) {
@@ -392,8 +447,29 @@ bool LocalSearch::improveQueued(const std::vector<int>* reference, Deadline* dea
     return changed;
 }
 
+bool LocalSearch::mayDelete(std::size_t i) const {
+    // A delete is verified (O(plan length)) only where it can be valid: a
+    // site visited more than once, a visit its task has no use for, or one
+    // of a small task (a cluster's) whose segment holds another of its
+    // sites. The only visit to a site a large task names (a tour's) is
+    // never removable from a conjunction, and rarely otherwise; the
+    // post-processing's deletes still look at it.
+    const std::vector<int>& p = *plan_;
+    const int s = p[i];
+    if (posHead_[static_cast<std::size_t>(s)] != static_cast<int>(i) || posNext_[i] >= 0) return true;
+    const int t = owner_[i];
+    if (mission_->localAtom(t, s) < 0) return true;
+    const std::vector<int>& alt = alternatives_[static_cast<std::size_t>(t)];
+    if (alt.size() > 2 * static_cast<std::size_t>(cand_->k())) return false;
+    const std::size_t row = static_cast<std::size_t>(t) * static_cast<std::size_t>(costs_->numSites());
+    for (int a : alt)
+        if (a != s && inSegment_[row + static_cast<std::size_t>(a)]) return true;
+    return false;
+}
+
 bool LocalSearch::movesAtLarge(std::size_t i) {
-    return deleteAt(i) || replaceLarge(i) || orOptLarge(i) || twoOptLarge(i) || (!metric_ && insertAt(i));
+    return (mayDelete(i) && deleteAt(i)) || replaceLarge(i) || orOptLarge(i) || twoOptLarge(i) ||
+           (!metric_ && insertAt(i));
 }
 
 bool LocalSearch::replaceLarge(std::size_t i) {
@@ -484,7 +560,7 @@ bool LocalSearch::tryReverse(std::size_t l, std::size_t r) {
     pend(p[l]);
     pend(p[r]);
     if (hasNext) pend(p[r + 1]);
-    return accept(l, static_cast<long>(r));
+    return accept(l, static_cast<long>(r), false, true);
 }
 
 bool LocalSearch::twoOptLarge(std::size_t i) {

@@ -65,7 +65,13 @@ private:
     /// Verifies buf_, which differs from the plan only in positions
     /// [first, last] (and is shifted after them); keeps it when valid and
     /// cheaper (or, for a free move, not dearer).
-    bool accept(std::size_t first, long last, bool freeMove = false);
+    /// `permutation`: buf_ reorders the plan's positions [first, last] (2-opt,
+    /// or-opt, swap); on large missions such a move inside one segment of a
+    /// conjunction of sites (a tour's) is valid with the same completions,
+    /// so it is priced and adopted in O(last - first) without a verification.
+    bool accept(std::size_t first, long last, bool freeMove = false, bool permutation = false);
+    bool keepsCompletions(std::size_t first, std::size_t last) const;
+    bool acceptPermutation(std::size_t first, std::size_t last);
     bool deleteAt(std::size_t i);
     bool replaceAt(std::size_t i);
     bool insertAt(std::size_t i);
@@ -75,6 +81,7 @@ private:
     // Large missions: the queue-driven search and its candidate moves.
     bool improveQueued(const std::vector<int>* reference, Deadline* deadline);
     bool movesAtLarge(std::size_t i);
+    bool mayDelete(std::size_t i) const;
     bool replaceLarge(std::size_t i);
     bool orOptLarge(std::size_t i);
     bool twoOptLarge(std::size_t i);
@@ -116,6 +123,8 @@ private:
     // Large missions.
     std::unique_ptr<CandidateLists> cand_;
     std::vector<int> posHead_, posNext_;  // positions of each site: first, then a chain
+    std::vector<int> count_;              // visits to each site
+    std::vector<std::uint8_t> conj_;      // per task: a conjunction of sites (and nothing else)
     std::vector<double> fwd_, rev_;       // prefix sums of the legs, forwards and backwards
     std::vector<int> queue_;              // sites to look at (a ring of capacity n)
     std::size_t queueHead_ = 0, queueSize_ = 0;

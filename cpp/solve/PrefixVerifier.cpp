@@ -92,4 +92,23 @@ bool PrefixVerifier::verify(const int* cand, std::size_t len, std::size_t first,
     return false;
 }
 
+double PrefixVerifier::permutedCost(const int* cand, std::size_t first, std::size_t last) const {
+    // The legs into positions first .. last + 1 change; the rest are the
+    // reference's.
+    const std::size_t len = ref_.size(), end = std::min(last + 1, len - 1);
+    double c = prefix_[first];
+    for (std::size_t p = first; p <= end; ++p) c += costs_->leg(p == 0 ? -1 : cand[p - 1], cand[p]);
+    return c + (prefix_.back() - prefix_[end + 1]);
+}
+
+void PrefixVerifier::adoptPermutation(const int* cand, std::size_t first, std::size_t last) {
+    const std::size_t len = ref_.size(), end = std::min(last + 1, len - 1);
+    for (std::size_t p = first; p <= last; ++p) ref_[p] = cand[p];
+    const double before = prefix_[end + 1];
+    for (std::size_t p = first; p <= end; ++p)
+        prefix_[p + 1] = prefix_[p] + costs_->leg(p == 0 ? -1 : ref_[p - 1], ref_[p]);
+    const double shift = prefix_[end + 1] - before;
+    for (std::size_t q = end + 2; q <= len; ++q) prefix_[q] += shift;
+}
+
 }  // namespace missionplan

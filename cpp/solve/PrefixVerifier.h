@@ -31,6 +31,15 @@ public:
     /// sets `cost` and `length` (the trimmed ones) and returns true.
     bool verify(const int* candidate, std::size_t len, std::size_t first, long last, double& cost, std::size_t& length);
 
+    /// For a candidate that only permutes reference positions [first, last]
+    /// (len = the reference's length) and that the caller knows to be valid
+    /// with the same task completions (LocalSearch: a reordering inside one
+    /// segment of a conjunction of sites): its cost, in O(last - first).
+    double permutedCost(const int* cand, std::size_t first, std::size_t last) const;
+    /// Makes such a candidate the reference, in O(last - first) plus one
+    /// pass of additions (its completions are the reference's).
+    void adoptPermutation(const int* cand, std::size_t first, std::size_t last);
+
     /// End of task t's segment in the reference (v_t, a count of positions).
     long completion(int t) const noexcept { return completion_[static_cast<std::size_t>(t)]; }
     /// Task whose segment holds reference position i.
