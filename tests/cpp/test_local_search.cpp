@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -211,6 +212,130 @@ TEST(LocalSearch, InsertsAHubWhereTheTriangleInequalityFails) {
     EXPECT_TRUE(ls.improve(plan, cost));
     EXPECT_EQ(plan, (std::vector<int>{0, 2, 1}));
     EXPECT_DOUBLE_EQ(cost, 3.0);
+}
+
+// Large missions (LocalSearch::kLargeSites sites or more) take the candidate
+// moves, the queue of sites and, inside a conjunction's segment, the
+// reorderings priced without a verification.
+TEST(LargeLocalSearch, KeepsPlansValidAndAgreesWithTheVerifier) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        const Problem p = randomMission(LocalSearch::kLargeSites + 10 * static_cast<int>(seed), seed, seed % 3 != 0);
+        const Mission& m = p.mission();
+        Construction build(m, p.costs());
+        LocalSearch ls(m, p.costs());
+        ASSERT_TRUE(ls.large());
+        build.useCandidates(ls.candidates());
+        Verifier ref(m, p.costs());
+        Rng rng(seed);
+        std::vector<int> plan, owner;
+        ASSERT_TRUE(build.build(plan, rng, 0.5)) << p.missionText();
+        double cost = ref.verify(plan).cost;
+        const double before = cost;
+        ls.improve(plan, cost);
+        Verification v = ref.verify(plan);
+        ASSERT_TRUE(v.valid) << p.missionText();
+        EXPECT_NEAR(v.cost, cost, 1e-9 * (1.0 + cost));
+        EXPECT_LT(cost, before);
+        // Ruin and repair, then the search from the sites that changed.
+        for (int trial = 0; trial < 20; ++trial) {
+            std::vector<int> child = plan;
+            build.owners(child, owner);
+            const std::size_t s = rng.below(child.size() - 8);
+            child.erase(child.begin() + static_cast<std::ptrdiff_t>(s), child.begin() + static_cast<std::ptrdiff_t>(s + 8));
+            owner.erase(owner.begin() + static_cast<std::ptrdiff_t>(s), owner.begin() + static_cast<std::ptrdiff_t>(s + 8));
+            ASSERT_TRUE(build.repair(child, owner, rng, 0.2)) << p.missionText();
+            v = ref.verify(child);
+            ASSERT_TRUE(v.valid);
+            double c = v.cost;
+            ls.improve(child, c, nullptr, plan);
+            v = ref.verify(child);
+            ASSERT_TRUE(v.valid) << p.missionText();
+            EXPECT_EQ(v.length, child.size());
+            EXPECT_NEAR(v.cost, c, 1e-9 * (1.0 + c));
+            if (c < cost) {
+                plan = child;
+                cost = c;
+            }
+        }
+    }
+}
+
+namespace {
+
+// A tour of n sites on a circle around the start, then home (site 0): the
+// optimum visits them in circular order.
+Problem circleTour(int n) {
+    std::vector<std::string> names;
+    std::vector<std::array<double, 2>> xy;
+    std::string text;
+    for (int i = 0; i < n; ++i) {
+        names.push_back(site(i));
+        const double a = 2.0 * M_PI * i / n;
+        xy.push_back({100.0 * std::cos(a), 100.0 * std::sin(a)});
+        if (i > 0) text += (i > 1 ? " & " : "") + site(i);
+    }
+    text += " ; " + site(0);
+    return Problem::fromCoordinates(names, {100.0, 0.0}, xy, text);
+}
+
+}  // namespace
+
+TEST(LargeLocalSearch, RepairsLocalDamageToAnOptimalTour) {
+    // Points in convex position: a tour without crossings is the circular
+    // order. Reversed and moved runs scattered over the optimal tour are
+    // undone by the candidate 2-opt and or-opt moves, each priced without a
+    // verification (a reordering inside the tour's conjunction).
+    const int n = 400;
+    const Problem p = circleTour(n);
+    LocalSearch ls(p.mission(), p.costs());
+    ASSERT_TRUE(ls.large());
+    Verifier ref(p.mission(), p.costs());
+    std::vector<int> best;
+    for (int i = 1; i < n; ++i) best.push_back(i);
+    best.push_back(0);
+    const double optimum = ref.verify(best).cost;
+    Rng rng(7);
+    for (int trial = 0; trial < 10; ++trial) {
+        std::vector<int> plan = best;
+        for (int d = 0; d < 15; ++d) {
+            const std::size_t a = rng.below(plan.size() - 12), len = 2 + rng.below(8);
+            if (d % 2)
+                std::reverse(plan.begin() + static_cast<std::ptrdiff_t>(a),
+                             plan.begin() + static_cast<std::ptrdiff_t>(a + len));
+            else
+                std::rotate(plan.begin() + static_cast<std::ptrdiff_t>(a),
+                            plan.begin() + static_cast<std::ptrdiff_t>(a + 1),
+                            plan.begin() + static_cast<std::ptrdiff_t>(a + len));
+        }
+        Verification v = ref.verify(plan);
+        ASSERT_TRUE(v.valid);
+        double cost = v.cost;
+        ASSERT_GT(cost, optimum + 1.0);
+        ls.improve(plan, cost, nullptr, best);
+        v = ref.verify(plan);
+        ASSERT_TRUE(v.valid);
+        EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+        EXPECT_NEAR(cost, optimum, 1e-6 * optimum) << "trial " << trial;
+    }
+}
+
+TEST(LargeLocalSearch, ATourFromARandomOrderComesCloseToTheOptimum) {
+    // From a random order (every edge long), the queue-driven search must
+    // still untangle the tour: within 10 % of the circle.
+    const Problem p = circleTour(300);
+    LocalSearch ls(p.mission(), p.costs());
+    Verifier ref(p.mission(), p.costs());
+    std::vector<int> plan;
+    for (int i = 1; i < 300; ++i) plan.push_back(i);
+    Rng rng(3);
+    rng.shuffle(plan);
+    plan.push_back(0);
+    double cost = ref.verify(plan).cost;
+    ls.improve(plan, cost);
+    const Verification v = ref.verify(plan);
+    ASSERT_TRUE(v.valid);
+    EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+    EXPECT_LT(cost, 1.1 * 2.0 * M_PI * 100.0);
 }
 
 TEST(PlanSearch, FindsTheProvenOptimumOnSmallMissions) {
