@@ -43,11 +43,7 @@ LocalSearch::LocalSearch(const Mission& mission, const CostMatrix& costs)
         std::vector<std::uint8_t> avoided(static_cast<std::size_t>(n), 0);
         for (int q = 0; q < n; ++q) avoided[static_cast<std::size_t>(q)] = mission.isAvoided(q) ? 1 : 0;
         cand_ = std::make_unique<CandidateLists>(costs, kCandidates, avoided);
-        for (const Task& task : mission.tasks()) {
-            bool conj = !task.trueOnEmpty();
-            for (const Instr& in : task.program()) conj = conj && (in.op == Op::Atom || in.op == Op::And);
-            conj_.push_back(conj ? 1 : 0);
-        }
+        findGroups();
         queue_.assign(static_cast<std::size_t>(n), 0);
         queued_.assign(static_cast<std::size_t>(n), 0);
     }
@@ -81,6 +77,66 @@ const int* LocalSearch::vias(int from, int to) {
     return v;
 }
 
+void LocalSearch::findGroups() {
+    // A task is a conjunction of groups when its circuit is one atom, one OR
+    // of atoms, or an AND whose inputs are atoms and ORs of atoms, every
+    // atom feeding one gate once. It holds on a segment exactly when every
+    // group has a visit there.
+    const Mission& m = *mission_;
+    for (int t = 0; t < m.numTasks(); ++t) {
+        const Task& task = m.task(t);
+        const std::vector<Gate>& gates = task.gates();
+        const int root = task.rootGate();
+        bool ok = !task.trueOnEmpty();
+        std::vector<int> inputs(gates.size(), 0);
+        for (std::size_t g = 0; g < gates.size(); ++g)
+            if (gates[g].parent >= 0) ++inputs[static_cast<std::size_t>(gates[g].parent)];
+        for (int a = 0; a < task.numAtoms() && ok && root >= 0; ++a) {
+            if (task.atomGatesEnd(a) - task.atomGatesBegin(a) != 1) ok = false;
+            else ++inputs[static_cast<std::size_t>(*task.atomGatesBegin(a))];
+        }
+        for (std::size_t g = 0; g < gates.size() && ok; ++g) {
+            const Gate& gate = gates[g];
+            if (gate.negate) ok = false;
+            else if (static_cast<int>(g) == root)
+                ok = gate.threshold == 1 || gate.threshold == inputs[g];  // an OR, or an AND
+            else
+                ok = gate.parent == root && gate.threshold == 1 && gates[static_cast<std::size_t>(root)].threshold > 1;
+        }
+        if (root >= 0 && ok && gates[static_cast<std::size_t>(root)].threshold == 1)
+            for (std::size_t g = 0; g < gates.size(); ++g) ok = ok && static_cast<int>(g) == root;
+        std::vector<int> of;
+        if (ok) {
+            const int base = static_cast<int>(groupMembers_.size());
+            std::vector<int> idOfGate(gates.size(), -1);
+            const bool rootIsOr = root >= 0 && gates[static_cast<std::size_t>(root)].threshold == 1;
+            for (int a = 0; a < task.numAtoms(); ++a) {
+                int id;
+                const int g = root < 0 ? -1 : *task.atomGatesBegin(a);
+                if (root < 0 || (g == root && !rootIsOr)) {
+                    id = static_cast<int>(groupMembers_.size());  // an atom of the AND: its own group
+                    groupMembers_.emplace_back();
+                } else {
+                    int& gid = idOfGate[static_cast<std::size_t>(g)];
+                    if (gid < 0) {
+                        gid = static_cast<int>(groupMembers_.size());
+                        groupMembers_.emplace_back();
+                    }
+                    id = gid;
+                }
+                of.push_back(id);
+                const int site = task.atoms()[static_cast<std::size_t>(a)];
+                if (!m.isAvoided(site)) groupMembers_[static_cast<std::size_t>(id)].push_back(site);
+            }
+            groupBase_.push_back(base);
+        } else {
+            groupBase_.push_back(-1);
+        }
+        groupOf_.push_back(std::move(of));
+    }
+    groupVisits_.assign(groupMembers_.size(), 0);
+}
+
 bool LocalSearch::keepsCompletions(std::size_t first, std::size_t last) const {
     // Positions [first, last] lie in the segment of a task that is a
     // conjunction of sites, and are reordered among themselves: the segment
@@ -90,12 +146,15 @@ bool LocalSearch::keepsCompletions(std::size_t first, std::size_t last) const {
     const std::vector<int>& p = *plan_;
     if (buf_.size() != p.size() || last >= p.size()) return false;
     const int t = owner_[first];
-    if (owner_[last] != t || !conj_[static_cast<std::size_t>(t)]) return false;
+    if (owner_[last] != t || groupBase_[static_cast<std::size_t>(t)] < 0) return false;
     const long end = prefix_.completion(t);
     if (end < 0 || static_cast<long>(last) >= end) return false;
     for (std::size_t q = first; q <= last; ++q)
         if (count_[static_cast<std::size_t>(buf_[q])] != 1) return false;
-    if (static_cast<long>(last) == end - 1 && mission_->localAtom(t, buf_[last]) < 0) return false;
+    if (static_cast<long>(last) == end - 1) {
+        const int g = groupOfSite(t, buf_[last]);
+        if (g < 0 || groupVisits_[static_cast<std::size_t>(g)] != 1) return false;
+    }
     return true;
 }
 
@@ -176,6 +235,11 @@ void LocalSearch::markSegments() {
         }
     }
     if (!cand_) return;
+    std::fill(groupVisits_.begin(), groupVisits_.end(), 0);
+    for (std::size_t q = 0; q < plan.size(); ++q) {
+        const int g = groupBase_[static_cast<std::size_t>(owner_[q])] < 0 ? -1 : groupOfSite(owner_[q], plan[q]);
+        if (g >= 0) ++groupVisits_[static_cast<std::size_t>(g)];
+    }
     posHead_.assign(n, -1);
     posNext_.assign(plan.size(), -1);
     count_.assign(n, 0);
@@ -472,8 +536,72 @@ bool LocalSearch::movesAtLarge(std::size_t i) {
            (!metric_ && insertAt(i));
 }
 
+bool LocalSearch::replaceInGroup(std::size_t i, int group) {
+    // Another site of the same group, not visited anywhere: when the group
+    // had only this visit, the segment still covers every group and (being
+    // the group's only visit) completes where it did: priced in O(1),
+    // adopted without a verification. Otherwise verified.
+    const std::vector<int>& p = *plan_;
+    const std::size_t t = static_cast<std::size_t>(owner_[i]);
+    const int prev = i == 0 ? -1 : p[i - 1];
+    const bool hasNext = i + 1 < p.size();
+    const int here = p[i];
+    const double out = leg(prev, here) + (hasNext ? leg(here, p[i + 1]) : 0.0);
+    const bool sole = groupVisits_[static_cast<std::size_t>(group)] == 1 && count_[static_cast<std::size_t>(here)] == 1;
+    const std::size_t row = t * static_cast<std::size_t>(costs_->numSites());
+    for (int s : groupMembers_[static_cast<std::size_t>(group)]) {
+        if (s == here || inSegment_[row + static_cast<std::size_t>(s)]) continue;
+        const double delta = leg(prev, s) + (hasNext ? leg(s, p[i + 1]) : 0.0) - out;
+        if (!better(delta)) continue;
+        buf_.assign(p.begin(), p.end());
+        buf_[i] = s;
+        pend(prev);
+        pend(s);
+        if (hasNext) pend(p[i + 1]);
+        if (sole && count_[static_cast<std::size_t>(s)] == 0) {
+            pending_ = 0;
+            const double cost = prefix_.permutedCost(buf_.data(), i, i);
+            ++evaluations_;
+            if (!(cost < cost_ - tolerance_)) continue;
+            prefix_.adoptPermutation(buf_.data(), i, i);
+            plan_->swap(buf_);
+            posHead_[static_cast<std::size_t>(here)] = -1;
+            posHead_[static_cast<std::size_t>(s)] = static_cast<int>(i);
+            count_[static_cast<std::size_t>(here)] = 0;
+            count_[static_cast<std::size_t>(s)] = 1;
+            inSegment_[row + static_cast<std::size_t>(here)] = 0;
+            const std::size_t q = row + static_cast<std::size_t>(s);
+            inSegment_[q] = 1;
+            marked_.push_back(q);
+            const std::vector<int>& np = *plan_;
+            const std::size_t end = std::min(i + 1, np.size() - 1);
+            const double f0 = fwd_[end], r0 = rev_[end];
+            for (std::size_t z = std::max<std::size_t>(i, 1); z <= end; ++z) {
+                fwd_[z] = fwd_[z - 1] + leg(np[z - 1], np[z]);
+                rev_[z] = rev_[z - 1] + leg(np[z], np[z - 1]);
+            }
+            const double df = fwd_[end] - f0, dr = rev_[end] - r0;
+            for (std::size_t z = end + 1; z < np.size(); ++z) {
+                fwd_[z] += df;
+                rev_[z] += dr;
+            }
+            cost_ = std::min(cost_, cost);
+            if (prev >= 0) push(prev);
+            push(s);
+            if (hasNext) push(np[i + 1]);
+            return true;
+        }
+        if (accept(i, static_cast<long>(i))) return true;
+    }
+    return false;
+}
+
 bool LocalSearch::replaceLarge(std::size_t i) {
     const std::size_t t = static_cast<std::size_t>(owner_[i]);
+    if (groupBase_[t] >= 0) {
+        const int g = groupOfSite(static_cast<int>(t), (*plan_)[i]);
+        if (g >= 0) return replaceInGroup(i, g);
+    }
     // A task of few sites: all of them; of many (a tour's): the candidates
     // of the neighbours, the only ones likely to be cheaper.
     if (alternatives_[t].size() <= 2 * static_cast<std::size_t>(cand_->k())) return replaceAt(i);

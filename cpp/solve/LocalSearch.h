@@ -124,7 +124,19 @@ private:
     std::unique_ptr<CandidateLists> cand_;
     std::vector<int> posHead_, posNext_;  // positions of each site: first, then a chain
     std::vector<int> count_;              // visits to each site
-    std::vector<std::uint8_t> conj_;      // per task: a conjunction of sites (and nothing else)
+    // Tasks that are conjunctions of groups (an AND of sites and of ORs of
+    // sites, each site in one group: a tour's, a GTSP's): per task, the first
+    // group id of its local atoms' groups, or -1; per local atom its group.
+    std::vector<int> groupBase_;
+    std::vector<std::vector<int>> groupOf_;       // per task, per local atom: global group id
+    std::vector<std::vector<int>> groupMembers_;  // per global group id: its sites (not avoided)
+    std::vector<int> groupVisits_;                // per global group id: visits in its task's segment
+    void findGroups();
+    int groupOfSite(int t, int site) const noexcept {
+        const int li = mission_->localAtom(t, site);
+        return li < 0 ? -1 : groupOf_[static_cast<std::size_t>(t)][static_cast<std::size_t>(li)];
+    }
+    bool replaceInGroup(std::size_t i, int group);
     std::vector<double> fwd_, rev_;       // prefix sums of the legs, forwards and backwards
     std::vector<int> queue_;              // sites to look at (a ring of capacity n)
     std::size_t queueHead_ = 0, queueSize_ = 0;
