@@ -1,0 +1,141 @@
+"""Search quality at scale (issue 12): gap to the known optimum under a time
+limit on the large TSPLIB instances (575 to 2,392 cities) and the GTSPLIB
+instances of 152 to 1,084 nodes, by seed. (The peers, LKH through elkai and
+OR-Tools, are run by ``missionplan bench public --peers elkai,ortools``.)
+
+Each run is one ``missionplan.solve(problem, time_limit=L, seed=s,
+threads=1)`` in this process (the default solver, as on the command line);
+the wall time is measured around the call. TSPLIB tours are the mission
+``c2 & ... & cn ; home``; GTSPLIB instances start from the first node of the
+smallest cluster only (as in benchmarks/time_limits.py), so their gap is an
+upper bound on the best over all starts. Prints a table and writes
+``benchmarks/results/large_quality.{csv,md}``::
+
+    python benchmarks/large_quality.py --family tsp --limit 10 --seeds 1,2
+    python benchmarks/large_quality.py --family gtsp --limit 10 --seeds 1
+    python benchmarks/large_quality.py --instances pr1002,217vm1084 --limit 60
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("SKBUILD_EDITABLE_VERBOSE", "0")
+
+import missionplan
+from missionplan.bench import tsplib
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def instances(family: str, optima: dict) -> list[str]:
+    rows = [(int(r.get("nodes") or 0), name, r["family"]) for name, r in optima.items()]
+    if family in ("tsp", "all"):
+        tsp = sorted((n, k) for n, k, f in rows if f == "tsp" and n >= 500)
+    else:
+        tsp = []
+    if family in ("gtsp", "all"):
+        gtsp = sorted((n, k) for n, k, f in rows if f == "gtsp" and 152 <= n <= 1084)
+    else:
+        gtsp = []
+    return [k for _, k in tsp + gtsp]
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--family", choices=("tsp", "gtsp", "all"), default="all")
+    ap.add_argument("--instances", help="comma-separated names (default: the family's large ones)")
+    ap.add_argument("--limit", type=float, default=10.0, help="time limit per run, seconds")
+    ap.add_argument("--seeds", default="1", help="comma-separated seeds")
+    ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
+    ap.add_argument("--tag", default="", help="suffix of the output files")
+    args = ap.parse_args()
+    root = tsplib.benchmarks_dir()
+    if root is None:
+        sys.exit("shared benchmarks not found: set MISSIONPLAN_BENCHMARKS")
+    optima = tsplib.known_optima(root)
+    names = args.instances.split(",") if args.instances else instances(args.family, optima)
+    seeds = [int(s) for s in args.seeds.split(",")]
+    rows = []
+    print(
+        f"time limit {args.limit:g} s, seeds {seeds}, one thread; {platform.processor() or platform.machine()}"
+    )
+    print(f"{'instance':12s} {'family':6s} {'sites':>6s} {'seed':>4s} {'wall s':>7s} {'gap %':>7s}")
+    for name in names:
+        row = optima[name]
+        inst = tsplib.read(root / row["file"])
+        p = tsplib.tsp_problem(inst) if row["family"] == "tsp" else tsplib.gtsp_problems(inst)[0][1]
+        opt = float(row["value"])
+        for seed in seeds:
+            t0 = time.perf_counter()
+            r = missionplan.solve(p, time_limit=args.limit, seed=seed, threads=1)
+            wall = time.perf_counter() - t0
+            gap = 100.0 * (r.cost / opt - 1.0) if r.valid else math.inf
+            rows.append(
+                {
+                    "instance": name,
+                    "family": row["family"],
+                    "sites": p.num_sites,
+                    "seed": seed,
+                    "limit_s": args.limit,
+                    "wall_s": round(wall, 3),
+                    "cost": r.cost,
+                    "optimum": opt,
+                    "gap_pct": round(gap, 3),
+                }
+            )
+            print(
+                f"{name:12s} {row['family']:6s} {p.num_sites:6d} {seed:4d} {wall:7.2f} {gap:7.2f}",
+                flush=True,
+            )
+    args.out.mkdir(parents=True, exist_ok=True)
+    stem = f"large_quality{args.tag}"
+    with open(args.out / f"{stem}.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    lines = [
+        f"Time limit {args.limit:g} s, seeds {','.join(map(str, seeds))}, one thread "
+        f"(`python benchmarks/large_quality.py --family {args.family} --limit {args.limit:g} "
+        f"--seeds {args.seeds}`).",
+        "",
+        "| family | instances | runs | mean gap % | max gap % | at the optimum |",
+        "|---|---|---|---|---|---|",
+    ]
+    for fam in ("tsp", "gtsp"):
+        sel = [r for r in rows if r["family"] == fam]
+        if not sel:
+            continue
+        gaps = [r["gap_pct"] for r in sel]
+        hits = sum(g <= 1e-9 for g in gaps)
+        lines.append(
+            f"| {fam} | {len({r['instance'] for r in sel})} | {len(sel)} | {sum(gaps) / len(gaps):.2f} "
+            f"| {max(gaps):.2f} | {hits} of {len(sel)} |"
+        )
+    lines += [
+        "",
+        "| instance | sites | mean gap % | worst gap % | mean wall s |",
+        "|---|---|---|---|---|",
+    ]
+    for name in names:
+        sel = [r for r in rows if r["instance"] == name]
+        gaps = [r["gap_pct"] for r in sel]
+        lines.append(
+            f"| {name} | {sel[0]['sites']} | {sum(gaps) / len(gaps):.2f} | {max(gaps):.2f} "
+            f"| {sum(r['wall_s'] for r in sel) / len(sel):.2f} |"
+        )
+    (args.out / f"{stem}.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines[: 6 + 2]))
+    print(f"wrote {args.out / (stem + '.csv')} and .md")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
