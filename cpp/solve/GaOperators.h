@@ -95,7 +95,10 @@ void initialPopulation(std::size_t count, std::size_t len, const std::vector<int
 /// randomness). `plan` must be valid and trimmed on entry; `cost` is its
 /// cost and is updated. Returns the number of plans verified. When
 /// `deadline` expires it stops between two moves (the plan stays valid).
+/// `exactPhase` false skips the exact pass: it verifies O(n^2) moves of
+/// O(n) each (8 s on a 1,002-site tour, minutes on 2,392) and on large
+/// missions the local search's deletes have looked at early finishes already.
 std::size_t postProcessPlan(Verifier& verifier, const std::vector<int>& alphabet, std::vector<int>& plan, double& cost,
-                            Deadline* deadline = nullptr);
+                            Deadline* deadline = nullptr, bool exactPhase = true);
 
 }  // namespace missionplan

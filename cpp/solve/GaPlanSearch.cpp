@@ -59,7 +59,8 @@ void GaPlanSearch::build(PlanIndividual& ind, double noise) {
 }
 
 void GaPlanSearch::initialise() {
-    pop_.assign(static_cast<std::size_t>(params_->populationSize), PlanIndividual{});
+    const int size = localSearch_.large() ? params_->largePopulation : params_->populationSize;
+    pop_.assign(static_cast<std::size_t>(size), PlanIndividual{});
     // A run that may stop early gets a valid plan in milliseconds first: the
     // cheapest insertion below costs O(n^3) on a tour of n sites (seconds at
     // 2,000), its local search more. Built by its own Construction and not
@@ -202,9 +203,9 @@ void GaPlanSearch::ruinAndRecreate(std::vector<int>& plan) {
         // full sort's prefix.)
         std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(k), order_.end(),
                           [&](int x, int y) {
-            return key_[static_cast<std::size_t>(x)] < key_[static_cast<std::size_t>(y)] ||
-                   (key_[static_cast<std::size_t>(x)] == key_[static_cast<std::size_t>(y)] && x < y);
-        });
+                              return key_[static_cast<std::size_t>(x)] < key_[static_cast<std::size_t>(y)] ||
+                                     (key_[static_cast<std::size_t>(x)] == key_[static_cast<std::size_t>(y)] && x < y);
+                          });
         for (std::size_t q = 0; q < k; ++q) removed_[static_cast<std::size_t>(order_[q])] = 1;
     } else {
         // Random visits.
@@ -246,7 +247,7 @@ bool GaPlanSearch::updateBest() {
 
 bool GaPlanSearch::generation() {
     const std::size_t n = pop_.size();
-    const int restartAfter = params_->restartAfter;
+    const int restartAfter = params_->restartAfter;  // (largeRestartAfter on large missions)
     std::size_t bestIdx = 0;
     for (std::size_t i = 1; i < n; ++i)
         if (fitter(pop_[i], pop_[bestIdx])) bestIdx = i;
@@ -279,7 +280,8 @@ bool GaPlanSearch::generation() {
                 cur.plan.swap(child_.plan);
                 cur.cost = child_.cost;
             }
-            if (++cur.stale > restartAfter && i != bestIdx && !expired()) build(cur, 1.0 + rng_.uniform());
+            const int after = localSearch_.large() ? params_->largeRestartAfter : restartAfter;
+            if (++cur.stale > after && i != bestIdx && !expired()) build(cur, 1.0 + rng_.uniform());
         }
     }
     return updateBest();

@@ -29,10 +29,10 @@ public:
     /// are verified (a valid one is then certainly an improvement). When none
     /// is left, one exact pass verifies the remaining moves too, since a move
     /// can also pay off by finishing the mission earlier (trimming more).
-    void run() {
+    void run(bool exactPhase) {
         for (;;) {
             while (pass(false)) {}
-            if (!pass(true)) break;
+            if (!exactPhase || !pass(true)) break;
         }
         if (!expired()) tidy();
     }
@@ -175,9 +175,9 @@ private:
 }  // namespace
 
 std::size_t postProcessPlan(Verifier& verifier, const std::vector<int>& alphabet, std::vector<int>& plan, double& cost,
-                            Deadline* deadline) {
+                            Deadline* deadline, bool exactPhase) {
     PlanImprover improver(verifier, alphabet, plan, cost, deadline);
-    improver.run();
+    improver.run(exactPhase);
     return improver.evaluations();
 }
 

@@ -11,6 +11,7 @@
 #include "solve/Deadline.h"
 #include "solve/GaOperators.h"
 #include "solve/Islands.h"
+#include "solve/LocalSearch.h"
 #include "solve/Rng.h"
 
 namespace missionplan {
@@ -70,6 +71,8 @@ GaParams GaParams::defaults() {
     p.threads = 1;
     p.migrationInterval = 10;
     p.restartAfter = 30;
+    p.largePopulation = 4;
+    p.largeRestartAfter = 3000;
     return p;
 }
 
@@ -98,6 +101,9 @@ void GaParams::validate() const {
     if (threads < 1 || threads > 1024) throw InputError("threads", "must be between 1 and 1024");
     if (migrationInterval < 1) throw InputError("migration_interval", "must be at least 1");
     if (restartAfter < 1) throw InputError("restart_after", "must be at least 1");
+    if (largeRestartAfter < 1) throw InputError("large_restart_after", "must be at least 1");
+    if (largePopulation < 1 || largePopulation > limits::kMaxPopulation)
+        throw InputError("large_population", "must be between 1 and " + std::to_string(limits::kMaxPopulation));
 }
 
 std::int64_t GaParams::genomeCells(const Problem& problem) const {
@@ -469,7 +475,8 @@ Result GeneticAlgorithm::run(const StoppingCriterion& stop, std::uint64_t seed, 
             // microseconds; on thousands of sites a pass takes seconds).
             const double budget = std::max(limit, elapsed() + std::min(0.02 * limit, 0.05));
             Deadline deadline(start, budget, interrupted);
-            evaluations += postProcessPlan(ga.verifier(), ga.alphabet(), result.plan, cost, &deadline);
+            const bool large = problem_->numSites() >= LocalSearch::kLargeSites;
+            evaluations += postProcessPlan(ga.verifier(), ga.alphabet(), result.plan, cost, &deadline, !large);
         }
         result.valid = true;
         result.cost = cost;

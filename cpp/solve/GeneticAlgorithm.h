@@ -45,6 +45,15 @@ struct GaParams {
     /// Plan search: generations without improvement after which an individual
     /// (not the best) is rebuilt from scratch.
     int restartAfter = 30;
+    /// Plan search on large missions (LocalSearch::kLargeSites sites or
+    /// more): the population when none was given (SolveOptions sets it to
+    /// the population given), and the generations without improvement before
+    /// a restart. There a child changes a few dozen visits of hundreds, most
+    /// children do not improve, and a rebuilt individual needs thousands of
+    /// generations to catch up: fewer, longer-lived individuals do better at
+    /// the same time (benchmarks/large_quality.py; docs/benchmarks.md).
+    int largePopulation = 4;
+    int largeRestartAfter = 3000;
 
     /// The paper's configuration: population 150, plain infinity for invalid genomes.
     static GaParams paper();

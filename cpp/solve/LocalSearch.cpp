@@ -92,12 +92,15 @@ void LocalSearch::findGroups() {
         for (std::size_t g = 0; g < gates.size(); ++g)
             if (gates[g].parent >= 0) ++inputs[static_cast<std::size_t>(gates[g].parent)];
         for (int a = 0; a < task.numAtoms() && ok && root >= 0; ++a) {
-            if (task.atomGatesEnd(a) - task.atomGatesBegin(a) != 1) ok = false;
-            else ++inputs[static_cast<std::size_t>(*task.atomGatesBegin(a))];
+            if (task.atomGatesEnd(a) - task.atomGatesBegin(a) != 1)
+                ok = false;
+            else
+                ++inputs[static_cast<std::size_t>(*task.atomGatesBegin(a))];
         }
         for (std::size_t g = 0; g < gates.size() && ok; ++g) {
             const Gate& gate = gates[g];
-            if (gate.negate) ok = false;
+            if (gate.negate)
+                ok = false;
             else if (static_cast<int>(g) == root)
                 ok = gate.threshold == 1 || gate.threshold == inputs[g];  // an OR, or an AND
             else
@@ -257,8 +260,7 @@ void LocalSearch::markSegments() {
     }
 }
 
-bool LocalSearch::improve(std::vector<int>& plan, double& cost, Deadline* deadline,
-                          const std::vector<int>& reference) {
+bool LocalSearch::improve(std::vector<int>& plan, double& cost, Deadline* deadline, const std::vector<int>& reference) {
     if (!cand_) return improve(plan, cost, deadline);
     plan_ = &plan;
     cost_ = cost;

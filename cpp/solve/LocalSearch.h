@@ -137,8 +137,8 @@ private:
         return li < 0 ? -1 : groupOf_[static_cast<std::size_t>(t)][static_cast<std::size_t>(li)];
     }
     bool replaceInGroup(std::size_t i, int group);
-    std::vector<double> fwd_, rev_;       // prefix sums of the legs, forwards and backwards
-    std::vector<int> queue_;              // sites to look at (a ring of capacity n)
+    std::vector<double> fwd_, rev_;  // prefix sums of the legs, forwards and backwards
+    std::vector<int> queue_;         // sites to look at (a ring of capacity n)
     std::size_t queueHead_ = 0, queueSize_ = 0;
     std::vector<std::uint8_t> queued_;
     std::vector<int> refPred_, refSucc_;  // the reference plan's neighbours (-3: several)

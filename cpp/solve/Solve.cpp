@@ -33,7 +33,7 @@ void SolveOptions::validate() const {
 
 GaParams SolveOptions::gaParams() const {
     GaParams p = preset == "paper" ? GaParams::paper() : GaParams::defaults();
-    if (population >= 0) p.populationSize = population;
+    if (population >= 0) p.populationSize = p.largePopulation = population;
     if (genomeLength >= 0) p.genomeLength = genomeLength;
     p.threads = threads;
     return p;

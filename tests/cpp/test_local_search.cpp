@@ -241,8 +241,10 @@ TEST(LargeLocalSearch, KeepsPlansValidAndAgreesWithTheVerifier) {
             std::vector<int> child = plan;
             build.owners(child, owner);
             const std::size_t s = rng.below(child.size() - 8);
-            child.erase(child.begin() + static_cast<std::ptrdiff_t>(s), child.begin() + static_cast<std::ptrdiff_t>(s + 8));
-            owner.erase(owner.begin() + static_cast<std::ptrdiff_t>(s), owner.begin() + static_cast<std::ptrdiff_t>(s + 8));
+            child.erase(child.begin() + static_cast<std::ptrdiff_t>(s),
+                        child.begin() + static_cast<std::ptrdiff_t>(s + 8));
+            owner.erase(owner.begin() + static_cast<std::ptrdiff_t>(s),
+                        owner.begin() + static_cast<std::ptrdiff_t>(s + 8));
             ASSERT_TRUE(build.repair(child, owner, rng, 0.2)) << p.missionText();
             v = ref.verify(child);
             ASSERT_TRUE(v.valid);
