@@ -122,18 +122,16 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
                         open_.push_back(a);
             }
         }
+        const bool resumed = resume;
         resume = false;
         int bestAtom = -1;
         std::size_t bestPos = 0;
         double bestKey = std::numeric_limits<double>::infinity();
-        if (nearOnly) {
-            posHead_.assign(static_cast<std::size_t>(c.numSites()), -1);
-            posNext_.assign(plan.size(), -1);
-            for (std::size_t q = plan.size(); q-- > 0;) {
-                int& head = posHead_[static_cast<std::size_t>(plan[q])];
-                posNext_[q] = head;
-                head = static_cast<int>(q);
-            }
+        if (nearOnly && !resumed) {
+            // A position of each site in the plan (the first, for a site
+            // visited more than once: candidates only say where to try).
+            posOf_.assign(static_cast<std::size_t>(c.numSites()), -1);
+            for (std::size_t q = plan.size(); q-- > 0;) posOf_[static_cast<std::size_t>(plan[q])] = static_cast<int>(q);
         }
         for (int pass = 0; pass < 2 && bestAtom < 0; ++pass) {
             // First only atoms that help; if none does (an odd formula), any
@@ -161,13 +159,13 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
                     consider(b);
                     consider(hi);
                     const int* near = cand_->of(site);
-                    for (int z = 0; z < cand_->count(site); ++z)
-                        for (int j = posHead_[static_cast<std::size_t>(near[z])]; j >= 0;
-                             j = posNext_[static_cast<std::size_t>(j)]) {
-                            const std::size_t J = static_cast<std::size_t>(j);
-                            if (J >= b && J <= hi) consider(J);
-                            if (J + 1 >= b && J + 1 <= hi) consider(J + 1);
-                        }
+                    for (int z = 0; z < cand_->count(site); ++z) {
+                        const int j = posOf_[static_cast<std::size_t>(near[z])];
+                        if (j < 0) continue;
+                        const std::size_t J = static_cast<std::size_t>(j);
+                        if (J >= b && J <= hi) consider(J);
+                        if (J + 1 >= b && J + 1 <= hi) consider(J + 1);
+                    }
                 } else {
                     if (tick(deadline, hi - b + 1)) return false;
                     for (std::size_t q = rng ? b : hi; q <= hi; ++q) consider(q);
@@ -191,6 +189,13 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
                 resume = true;
                 ++hi;
                 open_.erase(it);
+                // The positions after the insertion moved by one.
+                for (std::size_t q = plan.size(); q-- > bestPos + 1;) {
+                    int& at = posOf_[static_cast<std::size_t>(plan[q])];
+                    if (at >= static_cast<int>(bestPos)) at = static_cast<int>(q);
+                }
+                int& at = posOf_[static_cast<std::size_t>(bestAtom)];
+                if (at < 0 || at > static_cast<int>(bestPos)) at = static_cast<int>(bestPos);
             }
         }
     }

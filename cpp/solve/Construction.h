@@ -73,8 +73,8 @@ private:
     std::uint64_t insertions_ = 0;
     mutable std::vector<std::uint8_t> seenScratch_;
     const CandidateLists* cand_ = nullptr;
-    std::vector<int> posHead_, posNext_;  // positions of each site (with cand_)
-    std::vector<int> open_;               // the task's atoms not yet seen (with cand_)
+    std::vector<int> posOf_;  // a position of each site, -1 if none (with cand_)
+    std::vector<int> open_;   // the task's atoms not yet seen (with cand_)
 };
 
 }  // namespace missionplan

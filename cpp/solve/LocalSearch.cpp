@@ -38,7 +38,8 @@ LocalSearch::LocalSearch(const Mission& mission, const CostMatrix& costs)
                     break;
                 }
         }
-    if (!metric_) via_.assign(static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n) * kVias, -2);
+    if (!metric_ && n < kLargeSites)
+        via_.assign(static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n) * kVias, -2);
     if (n >= kLargeSites) {
         std::vector<std::uint8_t> avoided(static_cast<std::size_t>(n), 0);
         for (int q = 0; q < n; ++q) avoided[static_cast<std::size_t>(q)] = mission.isAvoided(q) ? 1 : 0;
@@ -51,18 +52,27 @@ LocalSearch::LocalSearch(const Mission& mission, const CostMatrix& costs)
 
 const int* LocalSearch::vias(int from, int to) {
     // Up to kVias sites through which from -> to is cheaper than directly,
-    // best first; -1 ends the list.
+    // best first; -1 ends the list. Large missions: among the candidates of
+    // both ends only, computed each time (a table would take (n + 1) x n x
+    // kVias ints: 91 MB at 2,392 sites).
     const int n = costs_->numSites();
-    int* v = via_.data() +
-             (static_cast<std::size_t>(from + 1) * static_cast<std::size_t>(n) + static_cast<std::size_t>(to)) * kVias;
-    if (v[0] != -2) return v;
+    int* v = viaScratch_;
+    if (!cand_) {
+        v = via_.data() +
+            (static_cast<std::size_t>(from + 1) * static_cast<std::size_t>(n) + static_cast<std::size_t>(to)) * kVias;
+        if (v[0] != -2) return v;
+    }
     std::fill(v, v + kVias, -1);
     double gain[kVias];
     const double direct = leg(from, to) - tolerance_;
-    for (int s = 0; s < n; ++s) {
+    const int fromCount = cand_ ? cand_->count(from) : 0;
+    const int total = cand_ ? fromCount + cand_->count(to) : n;
+    for (int w = 0; w < total; ++w) {
+        const int s = !cand_ ? w : (w < fromCount ? cand_->of(from)[w] : cand_->of(to)[w - fromCount]);
         if (s == to || s == from || mission_->isAvoided(s)) continue;
         const double d = leg(from, s) + costs_->at(s, to);
         if (!(d < direct)) continue;
+        if (cand_ && std::find(v, v + kVias, s) != v + kVias) continue;  // in both lists
         // Insertion into the sorted list.
         int q = kVias;
         while (q > 0 && (v[q - 1] < 0 || d < gain[q - 1])) --q;

@@ -119,7 +119,8 @@ private:
     std::vector<std::uint8_t> inSegment_;         // tasks x sites: the site occurs in the task's segment
     std::vector<std::size_t> marked_;             // entries of inSegment_ set
     bool metric_ = true;
-    std::vector<int> via_;  // (n + 1) x n x kVias, -2 = not computed
+    std::vector<int> via_;  // (n + 1) x n x kVias, -2 = not computed (small missions)
+    int viaScratch_[kVias] = {};
     // Large missions.
     std::unique_ptr<CandidateLists> cand_;
     std::vector<int> posHead_, posNext_;  // positions of each site: first, then a chain
