@@ -16,6 +16,7 @@ FILES = [
     DATA / "prop_hub_nested.json",  # nested form, Unicode operators, non-metric hub
     EXAMPLES / "office_mission8.json",  # coordinates, 18 sites
     EXAMPLES / "office_mission9.json",  # coordinates, atleast, global avoid
+    DATA / "large_staged_300.json",  # 300 sites: the large-mission search (candidate lists)
 ]
 SEEDS = (1, 7, 4242)
 GENERATIONS = 25
