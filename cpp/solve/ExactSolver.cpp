@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "common/Error.h"
 #include "solve/DetourTable.h"
 #include "solve/KeyTable.h"
+#include "solve/LowerBound.h"
 #include "solve/ResidualModel.h"
 #include "solve/SearchLimits.h"
 #include "solve/SearchQueue.h"
@@ -51,7 +53,12 @@ ExactSolver::ExactSolver(ExactSolver&&) noexcept = default;
 ExactSolver& ExactSolver::operator=(ExactSolver&&) noexcept = default;
 
 Result ExactSolver::solve(const ProgressCallback& progress) const {
-    return params_.residualKeys ? solveResidual(progress) : solveSeenSet(progress);
+    return params_.residualKeys ? solveResidual(progress, nullptr) : solveSeenSet(progress);
+}
+
+Result ExactSolver::solve(const Result& incumbent, const ProgressCallback& progress) const {
+    if (!params_.residualKeys) return solveSeenSet(progress);
+    return solveResidual(progress, incumbent.valid ? &incumbent : nullptr);
 }
 
 void ExactSolver::prepareModel() const {
@@ -135,9 +142,18 @@ ExactEstimate ExactSolver::estimate(std::uint64_t moveBudget, const std::functio
     return e;
 }
 
-Result ExactSolver::solveResidual(const ProgressCallback& progress) const {
+Result ExactSolver::solveResidual(const ProgressCallback& progress, const Result* incumbent) const {
     SearchLimits limits(params_, progress);
-    const bool prepared = prepareDetours([&] { return limits.elapsed() > params_.timeLimit; });
+    const auto expired = [&] { return limits.elapsed() > params_.timeLimit; };
+    bool prepared = prepareDetours(expired);
+    if (prepared && params_.heuristic && (!bound_ || !bound_->complete())) {
+        bound_ = std::make_unique<detail::LowerBound>(problem_->costs(), moves_, detours_->size() == 0, *model_, expired);
+        prepared = bound_->complete();
+    }
+    detail::LowerBound* bound = params_.heuristic ? bound_.get() : nullptr;
+    // Plans must beat the incumbent's cost to be worth a state.
+    const double ceiling = incumbent ? incumbent->cost : std::numeric_limits<double>::infinity();
+    const bool pruning = incumbent != nullptr;
     ResidualModel& model = *model_;
     const DetourTable& detours = *detours_;
     const CostMatrix& costs = problem_->costs();
@@ -145,6 +161,7 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress) const {
 
     KeyTable states(1);
     std::vector<Node> nodes;
+    std::vector<double> lower;  // per state, the bound (empty without one)
     std::vector<Entry> heap;
     struct Kid {
         std::uint64_t key;
@@ -162,7 +179,8 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress) const {
     r.solver = "exact";
     auto bytes = [&] {
         return states.bytes() + model.bytes() + detours.bytes() + nodes.capacity() * sizeof(Node) +
-               heap.capacity() * sizeof(Entry) + kids.capacity() * sizeof(Kid);
+               heap.capacity() * sizeof(Entry) + kids.capacity() * sizeof(Kid) +
+               lower.capacity() * sizeof(double) + (bound ? bound->bytes() : 0);
     };
     auto finish = [&](Result& res) -> Result& {
         res.evaluations = expanded;
@@ -184,19 +202,33 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress) const {
     };
     if (!prepared) return giveUp(SearchLimits::Stop::Time);
 
-    if (first != ResidualModel::kDead) {
+    // A* when there is a bound: the queue is ordered by f = g + h, where h is
+    // admissible but not always consistent (LowerBound.h), so a settled state
+    // reached again more cheaply is re-opened; the goal is still settled at
+    // the optimum. Without a bound h = 0, f = g, nothing is ever re-opened
+    // and this is the plain Dijkstra. With an incumbent, a state whose f is
+    // not below its cost cannot lead to a cheaper plan and is not stored.
+    const double h0 = first == ResidualModel::kDead || !bound ? 0.0 : (*bound)(first, -1);
+    if (first != ResidualModel::kDead && h0 < ceiling) {
         const std::uint64_t key = stateKey(first, -1);
         states.insert(&key);
         nodes.push_back({0.0, kNoParent, 0});
-        heap.push_back({0.0, seq++, 0});
+        if (bound) lower.push_back(h0);
+        heap.push_back({h0, seq++, 0});
     }
+    // The largest f settled so far: a lower bound on the optimum (every f
+    // settled is at most the optimum), reported as progress.
+    double frontier = 0.0;
 
     while (!heap.empty()) {
         std::pop_heap(heap.begin(), heap.end(), Later{});
         const Entry e = heap.back();
         heap.pop_back();
-        if (nodes[e.id].closed || e.cost > nodes[e.id].dist) continue;  // stale entry
+        const double h = bound ? lower[e.id] : 0.0;
+        if (nodes[e.id].closed || e.cost > nodes[e.id].dist + h) continue;  // stale entry
         nodes[e.id].closed = 1;
+        const double g = nodes[e.id].dist;
+        frontier = std::max(frontier, e.cost);
         const std::uint64_t key = *states.key(e.id);
         const std::uint32_t residual = residualOf(key);
         const int last = positionOf(key);
@@ -207,7 +239,7 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress) const {
             std::reverse(r.plan.begin(), r.plan.end());
             r.valid = true;
             r.optimal = true;
-            r.cost = e.cost;
+            r.cost = g;
             r.tasksCompleted = model.numTasks();
             r.stopReason = "optimal plan found";
             return finish(r);
@@ -227,12 +259,12 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress) const {
                 continue;
             }
             bestTask = std::max(bestTask, model.task(s->target));
-            kids.push_back({stateKey(s->target, s->site), 0, e.cost + costs.leg(last, s->site)});
+            kids.push_back({stateKey(s->target, s->site), 0, g + costs.leg(last, s->site)});
         }
         // ...and the detours that only move the robot but may pay off.
         for (const int* q = detours.begin(last); q != detours.end(last); ++q)
             if (stamp[static_cast<std::size_t>(*q)] != round)
-                kids.push_back({stateKey(residual, *q), 0, e.cost + costs.leg(last, *q)});
+                kids.push_back({stateKey(residual, *q), 0, g + costs.leg(last, *q)});
 
         // Two passes so the children's cache misses overlap: hash them and
         // prefetch their table slots; then look them up for real.
@@ -241,32 +273,56 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress) const {
             states.prefetchSlot(kid.hash);
         }
         for (const Kid& kid : kids) {
+            if (kid.cost >= ceiling) continue;
             std::uint32_t id;
-            if (states.size() < maxStates) {
+            double hk = -1.0;  // the new state's bound, once computed
+            if (!pruning && states.size() < maxStates) {
                 auto [found, inserted] = states.insert(&kid.key, kid.hash);
                 id = found;
-                if (inserted) {
-                    nodes.push_back({kid.cost, e.id, 0});
-                    heap.push_back({kid.cost, seq++, id});
-                    std::push_heap(heap.begin(), heap.end(), Later{});
-                    continue;
-                }
+                if (inserted) hk = bound ? (*bound)(residualOf(kid.key), positionOf(kid.key)) : 0.0;
             } else {
                 id = states.find(&kid.key, kid.hash);
-                if (id == KeyTable::npos) return giveUp(SearchLimits::Stop::States);
+                if (id == KeyTable::npos) {
+                    // A new state: its bound first, as it may not be worth storing.
+                    hk = bound ? (*bound)(residualOf(kid.key), positionOf(kid.key)) : 0.0;
+                    if (kid.cost + hk >= ceiling) continue;
+                    if (states.size() >= maxStates) return giveUp(SearchLimits::Stop::States);
+                    id = states.insert(&kid.key, kid.hash).first;
+                }
+            }
+            if (hk >= 0.0) {
+                nodes.push_back({kid.cost, e.id, 0});
+                if (bound) lower.push_back(hk);
+                heap.push_back({kid.cost + hk, seq++, id});
+                std::push_heap(heap.begin(), heap.end(), Later{});
+                continue;
             }
             Node& node = nodes[id];
-            if (!node.closed && kid.cost < node.dist) {
+            if (kid.cost < node.dist) {
+                // Only with a bound can a settled state be reached more cheaply.
+                const double hk = bound ? lower[id] : 0.0;
+                if (kid.cost + hk >= ceiling) continue;
                 node.dist = kid.cost;
                 node.parent = e.id;
-                heap.push_back({kid.cost, seq++, id});
+                node.closed = 0;
+                heap.push_back({kid.cost + hk, seq++, id});
                 std::push_heap(heap.begin(), heap.end(), Later{});
             }
         }
-        const auto stop = limits.afterExpansion(expanded, e.cost, bytes(), kids.size());
+        const auto stop = limits.afterExpansion(expanded, frontier, bytes(), kids.size());
         if (stop != SearchLimits::Stop::None) return giveUp(stop);
     }
 
+    if (incumbent) {
+        // Nothing cheaper than the incumbent: it is optimal.
+        r.valid = true;
+        r.optimal = true;
+        r.cost = incumbent->cost;
+        r.plan = incumbent->plan;
+        r.tasksCompleted = model.numTasks();
+        r.stopReason = "optimal plan found";
+        return finish(r);
+    }
     detail::markProvedInfeasible(r, bestTask);
     return finish(r);
 }

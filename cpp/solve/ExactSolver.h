@@ -24,12 +24,19 @@ struct ExactParams {
     /// or, as before, by the raw set of its atoms seen with moves to every
     /// site (false; kept to check the residual search against).
     bool residualKeys = true;
+    /// Guide the residual-keyed search by an admissible lower bound on the
+    /// cost still to pay (A*; LowerBound.h): true, the default. False gives
+    /// the plain Dijkstra, kept to check the bound against and to measure it.
+    /// The result's cost is optimal either way; plans of tied optima may
+    /// differ between the two.
+    bool heuristic = true;
     void validate() const;
 };
 
 namespace detail {
 class ResidualModel;
 class DetourTable;
+class LowerBound;
 }  // namespace detail
 
 /// The exact search's size on a problem, from counts alone (no clock), for
@@ -41,8 +48,10 @@ struct ExactEstimate {
     std::uint64_t moves = 0;      ///< bound on the moves the search examines
 };
 
-/// Dijkstra over product states (last position, task index, residual of the
-/// current task: see ResidualModel.h). Optimal for any non-negative matrix:
+/// A* (or, with heuristic = false, Dijkstra) over product states (last
+/// position, task index, residual of the current task: see ResidualModel.h),
+/// guided by an admissible lower bound (LowerBound.h). Optimal for any
+/// non-negative matrix:
 /// from each state it moves to every site that changes the residual, and to
 /// the sites a detour through which can be cheaper (DetourTable.h), so a
 /// non-metric matrix whose shortcuts run through unnamed sites is handled
@@ -58,6 +67,12 @@ public:
     /// On success `optimal` is true. On a limit, `valid` is false and
     /// stopReason says "gave up after N states" (or the time / memory limit).
     Result solve(const ProgressCallback& progress = {}) const;
+    /// The same, given a valid plan (another solver's `incumbent`): states
+    /// that cannot lead to a plan cheaper than it are neither stored nor
+    /// expanded, and when the search proves that nothing is cheaper, the
+    /// incumbent's plan is returned with `optimal` true. An invalid incumbent
+    /// is ignored; so is any with residualKeys = false.
+    Result solve(const Result& incumbent, const ProgressCallback& progress = {}) const;
 
     /// Enumerates the residuals (the work is kept for solve()) and bounds
     /// the search's size, stopping (complete = false) once the moves counted
@@ -69,7 +84,7 @@ public:
 
 private:
     Result solveSeenSet(const ProgressCallback& progress) const;
-    Result solveResidual(const ProgressCallback& progress) const;
+    Result solveResidual(const ProgressCallback& progress, const Result* incumbent) const;
     void prepareModel() const;
     /// False when `expired` stopped the detour table.
     bool prepareDetours(const std::function<bool()>& expired) const;
@@ -79,6 +94,7 @@ private:
     // Built on first use and shared by estimate() and solve().
     mutable std::unique_ptr<detail::ResidualModel> model_;
     mutable std::unique_ptr<detail::DetourTable> detours_;
+    mutable std::unique_ptr<detail::LowerBound> bound_;
     mutable std::vector<int> moves_;
 };
 
@@ -88,6 +104,12 @@ class UniformCostSearch {
 public:
     explicit UniformCostSearch(const Problem& problem, ExactParams params = {});
     Result solve(const ProgressCallback& progress = {}) const;
+    /// The same, given a valid plan (another solver's `incumbent`): states
+    /// that cannot lead to a plan cheaper than it are neither stored nor
+    /// expanded, and when the search proves that nothing is cheaper, the
+    /// incumbent's plan is returned with `optimal` true. An invalid incumbent
+    /// is ignored; so is any with residualKeys = false.
+    Result solve(const Result& incumbent, const ProgressCallback& progress = {}) const;
 
 private:
     const Problem* problem_;

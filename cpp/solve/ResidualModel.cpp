@@ -245,6 +245,88 @@ std::pair<const ResidualModel::Step*, const ResidualModel::Step*> ResidualModel:
     return {steps_.data() + info_[r].stepsBegin, steps_.data() + info_[r].stepsEnd};
 }
 
+bool ResidualModel::clausesOf(const TaskModel& tm, const std::uint64_t* set, int g,
+                              std::vector<std::vector<int>>& out) const {
+    const Gate& gate = tm.task->gates()[static_cast<std::size_t>(g)];
+    if (value3_[static_cast<std::size_t>(g)] != 2 || gate.negate) return false;
+    int yes = 0;
+    // Per undecided input, its necessary clauses (empty: it might become
+    // true without any visit, as far as this analysis can tell).
+    std::vector<std::vector<std::vector<int>>> inputs;
+    for (int i = tm.inputStart[g]; i < tm.inputStart[g + 1]; ++i) {
+        const int a = tm.atomInputs[static_cast<std::size_t>(i)];
+        if (bitOf(set, a))
+            ++yes;
+        else if (!tm.forced[static_cast<std::size_t>(a)])
+            inputs.push_back({{a}});
+    }
+    for (int i = tm.gateInputStart[g]; i < tm.gateInputStart[g + 1]; ++i) {
+        const int c = tm.gateInputs[static_cast<std::size_t>(i)];
+        const std::uint8_t v = value3_[static_cast<std::size_t>(c)];
+        if (v == 1) {
+            ++yes;
+        } else if (v == 2) {
+            inputs.emplace_back();
+            clausesOf(tm, set, c, inputs.back());
+        }
+    }
+    const int need = gate.threshold - yes;  // in [1, inputs] for an undecided gate
+    if (need >= static_cast<int>(inputs.size())) {
+        // Every undecided input must become true: all their clauses hold.
+        bool any = false;
+        for (auto& in : inputs)
+            for (auto& c : in) {
+                out.push_back(std::move(c));
+                any = true;
+            }
+        return any;
+    }
+    // Some input must become true: the union of one clause of each (the
+    // smallest) is hit. Not when some input has none.
+    std::vector<int> all;
+    for (const auto& in : inputs) {
+        if (in.empty()) return false;
+        const auto smallest =
+            std::min_element(in.begin(), in.end(), [](const auto& x, const auto& y) { return x.size() < y.size(); });
+        all.insert(all.end(), smallest->begin(), smallest->end());
+    }
+    out.push_back(std::move(all));
+    return true;
+}
+
+ResidualModel::Necessary ResidualModel::necessary(std::uint32_t r) {
+    const int t = static_cast<int>(info_[r].task);
+    TaskModel& tm = tasks_[static_cast<std::size_t>(t)];
+    std::vector<std::uint64_t> rep(tm.reps.begin() + static_cast<std::ptrdiff_t>(info_[r].local * tm.setWords),
+                                   tm.reps.begin() + static_cast<std::ptrdiff_t>((info_[r].local + 1) * tm.setWords));
+    canonicalise(tm, rep.data());
+    std::vector<std::vector<int>> local;
+    if (tm.root < 0)
+        local.push_back({tm.rootAtom});
+    else
+        clausesOf(tm, rep.data(), tm.root, local);
+    Necessary n;
+    const std::vector<int>& atoms = tm.task->atoms();
+    std::vector<std::vector<int>> clauses;
+    for (const auto& c : local) {
+        std::vector<int> sites;
+        for (int a : c) sites.push_back(atoms[static_cast<std::size_t>(a)]);
+        std::sort(sites.begin(), sites.end());
+        sites.erase(std::unique(sites.begin(), sites.end()), sites.end());
+        clauses.push_back(std::move(sites));
+    }
+    std::sort(clauses.begin(), clauses.end());
+    clauses.erase(std::unique(clauses.begin(), clauses.end()), clauses.end());
+    for (const auto& c : clauses) {
+        n.sites.insert(n.sites.end(), c.begin(), c.end());
+        n.start.push_back(static_cast<std::uint32_t>(n.sites.size()));
+    }
+    for (int a = 0; a < tm.numAtoms; ++a)
+        if (!bitOf(rep.data(), a) && !tm.forced[static_cast<std::size_t>(a)] && atomRelevant(tm, a))
+            n.changing.push_back(atoms[static_cast<std::size_t>(a)]);
+    return n;
+}
+
 bool ResidualModel::enumerate(std::uint64_t cap) {
     const std::uint32_t first = initial();
     if (first == kGoal || first == kDead) return true;

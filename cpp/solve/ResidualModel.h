@@ -51,6 +51,9 @@ public:
     /// The residual before any visit, or kGoal (every task holds on the empty
     /// segment) or kDead (the first task that does not can never hold).
     std::uint32_t initial();
+    /// The first residual of task t, a task that does not hold on the empty
+    /// segment (interning it), or kDead when it can never hold.
+    std::uint32_t initialOf(int t);
 
     /// Tasks completed when residual r is current (kGoal: all of them).
     int task(std::uint32_t r) const noexcept { return r == kGoal ? numTasks() : static_cast<int>(info_[r].task); }
@@ -61,6 +64,26 @@ public:
     /// The visits that change residual r, in the order of the task's atoms;
     /// computed on first use and cached. Valid until the next call.
     std::pair<const Step*, const Step*> steps(std::uint32_t r);
+
+    /// What every completion of residual r (of task t) in the rest of task
+    /// t's segment necessarily visits, for the exact solver's lower bound:
+    /// `clauses` (CSR: clause i is sites[start[i] .. start[i + 1])) such that
+    /// every sequence of visits that makes the task hold visits at least one
+    /// site of each clause, and `changing`, the sites whose visit changes r
+    /// (the visit that completes the task is one of them: a later residual's
+    /// changing sites are a subset of these, since Kleene values only get
+    /// decided as atoms are seen). Derived from the circuit under the
+    /// residual's Kleene values, conservatively: an undecided gate needing
+    /// all its undecided inputs gives all their clauses; one needing fewer
+    /// (an OR, an atleast) gives the union of one clause per undecided input
+    /// (none when some input could become true without a visit); a negated
+    /// gate or a decided one gives none.
+    struct Necessary {
+        std::vector<int> sites;
+        std::vector<std::uint32_t> start{0};
+        std::vector<int> changing;
+    };
+    Necessary necessary(std::uint32_t r);
 
     /// Residuals interned so far.
     std::size_t size() const noexcept { return info_.size(); }
@@ -124,7 +147,9 @@ private:
     bool canonicalise(TaskModel& tm, const std::uint64_t* set);
     // The target of a visit that leaves seen set `set` in task t.
     std::uint32_t targetOf(int t, const std::uint64_t* set);
-    std::uint32_t initialOf(int t);
+    // The necessary clauses of gate g (after canonicalise), appended to `out`
+    // as lists of task-local atoms; false when there are none.
+    bool clausesOf(const TaskModel& tm, const std::uint64_t* set, int g, std::vector<std::vector<int>>& out) const;
     bool atomRelevant(const TaskModel& tm, int a) const noexcept;
 
     const Mission* mission_;

@@ -230,6 +230,7 @@ TEST_P(BothSolvers, StateLimitGivesUp) {
     Problem p = onLine(sites, x, mission);
     ExactParams params;
     params.maxStates = 1000;
+    params.heuristic = false;  // on a line the bound is exact and needs 13 states
     Result r = solveWith(GetParam(), p, params);
     EXPECT_FALSE(r.valid);
     EXPECT_FALSE(r.optimal);
@@ -251,6 +252,7 @@ TEST_P(BothSolvers, MemoryAndTimeLimitsGiveUp) {
     Problem p = onLine(sites, x, mission);
     ExactParams mem;
     mem.memoryLimitMb = 0.01;
+    mem.heuristic = false;  // on a line the bound is exact: nothing to give up on
     Result r = solveWith(GetParam(), p, mem);
     EXPECT_FALSE(r.valid);
     EXPECT_EQ(r.stopReason.rfind("gave up after ", 0), 0u) << r.stopReason;
@@ -258,6 +260,7 @@ TEST_P(BothSolvers, MemoryAndTimeLimitsGiveUp) {
 
     ExactParams time;
     time.timeLimit = 1e-9;
+    time.heuristic = false;
     r = solveWith(GetParam(), p, time);
     EXPECT_FALSE(r.valid);
     EXPECT_EQ(r.stopReason.rfind("gave up after ", 0), 0u) << r.stopReason;
@@ -281,7 +284,10 @@ TEST_P(BothSolvers, ProgressCallbackCanInterrupt) {
         seen.push_back(pr);
         return seen.size() < 3;
     };
-    Result r = GetParam() == "exact" ? ExactSolver(p).solve(stopAtThird) : UniformCostSearch(p).solve(stopAtThird);
+    ExactParams dijkstra;
+    dijkstra.heuristic = false;  // the bound makes the circle easy
+    Result r = GetParam() == "exact" ? ExactSolver(p, dijkstra).solve(stopAtThird)
+                                     : UniformCostSearch(p).solve(stopAtThird);
     ASSERT_EQ(seen.size(), 3u);
     EXPECT_EQ(seen[0].generation, 1);
     EXPECT_EQ(seen[2].generation, 3);
