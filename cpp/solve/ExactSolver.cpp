@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/Error.h"
+#include "mission/Verifier.h"
 #include "solve/DetourTable.h"
 #include "solve/KeyTable.h"
 #include "solve/LowerBound.h"
@@ -57,8 +58,17 @@ Result ExactSolver::solve(const ProgressCallback& progress) const {
 }
 
 Result ExactSolver::solve(const Result& incumbent, const ProgressCallback& progress) const {
-    if (!params_.residualKeys) return solveSeenSet(progress);
-    return solveResidual(progress, incumbent.valid ? &incumbent : nullptr);
+    if (!params_.residualKeys || !incumbent.valid) return solve(progress);
+    // The bound to beat is the plan's cost as the verifier sums it (the
+    // search sums legs in the same order), not as another solver reported it.
+    Result checked;
+    checked.plan = incumbent.plan;
+    const Verification v = Verifier(problem_->mission(), problem_->costs()).verify(checked.plan);
+    if (!v.valid) return solve(progress);
+    checked.plan.resize(v.length);
+    checked.valid = true;
+    checked.cost = v.cost;
+    return solveResidual(progress, &checked);
 }
 
 void ExactSolver::prepareModel() const {
@@ -147,7 +157,8 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress, const Result
     const auto expired = [&] { return limits.elapsed() > params_.timeLimit; };
     bool prepared = prepareDetours(expired);
     if (prepared && params_.heuristic && (!bound_ || !bound_->complete())) {
-        bound_ = std::make_unique<detail::LowerBound>(problem_->costs(), moves_, detours_->size() == 0, *model_, expired);
+        bound_ =
+            std::make_unique<detail::LowerBound>(problem_->costs(), moves_, detours_->size() == 0, *model_, expired);
         prepared = bound_->complete();
     }
     detail::LowerBound* bound = params_.heuristic ? bound_.get() : nullptr;
@@ -179,8 +190,8 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress, const Result
     r.solver = "exact";
     auto bytes = [&] {
         return states.bytes() + model.bytes() + detours.bytes() + nodes.capacity() * sizeof(Node) +
-               heap.capacity() * sizeof(Entry) + kids.capacity() * sizeof(Kid) +
-               lower.capacity() * sizeof(double) + (bound ? bound->bytes() : 0);
+               heap.capacity() * sizeof(Entry) + kids.capacity() * sizeof(Kid) + lower.capacity() * sizeof(double) +
+               (bound ? bound->bytes() : 0);
     };
     auto finish = [&](Result& res) -> Result& {
         res.evaluations = expanded;

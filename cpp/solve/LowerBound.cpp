@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <tuple>
 #include <utility>
 
@@ -45,6 +46,7 @@ LowerBound::LowerBound(const CostMatrix& costs, const std::vector<int>& moves, b
     // tree, the link into it from the task before, and the later parts.
     const int k = model.numTasks();
     tasks_.assign(static_cast<std::size_t>(k), {});
+    learned_.resize(static_cast<std::size_t>(k));
     std::vector<std::vector<int>> completing(static_cast<std::size_t>(k));
     for (int t = 0; t < k; ++t) {
         if (model.completedAfter(t - 1) != t) continue;  // holds on the empty segment
@@ -53,7 +55,8 @@ LowerBound::LowerBound(const CostMatrix& costs, const std::vector<int>& moves, b
         ResidualModel::Necessary nec = model.necessary(init);
         TaskPart& part = tasks_[static_cast<std::size_t>(t)];
         std::tie(part.begin, part.end) = store(nec);
-        part.tree = tree(part.begin, part.end);
+        const Trees tr = trees(part.begin, part.end, t, true);
+        part.tree = std::max(tr.tree, tr.free);
         completing[static_cast<std::size_t>(t)] = std::move(nec.changing);
     }
     for (int t = k - 1; t >= 0; --t) {
@@ -78,34 +81,112 @@ std::pair<std::uint32_t, std::uint32_t> LowerBound::store(const ResidualModel::N
     return {begin, static_cast<std::uint32_t>(clause_.size() - 1)};
 }
 
-double LowerBound::tree(std::uint32_t begin, std::uint32_t end) const {
-    // Prim on the complete graph of the clauses, the distance of two clauses
-    // being the least w between their sites.
+LowerBound::Trees LowerBound::trees(std::uint32_t begin, std::uint32_t end, int task, bool first) {
     const std::size_t m = end - begin;
-    if (m < 2) return 0.0;
-    auto between = [&](std::uint32_t i, std::uint32_t j) {
-        double best = kInf;
-        for (std::uint32_t x = clause_[i]; x < clause_[i + 1]; ++x)
-            for (std::uint32_t y = clause_[j]; y < clause_[j + 1]; ++y) best = std::min(best, w(sites_[x], sites_[y]));
-        return best;
-    };
-    std::vector<double> key(m, kInf);
-    std::vector<char> in(m, 0);
-    std::size_t cur = 0;
-    in[0] = 1;
-    double total = 0.0;
-    for (std::size_t added = 1; added < m; ++added) {
-        std::size_t best = m;
-        for (std::size_t j = 0; j < m; ++j) {
-            if (in[j]) continue;
-            key[j] = std::min(key[j], between(begin + static_cast<std::uint32_t>(cur), begin + static_cast<std::uint32_t>(j)));
-            if (best == m || key[j] < key[best]) best = j;
+    pi_.resize(clause_.size() - 1, 0.0);
+    Trees out;
+    if (m < 2) return out;
+    // The distances between clauses: the least w between their sites.
+    between_.assign(m * m, 0.0);
+    for (std::size_t i = 0; i < m; ++i)
+        for (std::size_t j = i + 1; j < m; ++j) {
+            double best = kInf;
+            const std::uint32_t ci = begin + static_cast<std::uint32_t>(i), cj = begin + static_cast<std::uint32_t>(j);
+            for (std::uint32_t x = clause_[ci]; x < clause_[ci + 1]; ++x)
+                for (std::uint32_t y = clause_[cj]; y < clause_[cj + 1]; ++y)
+                    best = std::min(best, w(sites_[x], sites_[y]));
+            between_[i * m + j] = between_[j * m + i] = best;
         }
-        in[best] = 1;
-        total += key[best];
-        cur = best;
+    // Prim under the weights D + pi_i + pi_j; fills degree_ (tree edges).
+    penalty_.assign(m, 0.0);
+    auto prim = [&] {
+        key_.assign(m, kInf);
+        parent_.assign(m, -1);
+        degree_.assign(m, 0);
+        in_.assign(m, 0);
+        std::size_t cur = 0;
+        in_[0] = 1;
+        double total = 0.0;
+        for (std::size_t added = 1; added < m; ++added) {
+            std::size_t best = m;
+            for (std::size_t j = 0; j < m; ++j) {
+                if (in_[j]) continue;
+                const double v = between_[cur * m + j] + penalty_[cur] + penalty_[j];
+                if (v < key_[j]) {
+                    key_[j] = v;
+                    parent_[j] = static_cast<int>(cur);
+                }
+                if (best == m || key_[j] < key_[best]) best = j;
+            }
+            in_[best] = 1;
+            total += key_[best];
+            ++degree_[best];
+            ++degree_[static_cast<std::size_t>(parent_[best])];
+            cur = best;
+        }
+        return total;
+    };
+    out.tree = prim();
+    out.base = out.free = out.tree;
+    bestPi_.assign(m, 0.0);
+    // Subgradient ascent on the free-ends path bound; deterministic (fixed
+    // steps), and any penalties give a valid bound, so a short one will do.
+    // A task's first residual gets a long one; a later residual starts from
+    // the penalties its clauses got there (most of its clauses are among
+    // them) and takes a few short steps.
+    std::map<std::vector<int>, double>& learned = learned_[static_cast<std::size_t>(task)];
+    if (!first)
+        for (std::size_t i = 0; i < m; ++i) {
+            const std::uint32_t c = begin + static_cast<std::uint32_t>(i);
+            const auto found =
+                learned.find(std::vector<int>(sites_.begin() + clause_[c], sites_.begin() + clause_[c + 1]));
+            if (found != learned.end()) penalty_[i] = found->second;
+        }
+    const int iterations = first ? 40 : 8;
+    const double decay = first ? 0.9 : 0.7;
+    double step = (first ? 0.1 : 0.02) * out.tree / static_cast<double>(m - 1);
+    for (int it = 0; it < iterations && step > 0.0; ++it, step *= decay) {
+        double sum = 0.0, low = kInf, low2 = kInf;
+        for (double v : penalty_) {
+            sum += v;
+            if (v < low) {
+                low2 = low;
+                low = v;
+            } else if (v < low2) {
+                low2 = v;
+            }
+        }
+        const double mst = it == 0 && first ? out.tree : prim();
+        const double free = mst - 2.0 * sum + low + low2;
+        if (free > out.free) {
+            out.free = free;
+            out.base = mst - 2.0 * sum + low;
+            bestPi_ = penalty_;
+        }
+        // The path's ends attach where the penalties are least (the two
+        // cheapest edges of the free ends' node): they count as one more edge.
+        std::size_t a = 0;
+        for (std::size_t i = 1; i < m; ++i)
+            if (penalty_[i] < penalty_[a]) a = i;
+        std::size_t b = a == 0 ? 1 : 0;
+        for (std::size_t i = 0; i < m; ++i)
+            if (i != a && penalty_[i] < penalty_[b]) b = i;
+        ++degree_[a];
+        ++degree_[b];
+        bool tour = true;
+        for (std::size_t i = 0; i < m; ++i) {
+            penalty_[i] += step * (degree_[i] - 2);
+            tour &= degree_[i] == 2;
+        }
+        if (tour) break;  // the tree is a path: the bound is tight
     }
-    return total;
+    std::copy(bestPi_.begin(), bestPi_.end(), pi_.begin() + begin);
+    if (first)
+        for (std::size_t i = 0; i < m; ++i) {
+            const std::uint32_t c = begin + static_cast<std::uint32_t>(i);
+            learned[std::vector<int>(sites_.begin() + clause_[c], sites_.begin() + clause_[c + 1])] = bestPi_[i];
+        }
+    return out;
 }
 
 double LowerBound::link(const std::vector<int>& from, std::uint32_t begin, std::uint32_t end) const {
@@ -132,23 +213,27 @@ double LowerBound::operator()(std::uint32_t r, int last) {
         Cached& slot = cache_[r];
         slot.begin = begin;
         slot.end = end;
-        slot.tree = tree(begin, end);
+        const Trees tr = trees(begin, end, t, false);
+        slot.tree = tr.tree;
+        slot.base = tr.base;
         slot.tail = tail;
         slot.ready = true;
     }
     const Cached& s = cache_[r];
-    double entry = s.begin == s.end ? 0.0 : kInf, reach = 0.0;
+    if (s.begin == s.end) return s.tail * kSafety;
+    double entry = kInf, entryPi = kInf, reach = 0.0;
     for (std::uint32_t i = s.begin; i < s.end; ++i) {
         double m = kInf;
         for (std::uint32_t x = clause_[i]; x < clause_[i + 1]; ++x) m = std::min(m, d(last, sites_[x]));
         entry = std::min(entry, m);
+        entryPi = std::min(entryPi, m + pi_[i]);
         reach = std::max(reach, m);
     }
-    return (std::max(entry + s.tree, reach) + s.tail) * kSafety;
+    return (std::max({entry + s.tree, entryPi + s.base, reach}) + s.tail) * kSafety;
 }
 
 std::size_t LowerBound::bytes() const noexcept {
-    return dist_.capacity() * sizeof(double) + tasks_.capacity() * sizeof(TaskPart) +
+    return dist_.capacity() * sizeof(double) + tasks_.capacity() * sizeof(TaskPart) + pi_.capacity() * sizeof(double) +
            sites_.capacity() * sizeof(int) + clause_.capacity() * sizeof(std::uint32_t) +
            cache_.capacity() * sizeof(Cached);
 }

@@ -37,10 +37,26 @@
 // admissible bound and re-opening still settles the goal at the optimum.
 // h is scaled by (1 - 1e-9) so that rounding in its sums can never put it
 // above a plan's cost computed in another order.
+//
+// The tree is strengthened as in Held and Karp's 1-trees: for any numbers
+// pi_i on the clauses, a path from `last` through clause sites c_1 .. c_m
+// (first hits, in time order; D the clause distance above) costs
+//   d(last, c_1) + sum D(c_j, c_j+1)
+//     = [d(last, c_1) + pi_1] + sum [D(c_j, c_j+1) + pi_j + pi_j+1] - 2 sum pi + pi_m
+//     >= min_i (d(last, C_i) + pi_i) + MST_pi - 2 sum pi + min_i pi_i,
+// MST_pi being the spanning tree under the weights D + pi_i + pi_j (the
+// clause path is a spanning tree; its ends have one edge, the others two).
+// This holds for every pi, so pi is chosen once per residual by a short,
+// deterministic subgradient ascent (on the path with free ends: pushing up
+// clauses with more than two tree edges) and the larger of the two bounds
+// is used. A later task's tree is bounded the same way with free ends:
+// MST_pi - 2 sum pi + 2 min pi.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <vector>
 
 #include "common/CostMatrix.h"
@@ -71,8 +87,15 @@ private:
                              : dist_[static_cast<std::size_t>(from + 1) * stride_ + static_cast<std::size_t>(to)];
     }
     double w(int a, int b) const noexcept { return std::min(d(a, b), d(b, a)); }
-    // The minimum spanning tree over the clauses [begin, end) of clauses_.
-    double tree(std::uint32_t begin, std::uint32_t end) const;
+    // The minimum spanning tree over the clauses [begin, end) of clauses_
+    // (`tree`), and with the best penalties the ascent found (stored in pi_
+    // for those clauses): `base` = MST_pi - 2 sum pi + min pi (a path from a
+    // given start) and `free` = MST_pi - 2 sum pi + 2 min pi (free ends).
+    struct Trees {
+        double tree = 0.0, base = 0.0, free = 0.0;
+    };
+    // `first`: the clauses of task `task`'s first residual.
+    Trees trees(std::uint32_t begin, std::uint32_t end, int task, bool first);
     // Least d from any of `from` to any site of the clauses [begin, end).
     double link(const std::vector<int>& from, std::uint32_t begin, std::uint32_t end) const;
     // Appends the clauses of `n` to clauses_; returns their range.
@@ -80,6 +103,7 @@ private:
 
     struct Cached {
         double tree = 0.0;
+        double base = 0.0;
         double tail = 0.0;  // link + later
         std::uint32_t begin = 0, end = 0;
         bool ready = false;
@@ -100,7 +124,14 @@ private:
     std::vector<TaskPart> tasks_;
     std::vector<int> sites_;             // clause sites
     std::vector<std::uint32_t> clause_;  // clause i is sites_[clause_[i] .. clause_[i + 1])
-    std::vector<Cached> cache_;          // per residual id
+    std::vector<double> pi_;             // per clause, its penalty
+    // Per task, the penalties its first residual's clauses got (by sites).
+    std::vector<std::map<std::vector<int>, double>> learned_;
+    // Scratch for trees().
+    std::vector<double> between_, key_, penalty_, bestPi_;
+    std::vector<int> parent_, degree_;
+    std::vector<char> in_;
+    std::vector<Cached> cache_;  // per residual id
 };
 
 }  // namespace missionplan::detail

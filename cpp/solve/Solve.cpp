@@ -135,7 +135,22 @@ Result solveAuto(const Problem& problem, const SolveOptions& options, const Prog
     if (!fits) {
         r = gaForTheRest();
     } else {
-        r = exact.solve(progress);
+        Result incumbent;
+        if (e.moves > kAutoIncumbentMoves) {
+            // A plan to beat: the exact search then stores no state that
+            // cannot lead to a cheaper one, and returns this plan, proven
+            // optimal, when nothing is cheaper.
+            SolveOptions quick = options;
+            quick.generations = kAutoIncumbentGenerations;
+            if (timed) quick.timeLimit = std::max(params.timeLimit - since(), 1e-3);
+            incumbent = runGa(problem, quick, {}, interrupted);
+            if (incumbent.interrupted) {
+                incumbent.timeS = since();
+                incumbent.selectedBy = "auto";
+                return incumbent;
+            }
+        }
+        r = exact.solve(incumbent, progress);
         if (!r.valid && !r.provedInfeasible && !r.interrupted) {
             // Gave up at a limit: the GA gets what is left of the time.
             Result ga = gaForTheRest();

@@ -23,6 +23,12 @@ inline constexpr double kExactMovesPerSecond = 1e7;
 inline constexpr std::uint64_t kExactDefaultMoves = 100'000'000;
 /// Bytes per exact state, for checking the estimate against the memory limit.
 inline constexpr double kExactBytesPerState = 100.0;
+/// solver="auto" with the exact solver chosen: when its estimate passes this
+/// many moves, a short GA run (kAutoIncumbentGenerations generations, the
+/// same seed) first gives the exact search an incumbent plan to prune with;
+/// below it the exact search alone is faster than the GA run.
+inline constexpr std::uint64_t kAutoIncumbentMoves = 1'000'000;
+inline constexpr int kAutoIncumbentGenerations = 20;
 
 struct SolveOptions {
     std::string solver = "auto";     ///< "auto", "ga", "exact" or "ucs"

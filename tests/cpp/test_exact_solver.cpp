@@ -286,8 +286,8 @@ TEST_P(BothSolvers, ProgressCallbackCanInterrupt) {
     };
     ExactParams dijkstra;
     dijkstra.heuristic = false;  // the bound makes the circle easy
-    Result r = GetParam() == "exact" ? ExactSolver(p, dijkstra).solve(stopAtThird)
-                                     : UniformCostSearch(p).solve(stopAtThird);
+    Result r =
+        GetParam() == "exact" ? ExactSolver(p, dijkstra).solve(stopAtThird) : UniformCostSearch(p).solve(stopAtThird);
     ASSERT_EQ(seen.size(), 3u);
     EXPECT_EQ(seen[0].generation, 1);
     EXPECT_EQ(seen[2].generation, 3);
@@ -441,6 +441,15 @@ TEST(ExactSolverRandom, AgreesWithBruteForceAndUcs) {
             if (exact.plan.size() <= static_cast<std::size_t>(L)) {
                 EXPECT_TRUE(brute.valid);
             }
+        }
+        ExactParams dijkstra;
+        dijkstra.heuristic = false;
+        Result plain = solveWith("exact", *p, dijkstra);
+        EXPECT_EQ(plain.valid, exact.valid);
+        EXPECT_EQ(plain.provedInfeasible, exact.provedInfeasible);
+        EXPECT_EQ(plain.tasksCompleted, exact.tasksCompleted);
+        if (plain.valid) {
+            EXPECT_NEAR(plain.cost, exact.cost, 1e-9 * (1.0 + plain.cost));
         }
         ExactParams small;
         small.maxStates = 200'000;
@@ -667,4 +676,186 @@ TEST(SolveAuto, FallsBackToTheGaWhenExactGivesUp) {
         r.stopReason.rfind("exact gave up after 50 states (limit: max_states = 50); then the genetic algorithm: ", 0),
         0u)
         << r.stopReason;
+}
+
+// ---------------------------------------------------------------------------
+// The lower bound (A*, ExactParams::heuristic) and the incumbent against the
+// plain Dijkstra, on random problems of every shape: tours, and / or / not /
+// atleast tasks in sequences, avoided sites, Euclidean, non-metric and
+// asymmetric matrices.
+
+namespace {
+
+ExactParams withoutBound() {
+    ExactParams p;
+    p.heuristic = false;
+    return p;
+}
+
+// A random problem of n sites: a tour (every site, then back to the site on
+// the start) or random formulas; Euclidean, or a random (non-metric,
+// asymmetric) matrix, sometimes with a cheap unnamed hub.
+std::optional<Problem> randomShapedProblem(std::mt19937& rng, int n, bool tour) {
+    std::vector<std::string> sites;
+    for (int i = 0; i < n; ++i) sites.push_back("s" + std::to_string(i));
+    std::string mission;
+    std::vector<std::string> avoid;
+    if (tour) {
+        for (int i = 1; i < n; ++i) mission += (i > 1 ? " & s" : "s") + std::to_string(i);
+        mission += " ; s0";
+    } else {
+        std::vector<std::string> atoms(sites.begin(), sites.end() - (rng() % 3 == 0 ? 0 : 1));
+        const int tasks = 1 + static_cast<int>(rng() % 3);
+        for (int t = 0; t < tasks; ++t) mission += (t ? " ; " : "") + randomFormula(rng, atoms, 3);
+        if (rng() % 5 == 0) avoid.push_back(sites[rng() % static_cast<unsigned>(n)]);
+    }
+    try {
+        const int kind = static_cast<int>(rng() % 3);
+        if (kind == 0) {
+            std::vector<std::array<double, 2>> xy;
+            for (int i = 0; i < n; ++i)
+                xy.push_back({static_cast<double>(rng() % 50) / 2.0, static_cast<double>(rng() % 50) / 2.0});
+            if (tour) xy[0] = {10.0, 10.0};
+            return Problem::fromCoordinates(sites, {10.0, 10.0}, xy, mission, avoid);
+        }
+        std::vector<double> start(static_cast<std::size_t>(n));
+        std::vector<std::vector<double>> c(static_cast<std::size_t>(n),
+                                           std::vector<double>(static_cast<std::size_t>(n)));
+        const int hub = kind == 2 ? n - 1 : -1;
+        for (int a = 0; a < n; ++a) {
+            start[static_cast<std::size_t>(a)] = static_cast<double>(rng() % 20);
+            for (int b = 0; b < n; ++b)
+                c[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = a == b ? 0.0
+                                                                              : (a == hub || b == hub)
+                                                                                  ? static_cast<double>(rng() % 3)
+                                                                                  : static_cast<double>(rng() % 20);
+        }
+        return Problem(sites, start, c, mission, avoid);
+    } catch (const InputError&) {
+        return std::nullopt;
+    }
+}
+
+}  // namespace
+
+TEST(ExactSolverBound, AgreesWithDijkstraOnRandomProblems) {
+    std::mt19937 rng(20261218);
+    int compared = 0, feasible = 0, tours = 0, fewer = 0, withIncumbent = 0;
+    for (int round = 0; round < 500; ++round) {
+        const bool tour = round % 4 == 0;
+        const int n = tour ? 5 + static_cast<int>(rng() % 5) : 4 + static_cast<int>(rng() % 5);
+        std::optional<Problem> p = randomShapedProblem(rng, n, tour);
+        if (!p) continue;
+        SCOPED_TRACE("mission: " + p->missionText());
+        Result plain = solveWith("exact", *p, withoutBound());
+        ASSERT_TRUE(plain.valid || plain.provedInfeasible) << plain.stopReason;
+        Result astar = solveWith("exact", *p);
+        ASSERT_TRUE(astar.valid || astar.provedInfeasible) << astar.stopReason;
+        ++compared;
+        tours += tour;
+        EXPECT_EQ(astar.valid, plain.valid);
+        EXPECT_EQ(astar.provedInfeasible, plain.provedInfeasible);
+        EXPECT_EQ(astar.tasksCompleted, plain.tasksCompleted);
+        if (!plain.valid) continue;
+        ++feasible;
+        EXPECT_NEAR(astar.cost, plain.cost, 1e-9 * (1.0 + plain.cost));
+        fewer += astar.evaluations < plain.evaluations;
+        // An incumbent: the optimum itself, or a worse valid plan (a site
+        // visited first). Either way the optimum comes back, proven.
+        std::vector<std::vector<int>> incumbents = {plain.plan};
+        std::vector<int> worse = plain.plan;
+        worse.insert(worse.begin(), static_cast<int>(rng() % static_cast<unsigned>(n)));
+        incumbents.push_back(worse);
+        for (const std::vector<int>& plan : incumbents) {
+            Verification v = Verifier(p->mission(), p->costs()).verify(plan);
+            if (!v.valid) continue;
+            Result known;
+            known.valid = true;
+            known.plan = plan;
+            known.cost = v.cost;
+            for (const ExactParams& params : {ExactParams{}, withoutBound()}) {
+                Result r = ExactSolver(*p, params).solve(known);
+                ASSERT_TRUE(r.valid) << r.stopReason;
+                EXPECT_TRUE(r.optimal);
+                EXPECT_NEAR(r.cost, plain.cost, 1e-9 * (1.0 + plain.cost));
+                Verification check = Verifier(p->mission(), p->costs()).verify(r.plan);
+                EXPECT_TRUE(check.valid);
+                EXPECT_EQ(check.length, r.plan.size());
+                EXPECT_DOUBLE_EQ(check.cost, r.cost);
+                ++withIncumbent;
+            }
+        }
+    }
+    EXPECT_GE(compared, 400);
+    EXPECT_GE(feasible, 250);
+    EXPECT_GE(tours, 100);
+    EXPECT_GE(withIncumbent, 600);
+    EXPECT_GE(fewer, feasible / 2) << "the bound should usually save expansions";
+}
+
+TEST(ExactSolverBound, ExpandsFarFewerStatesOnATour) {
+    // 14 sites on a circle of varying radius, then back to the one on the
+    // start: Dijkstra settles most of the 14 * 2^13 states, A* a few hundred.
+    std::vector<std::string> sites = {"home"};
+    std::vector<std::array<double, 2>> xy = {{0.0, 0.0}};
+    std::string mission;
+    for (int i = 1; i <= 14; ++i) {
+        sites.push_back("r" + std::to_string(i));
+        const double a = 2.0 * 3.14159265358979 * i / 14.0;
+        const double radius = 10.0 + 4.0 * ((i * 5) % 7);
+        xy.push_back({radius * std::cos(a), radius * std::sin(a)});
+        mission += (i > 1 ? " & r" : "r") + std::to_string(i);
+    }
+    Problem p = Problem::fromCoordinates(sites, {0.0, 0.0}, xy, mission + " ; home");
+    Result plain = solveWith("exact", p, withoutBound());
+    Result astar = solveWith("exact", p);
+    ASSERT_TRUE(plain.valid);
+    ASSERT_TRUE(astar.valid);
+    EXPECT_NEAR(astar.cost, plain.cost, 1e-9 * plain.cost);
+    EXPECT_LT(astar.evaluations * 20, plain.evaluations) << astar.evaluations << " vs " << plain.evaluations;
+    // Deterministic: the same plan and counts every time.
+    Result again = solveWith("exact", p);
+    EXPECT_EQ(again.plan, astar.plan);
+    EXPECT_EQ(again.evaluations, astar.evaluations);
+    // With the optimum as incumbent nothing is cheaper: it comes back, proven.
+    Result proven = ExactSolver(p).solve(astar);
+    EXPECT_TRUE(proven.optimal);
+    EXPECT_EQ(proven.plan, astar.plan);
+    EXPECT_LE(proven.states, astar.states);
+    // An invalid incumbent is ignored.
+    Result bogus;
+    bogus.valid = true;
+    bogus.plan = {1};
+    bogus.cost = 1.0;
+    Result ignored = ExactSolver(p).solve(bogus);
+    EXPECT_NEAR(ignored.cost, plain.cost, 1e-9 * plain.cost);
+}
+
+TEST(SolveAuto, SeedsTheExactSearchWithTheGaPlanOnLargerProblems) {
+    // A 16-site tour: its estimate passes kAutoIncumbentMoves, so auto runs
+    // a short GA and then the exact search below the GA's cost.
+    std::vector<std::string> sites = {"home"};
+    std::vector<std::array<double, 2>> xy = {{0.0, 0.0}};
+    std::string mission;
+    for (int i = 1; i <= 15; ++i) {
+        sites.push_back("r" + std::to_string(i));
+        xy.push_back({static_cast<double>((i * 37) % 23), static_cast<double>((i * 53) % 29)});
+        mission += (i > 1 ? " & r" : "r") + std::to_string(i);
+    }
+    Problem p = Problem::fromCoordinates(sites, {0.0, 0.0}, xy, mission + " ; home");
+    ASSERT_GT(ExactSolver(p).estimate(1u << 30).moves, kAutoIncumbentMoves);
+    Result r = solve(p, SolveOptions{});
+    EXPECT_EQ(r.solver, "exact");
+    EXPECT_EQ(r.selectedBy, "auto");
+    ASSERT_TRUE(r.valid);
+    EXPECT_TRUE(r.optimal);
+    SolveOptions exact;
+    exact.solver = "exact";
+    Result direct = solve(p, exact);
+    EXPECT_NEAR(r.cost, direct.cost, 1e-9 * direct.cost);
+    EXPECT_LT(r.states, direct.states) << "the incumbent keeps states that cannot beat it out";
+    Verification check = Verifier(p.mission(), p.costs()).verify(r.plan);
+    EXPECT_TRUE(check.valid);
+    EXPECT_DOUBLE_EQ(check.cost, r.cost);
+    EXPECT_EQ(solve(p, SolveOptions{}).plan, r.plan) << "same options, same plan";
 }
