@@ -1,0 +1,137 @@
+"""The exact solver's lower bound (issue 12): states and seconds of
+``solver="exact"`` with the bound off (plain Dijkstra,
+``ExactParams::heuristic = false``) and on (A*, the default), on the
+generator's ``tour`` missions of 12-22 cities (every room, then back to the
+dock: ``cities + 1`` sites) and ``staged`` missions of 20-60 sites.
+
+    .venv/bin/python benchmarks/exact_bound.py [--seeds 1,2] [--time-limit 60]
+        [--tours 12,14,16,17,18,20,22] [--staged 20,30,40,50,60]
+        [--out benchmarks/results/exact_bound.csv] [--build-dir build/bench]
+
+Builds ``bench_exact_bound`` (benchmarks/cpp, Release, one job), writes the
+problems (``missionplan.bench.generator.random_problem``) as problem files
+into a temporary folder, runs the program on them and writes one CSV row per
+(problem, mode). Each run stops at 20 million states or the time limit. The
+figures are timings: ``cpu_s`` is the search thread's CPU time, ``wall_s``
+its clock; on a shared machine trust ``cpu_s``. The search is deterministic,
+so the state counts do not vary.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from missionplan.bench import generator as g
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def tool(name: str) -> str:
+    venv = ROOT / ".venv" / "bin" / name
+    found = shutil.which(name)
+    if found:
+        return found
+    if venv.exists():
+        return str(venv)
+    sys.exit(f"error: {name} not found on PATH or in .venv/bin")
+
+
+def build(build_dir: Path) -> Path:
+    cmake = tool("cmake")
+    configure = [
+        cmake,
+        "-S",
+        str(ROOT),
+        "-B",
+        str(build_dir),
+        "-DCMAKE_BUILD_TYPE=Release",
+        "-DMISSIONPLAN_BUILD_PYTHON=OFF",
+        "-DMISSIONPLAN_BUILD_TESTS=OFF",
+        "-DMISSIONPLAN_BUILD_BENCHMARKS=ON",
+    ]
+    if not (build_dir / "CMakeCache.txt").exists():
+        ninja = shutil.which("ninja") or str(ROOT / ".venv/bin/ninja")
+        if Path(ninja).exists():
+            configure[1:1] = ["-G", "Ninja", f"-DCMAKE_MAKE_PROGRAM={ninja}"]
+    subprocess.run(configure, check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(
+        [cmake, "--build", str(build_dir), "-j", "1", "--target", "bench_exact_bound"], check=True
+    )
+    return build_dir / "benchmarks" / "cpp" / "bench_exact_bound"
+
+
+def ints(text: str) -> list[int]:
+    return [int(v) for v in text.split(",") if v]
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--seeds", default="1,2")
+    ap.add_argument("--time-limit", type=float, default=60.0)
+    ap.add_argument("--tours", default="12,14,16,17,18,20,22", help="cities (sites - 1)")
+    ap.add_argument("--staged", default="20,30,40,50,60", help="sites")
+    ap.add_argument("--out", type=Path, default=ROOT / "benchmarks/results/exact_bound.csv")
+    ap.add_argument("--build-dir", type=Path, default=ROOT / "build/bench")
+    args = ap.parse_args()
+
+    program = build(args.build_dir)
+    cases = [("tour", c, c + 1) for c in ints(args.tours)]
+    cases += [("staged", n, n) for n in ints(args.staged)]
+    rows: list[dict[str, str]] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for shape, size, sites in cases:
+            for seed in ints(args.seeds):
+                path = Path(tmp) / f"{shape}-{size}-s{seed}.json"
+                g.random_problem(sites, seed, shape).write(str(path))
+                out = subprocess.run(
+                    [str(program), "--time-limit", str(args.time_limit), str(path)],
+                    check=True,
+                    capture_output=True,
+                    text=True,
+                ).stdout
+                for row in csv.DictReader(io.StringIO(out)):
+                    row = {
+                        "shape": shape,
+                        "size": str(size),
+                        "sites": str(sites),
+                        "seed": str(seed),
+                    } | {k: v for k, v in row.items() if k != "file"}
+                    rows.append(row)
+                    print(
+                        f"{shape:6} {size:3} seed {seed} bound {row['mode']:3}: {row['status']:8} "
+                        f"cpu {float(row['cpu_s']):9.4f} s  wall {float(row['wall_s']):9.4f} s  "
+                        f"states {int(row['states']):>10,}  expanded {int(row['expanded']):>10,}  "
+                        f"cost {row['cost']}",
+                        flush=True,
+                    )
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    with args.out.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    print(f"wrote {args.out}")
+    # Where both proved an optimum, the costs agree.
+    by: dict[tuple[str, str, str], dict[str, dict[str, str]]] = {}
+    for r in rows:
+        by.setdefault((r["shape"], r["size"], r["seed"]), {})[r["mode"]] = r
+    bad = [
+        k
+        for k, m in by.items()
+        if all(m.get(x, {}).get("status") == "optimal" for x in ("off", "on"))
+        and abs(float(m["off"]["cost"]) - float(m["on"]["cost"])) > 1e-6 * float(m["off"]["cost"])
+    ]
+    if bad:
+        print(f"error: the optima disagree on {bad}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
