@@ -230,6 +230,7 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress, const Result
     // The largest f settled so far: a lower bound on the optimum (every f
     // settled is at most the optimum), reported as progress.
     double frontier = 0.0;
+    std::uint64_t boundWork = bound ? bound->work() : 0;
 
     while (!heap.empty()) {
         std::pop_heap(heap.begin(), heap.end(), Later{});
@@ -320,7 +321,14 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress, const Result
                 std::push_heap(heap.begin(), heap.end(), Later{});
             }
         }
-        const auto stop = limits.afterExpansion(expanded, frontier, bytes(), kids.size());
+        // The bound's work counts as moves too (16 units about one move), so
+        // the clock is read often enough when bounds are costly.
+        std::uint64_t work = 0;
+        if (bound) {
+            work = (bound->work() - boundWork) / 16;
+            boundWork = bound->work();
+        }
+        const auto stop = limits.afterExpansion(expanded, frontier, bytes(), kids.size() + work);
         if (stop != SearchLimits::Stop::None) return giveUp(stop);
     }
 

@@ -13,6 +13,16 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Keeps rounding in the bound's sums from putting it above a plan's cost.
 constexpr double kSafety = 1.0 - 1e-9;
+// Work caps, so that one expansion (which may meet hundreds of new
+// residuals) stays cheap enough for the time limit: a residual's tree is
+// computed only over at most kResidualTreeClauses clauses (a task's first
+// residual, computed once, up to kTaskTreeClauses), a link only when it
+// takes at most kLinkPairs distances. Beyond them the part counts 0, which
+// is still a lower bound; such problems are far beyond the exact search
+// anyway.
+constexpr std::size_t kResidualTreeClauses = 64;
+constexpr std::size_t kTaskTreeClauses = 512;
+constexpr std::size_t kLinkPairs = 1u << 16;
 
 }  // namespace
 
@@ -85,7 +95,7 @@ LowerBound::Trees LowerBound::trees(std::uint32_t begin, std::uint32_t end, int 
     const std::size_t m = end - begin;
     pi_.resize(clause_.size() - 1, 0.0);
     Trees out;
-    if (m < 2) return out;
+    if (m < 2 || m > (first ? kTaskTreeClauses : kResidualTreeClauses)) return out;
     // The distances between clauses: the least w between their sites.
     between_.assign(m * m, 0.0);
     for (std::size_t i = 0; i < m; ++i)
@@ -191,6 +201,7 @@ LowerBound::Trees LowerBound::trees(std::uint32_t begin, std::uint32_t end, int 
 
 double LowerBound::link(const std::vector<int>& from, std::uint32_t begin, std::uint32_t end) const {
     if (begin == end || from.empty()) return 0.0;
+    if (from.size() * (clause_[end] - clause_[begin]) > kLinkPairs) return 0.0;
     double best = kInf;
     for (int e : from)
         for (std::uint32_t x = clause_[begin]; x < clause_[end]; ++x) best = std::min(best, d(e, sites_[x]));
@@ -214,6 +225,8 @@ double LowerBound::operator()(std::uint32_t r, int last) {
         slot.begin = begin;
         slot.end = end;
         const Trees tr = trees(begin, end, t, false);
+        const std::uint64_t m = end - begin;
+        work_ += 16 + nec.sites.size() + nec.changing.size() + (m <= kResidualTreeClauses ? 9 * m * m : 0);
         slot.tree = tr.tree;
         slot.base = tr.base;
         slot.tail = tail;
@@ -221,6 +234,7 @@ double LowerBound::operator()(std::uint32_t r, int last) {
     }
     const Cached& s = cache_[r];
     if (s.begin == s.end) return s.tail * kSafety;
+    work_ += clause_[s.end] - clause_[s.begin];
     double entry = kInf, entryPi = kInf, reach = 0.0;
     for (std::uint32_t i = s.begin; i < s.end; ++i) {
         double m = kInf;

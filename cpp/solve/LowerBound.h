@@ -80,6 +80,9 @@ public:
     double operator()(std::uint32_t r, int last);
 
     std::size_t bytes() const noexcept;
+    /// Work done so far, in units of about one distance looked up, so the
+    /// search can read the clock often enough when bounds are costly.
+    std::uint64_t work() const noexcept { return work_; }
 
 private:
     double d(int from, int to) const noexcept {
@@ -132,6 +135,7 @@ private:
     std::vector<int> parent_, degree_;
     std::vector<char> in_;
     std::vector<Cached> cache_;  // per residual id
+    std::uint64_t work_ = 0;
 };
 
 }  // namespace missionplan::detail

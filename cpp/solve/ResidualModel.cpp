@@ -245,53 +245,62 @@ std::pair<const ResidualModel::Step*, const ResidualModel::Step*> ResidualModel:
     return {steps_.data() + info_[r].stepsBegin, steps_.data() + info_[r].stepsEnd};
 }
 
-bool ResidualModel::clausesOf(const TaskModel& tm, const std::uint64_t* set, int g,
-                              std::vector<std::vector<int>>& out) const {
+std::size_t ResidualModel::clausesOf(const TaskModel& tm, const std::uint64_t* set, int g, std::vector<int>& sites,
+                                     std::vector<std::uint32_t>& start) const {
     const Gate& gate = tm.task->gates()[static_cast<std::size_t>(g)];
-    if (value3_[static_cast<std::size_t>(g)] != 2 || gate.negate) return false;
-    int yes = 0;
-    // Per undecided input, its necessary clauses (empty: it might become
-    // true without any visit, as far as this analysis can tell).
-    std::vector<std::vector<std::vector<int>>> inputs;
+    if (value3_[static_cast<std::size_t>(g)] != 2 || gate.negate) return 0;
+    int yes = 0, undecided = 0;
     for (int i = tm.inputStart[g]; i < tm.inputStart[g + 1]; ++i) {
         const int a = tm.atomInputs[static_cast<std::size_t>(i)];
         if (bitOf(set, a))
             ++yes;
         else if (!tm.forced[static_cast<std::size_t>(a)])
-            inputs.push_back({{a}});
+            ++undecided;
+    }
+    for (int i = tm.gateInputStart[g]; i < tm.gateInputStart[g + 1]; ++i) {
+        const std::uint8_t v = value3_[static_cast<std::size_t>(tm.gateInputs[static_cast<std::size_t>(i)])];
+        yes += v == 1;
+        undecided += v == 2;
+    }
+    auto unseen = [&](int a) { return !bitOf(set, a) && !tm.forced[static_cast<std::size_t>(a)]; };
+    if (gate.threshold - yes >= undecided) {
+        // Every undecided input must become true: all their clauses hold.
+        std::size_t n = 0;
+        for (int i = tm.inputStart[g]; i < tm.inputStart[g + 1]; ++i) {
+            const int a = tm.atomInputs[static_cast<std::size_t>(i)];
+            if (!unseen(a)) continue;
+            sites.push_back(a);
+            start.push_back(static_cast<std::uint32_t>(sites.size()));
+            ++n;
+        }
+        for (int i = tm.gateInputStart[g]; i < tm.gateInputStart[g + 1]; ++i) {
+            const int c = tm.gateInputs[static_cast<std::size_t>(i)];
+            if (value3_[static_cast<std::size_t>(c)] == 2) n += clausesOf(tm, set, c, sites, start);
+        }
+        return n;
+    }
+    // Some undecided input must become true: the union of one clause of each
+    // (its smallest) is hit. None when some input has no clause.
+    std::vector<int> all;
+    for (int i = tm.inputStart[g]; i < tm.inputStart[g + 1]; ++i) {
+        const int a = tm.atomInputs[static_cast<std::size_t>(i)];
+        if (unseen(a)) all.push_back(a);
     }
     for (int i = tm.gateInputStart[g]; i < tm.gateInputStart[g + 1]; ++i) {
         const int c = tm.gateInputs[static_cast<std::size_t>(i)];
-        const std::uint8_t v = value3_[static_cast<std::size_t>(c)];
-        if (v == 1) {
-            ++yes;
-        } else if (v == 2) {
-            inputs.emplace_back();
-            clausesOf(tm, set, c, inputs.back());
-        }
+        if (value3_[static_cast<std::size_t>(c)] != 2) continue;
+        std::vector<int> inner;
+        std::vector<std::uint32_t> innerStart{0};
+        const std::size_t n = clausesOf(tm, set, c, inner, innerStart);
+        if (n == 0) return 0;
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < n; ++k)
+            if (innerStart[k + 1] - innerStart[k] < innerStart[best + 1] - innerStart[best]) best = k;
+        all.insert(all.end(), inner.begin() + innerStart[best], inner.begin() + innerStart[best + 1]);
     }
-    const int need = gate.threshold - yes;  // in [1, inputs] for an undecided gate
-    if (need >= static_cast<int>(inputs.size())) {
-        // Every undecided input must become true: all their clauses hold.
-        bool any = false;
-        for (auto& in : inputs)
-            for (auto& c : in) {
-                out.push_back(std::move(c));
-                any = true;
-            }
-        return any;
-    }
-    // Some input must become true: the union of one clause of each (the
-    // smallest) is hit. Not when some input has none.
-    std::vector<int> all;
-    for (const auto& in : inputs) {
-        if (in.empty()) return false;
-        const auto smallest =
-            std::min_element(in.begin(), in.end(), [](const auto& x, const auto& y) { return x.size() < y.size(); });
-        all.insert(all.end(), smallest->begin(), smallest->end());
-    }
-    out.push_back(std::move(all));
-    return true;
+    sites.insert(sites.end(), all.begin(), all.end());
+    start.push_back(static_cast<std::uint32_t>(sites.size()));
+    return 1;
 }
 
 ResidualModel::Necessary ResidualModel::necessary(std::uint32_t r) {
@@ -300,25 +309,41 @@ ResidualModel::Necessary ResidualModel::necessary(std::uint32_t r) {
     std::vector<std::uint64_t> rep(tm.reps.begin() + static_cast<std::ptrdiff_t>(info_[r].local * tm.setWords),
                                    tm.reps.begin() + static_cast<std::ptrdiff_t>((info_[r].local + 1) * tm.setWords));
     canonicalise(tm, rep.data());
-    std::vector<std::vector<int>> local;
-    if (tm.root < 0)
-        local.push_back({tm.rootAtom});
-    else
-        clausesOf(tm, rep.data(), tm.root, local);
-    Necessary n;
-    const std::vector<int>& atoms = tm.task->atoms();
-    std::vector<std::vector<int>> clauses;
-    for (const auto& c : local) {
-        std::vector<int> sites;
-        for (int a : c) sites.push_back(atoms[static_cast<std::size_t>(a)]);
-        std::sort(sites.begin(), sites.end());
-        sites.erase(std::unique(sites.begin(), sites.end()), sites.end());
-        clauses.push_back(std::move(sites));
+    std::vector<int> local;
+    std::vector<std::uint32_t> start{0};
+    if (tm.root < 0) {
+        local.push_back(tm.rootAtom);
+        start.push_back(1);
+    } else {
+        clausesOf(tm, rep.data(), tm.root, local, start);
     }
-    std::sort(clauses.begin(), clauses.end());
-    clauses.erase(std::unique(clauses.begin(), clauses.end()), clauses.end());
-    for (const auto& c : clauses) {
-        n.sites.insert(n.sites.end(), c.begin(), c.end());
+    // To sites, each clause sorted and without repeats; the clauses sorted
+    // (by size, then sites) and without repeats.
+    const std::vector<int>& atoms = tm.task->atoms();
+    std::vector<int> sites;
+    std::vector<std::uint32_t> begin, size;
+    for (std::size_t c = 0; c + 1 < start.size(); ++c) {
+        const auto b = static_cast<std::ptrdiff_t>(sites.size());
+        for (std::uint32_t i = start[c]; i < start[c + 1]; ++i)
+            sites.push_back(atoms[static_cast<std::size_t>(local[i])]);
+        std::sort(sites.begin() + b, sites.end());
+        sites.erase(std::unique(sites.begin() + b, sites.end()), sites.end());
+        begin.push_back(static_cast<std::uint32_t>(b));
+        size.push_back(static_cast<std::uint32_t>(sites.size() - static_cast<std::size_t>(b)));
+    }
+    std::vector<std::uint32_t> order(begin.size());
+    for (std::size_t c = 0; c < order.size(); ++c) order[c] = static_cast<std::uint32_t>(c);
+    auto less = [&](std::uint32_t x, std::uint32_t y) {
+        if (size[x] != size[y]) return size[x] < size[y];
+        return std::lexicographical_compare(sites.begin() + begin[x], sites.begin() + begin[x] + size[x],
+                                            sites.begin() + begin[y], sites.begin() + begin[y] + size[y]);
+    };
+    std::sort(order.begin(), order.end(), less);
+    Necessary n;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::uint32_t c = order[k];
+        if (k > 0 && !less(order[k - 1], c)) continue;  // equal to the previous one
+        n.sites.insert(n.sites.end(), sites.begin() + begin[c], sites.begin() + begin[c] + size[c]);
         n.start.push_back(static_cast<std::uint32_t>(n.sites.size()));
     }
     for (int a = 0; a < tm.numAtoms; ++a)

@@ -147,9 +147,11 @@ private:
     bool canonicalise(TaskModel& tm, const std::uint64_t* set);
     // The target of a visit that leaves seen set `set` in task t.
     std::uint32_t targetOf(int t, const std::uint64_t* set);
-    // The necessary clauses of gate g (after canonicalise), appended to `out`
-    // as lists of task-local atoms; false when there are none.
-    bool clausesOf(const TaskModel& tm, const std::uint64_t* set, int g, std::vector<std::vector<int>>& out) const;
+    // The necessary clauses of gate g (after canonicalise), appended as lists
+    // of task-local atoms to (sites, start) (CSR: start holds each clause's
+    // end); returns how many.
+    std::size_t clausesOf(const TaskModel& tm, const std::uint64_t* set, int g, std::vector<int>& sites,
+                          std::vector<std::uint32_t>& start) const;
     bool atomRelevant(const TaskModel& tm, int a) const noexcept;
 
     const Mission* mission_;
