@@ -56,7 +56,27 @@ def main() -> int:
     ap.add_argument("--seeds", default="1", help="comma-separated seeds")
     ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
     ap.add_argument("--tag", default="", help="suffix of the output files")
+    ap.add_argument(
+        "--summarise",
+        action="store_true",
+        help="only rewrite the Markdown table from the CSV (no runs)",
+    )
     args = ap.parse_args()
+    stem = f"large_quality{args.tag}"
+    if args.summarise:
+        with open(args.out / f"{stem}.csv", newline="") as f:
+            rows = list(csv.DictReader(f))
+        for r in rows:
+            r["sites"], r["seed"] = int(r["sites"]), int(r["seed"])
+            r["gap_pct"], r["wall_s"], r["limit_s"] = (
+                float(r["gap_pct"]),
+                float(r["wall_s"]),
+                float(r["limit_s"]),
+            )
+        names = list(dict.fromkeys(r["instance"] for r in rows))
+        seeds = sorted({r["seed"] for r in rows})
+        summarise(rows, names, seeds, rows[0]["limit_s"], args, stem)
+        return 0
     root = tsplib.benchmarks_dir()
     if root is None:
         sys.exit("shared benchmarks not found: set MISSIONPLAN_BENCHMARKS")
@@ -96,15 +116,31 @@ def main() -> int:
                 flush=True,
             )
     args.out.mkdir(parents=True, exist_ok=True)
-    stem = f"large_quality{args.tag}"
     with open(args.out / f"{stem}.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
+    summarise(rows, names, seeds, args.limit, args, stem)
+    return 0
+
+
+def summarise(
+    rows: list[dict], names: list[str], seeds: list[int], limit: float, args, stem: str
+) -> None:
+    # A mission may pass through sites the equality-GTSP tour may not (other
+    # clusters' nodes, on costs without the triangle inequality), so its
+    # optimum can lie below the published one: such runs count as gap 0.
+    def gap(r: dict) -> float:
+        return max(float(r["gap_pct"]), 0.0)
+
+    below = sum(float(r["gap_pct"]) < -1e-9 for r in rows)
+    families = sorted({r["family"] for r in rows})
+    family = families[0] if len(families) == 1 else "all"
     lines = [
-        f"Time limit {args.limit:g} s, seeds {','.join(map(str, seeds))}, one thread "
-        f"(`python benchmarks/large_quality.py --family {args.family} --limit {args.limit:g} "
-        f"--seeds {args.seeds}`).",
+        f"Time limit {limit:g} s, seeds {','.join(map(str, seeds))}, one thread "
+        f"(`python benchmarks/large_quality.py --family {family} --limit {limit:g} "
+        f"--seeds {','.join(map(str, seeds))}`). Gaps below 0 (the mission's optimum below the "
+        f"published one: {below} runs) count as 0.",
         "",
         "| family | instances | runs | mean gap % | max gap % | at the optimum |",
         "|---|---|---|---|---|---|",
@@ -113,7 +149,7 @@ def main() -> int:
         sel = [r for r in rows if r["family"] == fam]
         if not sel:
             continue
-        gaps = [r["gap_pct"] for r in sel]
+        gaps = [gap(r) for r in sel]
         hits = sum(g <= 1e-9 for g in gaps)
         lines.append(
             f"| {fam} | {len({r['instance'] for r in sel})} | {len(sel)} | {sum(gaps) / len(gaps):.2f} "
@@ -126,15 +162,16 @@ def main() -> int:
     ]
     for name in names:
         sel = [r for r in rows if r["instance"] == name]
-        gaps = [r["gap_pct"] for r in sel]
+        gaps = [gap(r) for r in sel]
+        raw = min(float(r["gap_pct"]) for r in sel)
+        note = f" (raw {raw:.2f})" if raw < -1e-9 else ""
         lines.append(
-            f"| {name} | {sel[0]['sites']} | {sum(gaps) / len(gaps):.2f} | {max(gaps):.2f} "
-            f"| {sum(r['wall_s'] for r in sel) / len(sel):.2f} |"
+            f"| {name} | {sel[0]['sites']} | {sum(gaps) / len(gaps):.2f}{note} | {max(gaps):.2f} "
+            f"| {sum(float(r['wall_s']) for r in sel) / len(sel):.2f} |"
         )
     (args.out / f"{stem}.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines[: 6 + 2]))
     print(f"wrote {args.out / (stem + '.csv')} and .md")
-    return 0
 
 
 if __name__ == "__main__":
