@@ -1,5 +1,7 @@
 #include "mission/Mission.h"
 
+#include "mission/TaskCircuit.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -49,6 +51,57 @@ int Mission::firstUnsatisfiableTask() const {
     for (int t = 0; t < numTasks(); ++t)
         if (!task(t).satisfiable(forcedFalse(t))) return t;
     return -1;
+}
+
+MissionRest Mission::restAfter(const std::vector<int>& visits) const {
+    const int k = numTasks();
+    for (int s : visits)
+        if (s < 0 || s >= numSites()) throw std::invalid_argument("visits: site index out of range");
+    // The completions as the Verifier finds them (the spec's rule): a task
+    // true on the empty segment is done at once, the first visit to an
+    // avoided site stops the reading.
+    MissionRest rest;
+    int task = 0;
+    std::size_t start = 0;  // visits before it belong to completed tasks
+    auto skipTrivial = [&] {
+        while (task < k && this->task(task).trueOnEmpty()) ++task;
+    };
+    skipTrivial();
+    std::size_t maxAtoms = 0, maxGates = 0;
+    for (const Task& t : tasks_) {
+        maxAtoms = std::max(maxAtoms, static_cast<std::size_t>(t.numAtoms()));
+        maxGates = std::max(maxGates, t.gates().size());
+    }
+    TaskCircuit circuit;
+    circuit.reserve(maxAtoms, maxGates);
+    if (task < k) circuit.reset(this->task(task));
+    for (std::size_t p = 0; p < visits.size() && task < k; ++p) {
+        const int s = visits[p];
+        if (isAvoided(s)) break;
+        const int li = localAtom(task, s);
+        if (li < 0 || circuit.seen(li) || !circuit.see(li)) continue;
+        ++task;
+        start = p + 1;
+        skipTrivial();
+        if (task < k) circuit.reset(this->task(task));
+    }
+    rest.current = task;
+    if (task == k) {
+        rest.done = true;
+        return rest;
+    }
+    const Task& cur = this->task(task);
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(cur.numAtoms()), 0);
+    for (std::size_t p = start; p < visits.size(); ++p) {
+        const int li = localAtom(task, visits[p]);
+        if (li >= 0) seen[static_cast<std::size_t>(li)] = 1;
+    }
+    for (int i = 0; i < cur.numAtoms(); ++i)
+        if (seen[static_cast<std::size_t>(i)]) rest.seen.push_back(cur.atoms()[static_cast<std::size_t>(i)]);
+    std::sort(rest.seen.begin(), rest.seen.end());
+    rest.residual = Formula::residual(cur, seen);
+    for (int t = task + 1; t < k; ++t) rest.remaining.push_back(Formula::residual(this->task(t), {}));
+    return rest;
 }
 
 }  // namespace missionplan

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "mission/MissionRest.h"
 #include "mission/Task.h"
 
 namespace missionplan {
@@ -43,6 +44,11 @@ public:
     /// Index (0-based) of the first task that no assignment of its atoms can
     /// make true (avoided sites count as never visited), or -1 if none.
     int firstUnsatisfiableTask() const;
+
+    /// What is left of the mission after the robot visited `visits` (site
+    /// indices, in order): the current task, its residual formula and the
+    /// later tasks (see MissionRest).
+    MissionRest restAfter(const std::vector<int>& visits) const;
 
     /// The longest postfix program, for sizing evaluation stacks.
     std::size_t maxProgramSize() const noexcept { return maxProgram_; }

@@ -14,7 +14,7 @@ core compiles missions, verifies plans and runs the memetic genetic algorithm
 from ._core import Progress, SolveOptions, SolverResult
 from .config import Config, load_config
 from .errors import InputError, LimitReached, MissionSyntaxError
-from .mission import Mission, Task, compile_mission
+from .mission import Formula, Mission, MissionRest, Task, compile_mission
 from .planning import PlannedMission, RoadmapCache, ScenarioPlanner, plan_scenario
 from .poses import Pose, Visit
 from .problem import Problem
@@ -40,6 +40,7 @@ except ImportError:  # pragma: no cover
 __all__ = [
     "AnyOf",
     "Config",
+    "Formula",
     "HistoryEntry",
     "InputError",
     "LimitReached",
@@ -47,6 +48,7 @@ __all__ = [
     "MaxGenerations",
     "MaxRuntime",
     "Mission",
+    "MissionRest",
     "MissionSyntaxError",
     "NoImprovement",
     "PlannedMission",

@@ -235,27 +235,19 @@ def view_bounds(sc: Any, margin: float | None = None) -> tuple[float, float, flo
 def negated_sites(mission: Any) -> set[str]:
     """The sites that appear negated (under an odd number of ``!``) in some
     task of a compiled :class:`~missionplan.Mission`, read from the tasks'
-    postfix programs."""
+    formula trees."""
+    from .mission import fold_formula
+
+    def combine(node: Any, kids: list[list[tuple[str, bool]]]) -> list[tuple[str, bool]]:
+        if node.kind == "atom":
+            return [(node.site, False)]
+        if node.kind == "not":
+            return [(n, not neg) for n, neg in kids[0]]
+        return [x for k in kids for x in k]
+
     out: set[str] = set()
     for task in mission.tasks:
-        atoms = set(task.atoms)
-        stack: list[list[tuple[str, bool]]] = []
-        for tok in task.postfix.split():
-            if tok in atoms:
-                stack.append([(tok, False)])
-            elif tok == "!":
-                stack[-1] = [(n, not neg) for n, neg in stack[-1]]
-            elif tok in ("&", "|"):
-                b = stack.pop()
-                stack[-1] = stack[-1] + b
-            elif tok.startswith("atleast("):
-                m = int(tok[tok.index(",") + 1 : -1])
-                group = [x for g in stack[len(stack) - m :] for x in g]
-                del stack[len(stack) - m :]
-                stack.append(group)
-            else:  # true, false
-                stack.append([])
-        out.update(n for g in stack for n, neg in g if neg)
+        out.update(n for n, neg in fold_formula(task.formula, combine) if neg)
     return out
 
 

@@ -11,7 +11,6 @@ from sim_worlds import two_rooms
 import missionplan as mp
 from missionplan.planning import RoadmapCache
 from missionplan.sim import Route, SimConfig, rest_of_mission, simulate
-from missionplan.sim.replan import fold_task
 
 
 @pytest.fixture
@@ -24,13 +23,22 @@ def problem(mission: str, sites=("L1", "L2", "L3", "R1", "R2", "A", "B", "C", "H
     return mp.Problem(list(sites), [1.0] * n, (1.0 - np.eye(n)).tolist(), mission)
 
 
-def test_fold_task_substitutes_seen_atoms():
-    assert fold_task("A B & C |", {"A"}) == "(<>B | <>C)"
-    assert fold_task("A B & C |", {"A", "B"}) is True
-    assert fold_task("A ! B &", {"A"}) is False
-    assert fold_task("A B C atleast(2,3)", {"B"}) == "(<>A | <>C)"
-    assert fold_task("A B C D atleast(2,4)", set()) == "atleast(2, <>A, <>B, <>C, <>D)"
-    assert fold_task("A B C atleast(2,3) !", set()) == "!(atleast(2, <>A, <>B, <>C))"
+@pytest.mark.parametrize(
+    ("task", "seen", "residual"),
+    [
+        ("A & B | C", ["A"], "(<>B | <>C)"),
+        ("!A & B", ["A"], "false"),
+        ("atleast(2, A, B, C)", ["B"], "(<>A | <>C)"),
+        ("atleast(2, A, B, C, H)", [], "atleast(2, <>A, <>B, <>C, <>H)"),
+    ],
+)
+def test_the_current_task_keeps_its_seen_atoms_as_true(task, seen, residual):
+    rest = problem(task).mission.rest_after(seen)
+    assert rest.current == 0 and rest.residual is not None
+    assert rest.residual.text == residual
+    # A later task keeps its text (a negated atleast in parentheses).
+    later = problem(f"H ; {task} ; !atleast(2, A, B, C)").mission.rest_after([])
+    assert [f.text for f in later.remaining][-1] == "!(atleast(2, <>A, <>B, <>C))"
 
 
 @pytest.mark.parametrize(

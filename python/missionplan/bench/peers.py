@@ -30,6 +30,8 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
+from ..mission import fold_formula
+
 __all__ = ["RoutingShape", "available", "deap_ga", "routing_shape", "run_peer", "solve_mission"]
 
 PEERS = ("ortools", "elkai")
@@ -133,23 +135,19 @@ class RoutingShape:
         return all(len(g) == 1 for g in self.groups)
 
 
-def _postfix_tree(postfix: str, index: dict[str, int]):
-    """('atom', i) / ('and', [...]) / ('or', [...]) from a task's postfix, or
-    None when it uses anything else (negation, atleast, constants)."""
-    stack: list[Any] = []
-    for tok in postfix.split():
-        if tok in ("&", "|"):
-            if len(stack) < 2:
-                return None
-            b, a = stack.pop(), stack.pop()
-            op = "and" if tok == "&" else "or"
-            kids = [x for c in (a, b) for x in (c[1] if c[0] == op else [c])]
-            stack.append((op, kids))
-        elif tok in index:
-            stack.append(("atom", index[tok]))
-        else:
+def _and_or_tree(formula: Any) -> Any:
+    """('atom', i) / ('and', [...]) / ('or', [...]) from a task's formula (the
+    core's tree, chains of one operator flattened), or None when it uses
+    anything else (negation, atleast, constants)."""
+
+    def combine(node: Any, kids: list[Any]) -> Any:
+        if node.kind == "atom":
+            return ("atom", node.site_index)
+        if node.kind not in ("and", "or") or any(c is None for c in kids):
             return None
-    return stack[0] if len(stack) == 1 else None
+        return (node.kind, [x for c in kids for x in (c[1] if c[0] == node.kind else [c])])
+
+    return fold_formula(formula, combine)
 
 
 def routing_shape(problem) -> RoutingShape | None:
@@ -160,8 +158,7 @@ def routing_shape(problem) -> RoutingShape | None:
     tasks = problem.mission.tasks
     if not 1 <= len(tasks) <= 2:
         return None
-    index = {name: i for i, name in enumerate(problem.sites)}
-    root = _postfix_tree(tasks[0].postfix, index)
+    root = _and_or_tree(tasks[0].formula)
     if root is None:
         return None
     groups: list[tuple[int, ...]] = []
@@ -177,7 +174,7 @@ def routing_shape(problem) -> RoutingShape | None:
         return None
     end = None
     if len(tasks) == 2:
-        last = _postfix_tree(tasks[1].postfix, index)
+        last = _and_or_tree(tasks[1].formula)
         if last is None or last[0] != "atom" or last[1] in used:
             return None
         end = last[1]

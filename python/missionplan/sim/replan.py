@@ -1,14 +1,14 @@
 """Planning the rest of a mission again, mid-run, without a blocked site.
 
-*The rest of the mission* after the robot has visited ``t(1..m)``: by the
-spec's satisfaction rule (the core's verifier) the tasks completed so far
-are dropped; the current task (the first not completed) keeps the atoms seen
-since the previous task was completed: each of them is replaced by *true*
-in the task's formula (the core's postfix program, folded so that the text
-stays readable; atoms are monotone, so this is exact: the task is true on
+*The rest of the mission* after the robot has visited ``t(1..m)`` comes from
+the core (``Mission.rest_after``, cpp/mission/MissionRest.h): by the spec's
+satisfaction rule the tasks completed so far are dropped; the current task
+(the first not completed) keeps the atoms seen since the previous task was
+completed, each replaced by *true* in the task's formula and the constants
+folded away (atoms are monotone, so this is exact: the task is true on
 ``seen + later visits`` iff the rewritten task is true on the later visits);
-the later tasks are unchanged. The rest is written as a new mission string
-(``;``-separated, fully parenthesised) and compiled by the core as a new
+the later tasks are unchanged. The rest, a mission text (``;``-separated,
+fully parenthesised), is compiled by the core as a new
 :class:`~missionplan.Problem`, with the blocked sites added to ``avoid`` and
 the start costs measured from the robot's current position.
 
@@ -28,65 +28,9 @@ from .. import _core
 from ..errors import InputError
 from ..problem import Problem
 from ..solve import solve
-from ..verify import verify
 from .navigator import Leg
 
-__all__ = ["ReplanOutcome", "Replanner", "fold_task", "rest_of_mission"]
-
-
-def fold_task(postfix: str, seen: set[str]) -> str | bool:
-    """The task (its core postfix program) with the ``seen`` atoms set to
-    true, as fully parenthesised infix text, or True/False when it folds to
-    a constant."""
-    stack: list[str | bool] = []
-    for tok in postfix.split():
-        if tok == "true" or tok == "false":
-            stack.append(tok == "true")
-        elif tok == "!":
-            a = stack.pop()
-            if isinstance(a, bool):
-                stack.append(not a)
-            else:
-                stack.append(f"!({a})" if a.startswith("atleast") else f"!{a}")
-        elif tok in ("&", "|"):
-            b, a = stack.pop(), stack.pop()
-            stack.append(_binary(tok, a, b))
-        elif tok.startswith("atleast("):
-            k, m = (int(x) for x in tok[len("atleast(") : -1].split(","))
-            ops = stack[len(stack) - m :]
-            del stack[len(stack) - m :]
-            stack.append(_atleast(k, ops))
-        else:
-            stack.append(True if tok in seen else f"<>{tok}")
-    assert len(stack) == 1, postfix
-    return stack[0]
-
-
-def _binary(op: str, a: str | bool, b: str | bool) -> str | bool:
-    absorbing, neutral = (False, True) if op == "&" else (True, False)
-    if a is absorbing or b is absorbing:
-        return absorbing
-    if a is neutral:
-        return b
-    if b is neutral:
-        return a
-    return f"({a} {op} {b})"
-
-
-def _atleast(k: int, ops: list[str | bool]) -> str | bool:
-    k -= sum(1 for o in ops if o is True)
-    rest = [o for o in ops if not isinstance(o, bool)]
-    if k <= 0:
-        return True
-    if k > len(rest):
-        return False
-    if len(rest) == 1:
-        return rest[0]
-    if k == 1:
-        return "(" + " | ".join(rest) + ")"  # type: ignore[arg-type]
-    if k == len(rest):
-        return "(" + " & ".join(rest) + ")"  # type: ignore[arg-type]
-    return f"atleast({k}, {', '.join(rest)})"  # type: ignore[arg-type]
+__all__ = ["ReplanOutcome", "Replanner", "rest_of_mission"]
 
 
 @dataclass
@@ -104,30 +48,14 @@ class RestOfMission:
 
 def rest_of_mission(problem: Problem, visits: list[str]) -> RestOfMission:
     """What is left of ``problem``'s mission after the robot visited
-    ``visits`` (in order)."""
-    v = verify(problem, visits)
-    tasks = problem.mission.tasks
-    completion = list(v.completion)
-    done = 0
-    while done < len(tasks) and completion[done] is not None:
-        done += 1
-    if done == len(tasks):
-        return RestOfMission(None, done)
-    start = 0 if done == 0 else int(completion[done - 1])
-    seen = set(visits[start:]) & set(tasks[done].atoms)
-    pieces: list[str] = []
-    current = fold_task(tasks[done].postfix, seen)
-    if current is False:
-        return RestOfMission(None, done, sorted(seen), impossible=True)
-    if current is not True:
-        pieces.append(current)
-    for task in tasks[done + 1 :]:
-        folded = fold_task(task.postfix, set())
-        if folded is False:  # cannot happen for a compiled task; be safe
-            return RestOfMission(None, done, sorted(seen), impossible=True)
-        if folded is not True:
-            pieces.append(folded)
-    return RestOfMission(" ; ".join(pieces) if pieces else None, done, sorted(seen))
+    ``visits`` (in order): the core's :meth:`Mission.rest_after`."""
+    rest = problem.mission.rest_after(visits)
+    if rest.done:
+        return RestOfMission(None, rest.current)
+    seen = sorted(rest.seen)
+    if rest.impossible:
+        return RestOfMission(None, rest.current, seen, impossible=True)
+    return RestOfMission(rest.text, rest.current, seen)
 
 
 @dataclass

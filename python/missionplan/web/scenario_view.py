@@ -17,7 +17,7 @@ from typing import Any
 from ..config import Config, load_config
 from ..errors import InputError
 from ..maps import FREE, OCCUPIED, OccupancyMap, load_map
-from ..mission import compile_mission
+from ..mission import Formula, compile_mission, fold_formula
 from ..planning import RoadmapCache, ScenarioPlanner, build_workspace, point_problem
 from ..scenario import Scenario, ScenarioError, parse_scenario
 from . import edit
@@ -208,7 +208,7 @@ def render_tasks(sc: Scenario) -> list[dict[str, Any]]:
         {
             "index": t.index + 1,
             "text": t.text,
-            "words": in_words(t.postfix) or t.text,
+            "words": in_words(t.formula) or t.text,
             "atoms": list(t.atoms),
             "done_at_once": bool(t.true_on_empty),
         }
@@ -216,35 +216,34 @@ def render_tasks(sc: Scenario) -> list[dict[str, Any]]:
     ]
 
 
-_ATLEAST_RE = re.compile(r"atleast\((\d+),(\d+)\)")
+_Words = tuple[str, int] | None  # text, binding (1 or, 2 and, 3 not/atleast, 4 site)
 
 
-def in_words(postfix: str) -> str | None:
-    """A task's compiled program (postfix: sites, ``!``, ``&``, ``|``,
-    ``atleast(k,m)``) in words: ``at least 2 of A1, A2, A3 and (R1 or R2)
-    and not L``; None for a program with anything else."""
-    stack: list[tuple[str, int]] = []  # text, binding (1 or, 2 and, 3 not/atleast, 4 site)
+def in_words(formula: Formula) -> str | None:
+    """A task's compiled formula (sites, ``!``, ``&``, ``|``,
+    ``atleast(k, ...)``) in words: ``at least 2 of A1, A2, A3 and (R1 or R2)
+    and not L``; None for a formula with anything else (a constant)."""
 
     def wrap(item: tuple[str, int], need: int) -> str:
         return item[0] if item[1] >= need else f"({item[0]})"
 
-    for tok in postfix.split():
-        if tok == "!" and stack:
-            stack.append((f"not {wrap(stack.pop(), 3)}", 3))
-        elif tok in ("&", "|") and len(stack) >= 2:
-            b, a = stack.pop(), stack.pop()
-            need, word = (2, "and") if tok == "&" else (1, "or")
-            stack.append((f"{wrap(a, need)} {word} {wrap(b, need)}", need))
-        elif (m := _ATLEAST_RE.fullmatch(tok)) and len(stack) >= int(m.group(2)) > 0:
-            k, n = int(m.group(1)), int(m.group(2))
-            args = [wrap(x, 3) for x in stack[-n:]]
-            del stack[-n:]
-            stack.append((f"at least {k} of {', '.join(args)}", 3))
-        elif re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", tok):
-            stack.append((tok, 4))
-        else:
+    def combine(node: Formula, kids: list[_Words]) -> _Words:
+        ok = [k for k in kids if k is not None]
+        if len(ok) < len(kids):
             return None
-    return stack[0][0] if len(stack) == 1 else None
+        if node.kind == "atom" and node.site is not None:
+            return (node.site, 4)
+        if node.kind == "not":
+            return (f"not {wrap(ok[0], 3)}", 3)
+        if node.kind in ("and", "or"):
+            need, word = (2, " and ") if node.kind == "and" else (1, " or ")
+            return (word.join(wrap(k, need) for k in ok), need)
+        if node.kind == "atleast":
+            return (f"at least {node.k} of {', '.join(wrap(k, 3) for k in ok)}", 3)
+        return None
+
+    words = fold_formula(formula, combine)
+    return None if words is None else words[0]
 
 
 def check_text(text: str, name: str, root: str) -> dict[str, Any]:
