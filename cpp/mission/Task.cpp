@@ -188,38 +188,6 @@ void Task::buildCircuit() {
     for (const auto& e : atomEdges) atomGates_.push_back(e.second);
 }
 
-bool Task::evaluate(const std::uint8_t* seen, std::uint8_t* stack) const noexcept {
-    std::size_t sp = 0;
-    for (const Instr& in : program_) {
-        switch (in.op) {
-            case Op::Atom:
-                stack[sp++] = seen[in.a] ? 1 : 0;
-                break;
-            case Op::Const:
-                stack[sp++] = in.a ? 1 : 0;
-                break;
-            case Op::Not:
-                stack[sp - 1] = !stack[sp - 1];
-                break;
-            case Op::And:
-                --sp;
-                stack[sp - 1] = stack[sp - 1] & stack[sp];
-                break;
-            case Op::Or:
-                --sp;
-                stack[sp - 1] = stack[sp - 1] | stack[sp];
-                break;
-            case Op::AtLeast: {
-                int count = 0;
-                for (int i = 0; i < in.b; ++i) count += stack[--sp];
-                stack[sp++] = count >= in.a ? 1 : 0;
-                break;
-            }
-        }
-    }
-    return stack[0] != 0;
-}
-
 bool Task::evaluate(const std::vector<std::uint8_t>& seen) const {
     std::vector<std::uint8_t> stack(program_.size() + 1);
     return evaluate(seen.data(), stack.data());

@@ -59,7 +59,16 @@ public:
 
     /// Truth of the task on a segment in which exactly the local atoms with
     /// seen[i] != 0 occur. `stack` must hold at least program().size() bools.
-    bool evaluate(const std::uint8_t* seen, std::uint8_t* stack) const noexcept;
+    bool evaluate(const std::uint8_t* seen, std::uint8_t* stack) const noexcept {
+        return evaluateWith([seen](int a) noexcept { return seen[a] != 0; }, stack);
+    }
+    /// The postfix interpreter (the only one: evaluate() and the exact
+    /// solvers' product states read their atoms through it): truth of the
+    /// task on a segment in which local atom a occurs iff seen(a). `stack`
+    /// must hold at least program().size() bytes. A template so that the
+    /// caller's way of storing the seen atoms (bytes, a bitset) is inlined.
+    template <class Seen>
+    bool evaluateWith(const Seen& seen, std::uint8_t* stack) const noexcept;
     /// Convenience overload that allocates its own stack.
     bool evaluate(const std::vector<std::uint8_t>& seen) const;
 
@@ -109,5 +118,40 @@ private:
 
     void buildCircuit();
 };
+
+// Always inlined: the exact solvers call it for every product state, and an
+// out-of-line call measured 3-5% slower there (issue 13's "keeps its speed").
+template <class Seen>
+[[gnu::always_inline]] inline bool Task::evaluateWith(const Seen& seen, std::uint8_t* stack) const noexcept {
+    std::size_t sp = 0;
+    for (const Instr& in : program_) {
+        switch (in.op) {
+            case Op::Atom:
+                stack[sp++] = seen(in.a) ? 1 : 0;
+                break;
+            case Op::Const:
+                stack[sp++] = in.a ? 1 : 0;
+                break;
+            case Op::Not:
+                stack[sp - 1] = !stack[sp - 1];
+                break;
+            case Op::And:
+                --sp;
+                stack[sp - 1] = stack[sp - 1] & stack[sp];
+                break;
+            case Op::Or:
+                --sp;
+                stack[sp - 1] = stack[sp - 1] | stack[sp];
+                break;
+            case Op::AtLeast: {
+                int count = 0;
+                for (int i = 0; i < in.b; ++i) count += stack[--sp];
+                stack[sp++] = count >= in.a ? 1 : 0;
+                break;
+            }
+        }
+    }
+    return stack[0] != 0;
+}
 
 }  // namespace missionplan

@@ -98,38 +98,10 @@ private:
         return t;
     }
 
-    // Task::evaluate, reading atoms straight from the bitset.
+    // The task's one postfix interpreter, reading atoms straight from the bitset.
     bool holds(int t, const std::uint64_t* set) noexcept {
-        std::uint8_t* stack = stack_.data();
-        std::size_t sp = 0;
-        for (const Instr& in : mission_->task(t).program()) {
-            switch (in.op) {
-                case Op::Atom:
-                    stack[sp++] = static_cast<std::uint8_t>((set[in.a >> 6] >> (in.a & 63)) & 1);
-                    break;
-                case Op::Const:
-                    stack[sp++] = in.a ? 1 : 0;
-                    break;
-                case Op::Not:
-                    stack[sp - 1] = !stack[sp - 1];
-                    break;
-                case Op::And:
-                    --sp;
-                    stack[sp - 1] = stack[sp - 1] & stack[sp];
-                    break;
-                case Op::Or:
-                    --sp;
-                    stack[sp - 1] = stack[sp - 1] | stack[sp];
-                    break;
-                case Op::AtLeast: {
-                    int count = 0;
-                    for (int i = 0; i < in.b; ++i) count += stack[--sp];
-                    stack[sp++] = count >= in.a ? 1 : 0;
-                    break;
-                }
-            }
-        }
-        return stack[0] != 0;
+        return mission_->task(t).evaluateWith([set](int a) noexcept { return ((set[a >> 6] >> (a & 63)) & 1) != 0; },
+                                              stack_.data());
     }
 
     // Task::canStillHold, cached per (task, seen set): many positions share one.
