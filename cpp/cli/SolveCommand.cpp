@@ -13,6 +13,7 @@
 #include "common/Error.h"
 #include "common/Limits.h"
 #include "problem/ProblemIO.h"
+#include "solve/ResultIO.h"
 
 namespace missionplan::cli {
 

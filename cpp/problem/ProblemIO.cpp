@@ -15,20 +15,18 @@
 #include "common/Error.h"
 #include "common/Limits.h"
 #include "common/Suggest.h"
+#include "problem/JsonFields.h"
 
 namespace missionplan {
 
 using nlohmann::json;
 using nlohmann::ordered_json;
+using namespace json_fields;
 
 namespace {
 
 const char* const kKnownKeys[] = {"schema",  "sites", "start_costs", "costs",       "start",  "coordinates",
                                   "mission", "avoid", "name",        "description", "comment"};
-
-std::string inQuotes(const std::string& s) { return "\"" + s + "\""; }
-
-std::string idx(const std::string& field, std::size_t i) { return field + "[" + std::to_string(i) + "]"; }
 
 std::string fmt(double v) {
     std::ostringstream os;
@@ -48,24 +46,6 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     return prev[b.size()];
 }
 
-const json* find(const json& obj, const char* key) {
-    auto it = obj.find(key);
-    return it == obj.end() ? nullptr : &*it;
-}
-
-[[noreturn]] void wrongType(const std::string& field, const std::string& expected, const json& got) {
-    throw InputError(field, "expected " + expected + ", got " + std::string(got.type_name()));
-}
-
-// A number as a double. nlohmann refuses literals that overflow a double, but
-// a document built in memory may still hold inf/nan, so check here too.
-double number(const json& v, const std::string& field, const char* what) {
-    if (!v.is_number()) wrongType(field, "a number", v);
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) throw InputError(field, std::string(what) + " must be finite");
-    return d;
-}
-
 double cost(const json& v, const std::string& field) {
     const double d = number(v, field, "cost");
     if (d < 0) throw InputError(field, "cost must be >= 0 (got " + fmt(d) + ")");
@@ -77,31 +57,11 @@ const json& array(const json& v, const std::string& field, const std::string& ex
     return v;
 }
 
-std::vector<std::string> names(const json& v, const std::string& field) {
-    array(v, field, "an array of site names");
-    std::vector<std::string> out;
-    out.reserve(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        if (!v[i].is_string()) wrongType(idx(field, i), "a site name (string)", v[i]);
-        out.push_back(v[i].get<std::string>());
-    }
-    return out;
-}
-
 std::array<double, 2> point(const json& v, const std::string& field) {
     if (!v.is_array()) wrongType(field, "a point [x, y]", v);
     if (v.size() != 2)
         throw InputError(field, "expected a point [x, y] (2 numbers), got " + std::to_string(v.size()) + " entries");
     return {number(v[0], idx(field, 0), "coordinate"), number(v[1], idx(field, 1), "coordinate")};
-}
-
-void checkSchema(const json& j, const char* expected) {
-    const json* s = find(j, "schema");
-    if (!s) throw InputError("schema", std::string("missing (expected ") + inQuotes(expected) + ")");
-    if (!s->is_string()) wrongType("schema", std::string("the string ") + inQuotes(expected), *s);
-    if (s->get<std::string>() != expected)
-        throw InputError("schema", "unsupported schema " + inQuotes(s->get<std::string>()) + " (expected " +
-                                       inQuotes(expected) + ")");
 }
 
 void checkKeys(const json& j) {
@@ -412,96 +372,6 @@ ordered_json problemToJson(const Problem& p) {
     o["mission"] = p.missionText();
     o["avoid"] = p.avoidNames();
     return o;
-}
-
-ordered_json resultToJson(const Result& r, const Problem& p) {
-    const bool hasCost = r.valid && std::isfinite(r.cost);
-    ordered_json o;
-    // Spec keys, in the spec's order.
-    o["schema"] = kResultSchema;
-    o["valid"] = r.valid;
-    o["cost"] = hasCost ? ordered_json(r.cost) : ordered_json(nullptr);
-    o["plan"] = p.names(r.plan);
-    o["solver"] = r.solver;
-    o["optimal"] = r.optimal;
-    o["seed"] = r.seed;
-    o["time_s"] = r.timeS;
-    o["evaluations"] = r.evaluations;
-    o["tasks_completed"] = r.tasksCompleted;
-    if (!r.valid && r.provedInfeasible) o["proved_infeasible"] = true;
-    // Extensions.
-    if (r.solver == "exact" || r.solver == "ucs") o["states"] = r.states;
-    if (r.solver == "ga") o["generations"] = r.generations;
-    if (hasCost && r.firstValidS >= 0.0) o["first_valid_s"] = r.firstValidS;
-    o["interrupted"] = r.interrupted;
-    o["stop_reason"] = r.stopReason;
-    if (!r.selectedBy.empty()) o["selected_by"] = r.selectedBy;
-    return o;
-}
-
-namespace {
-
-const json& required(const json& j, const char* key) {
-    const json* v = find(j, key);
-    if (!v) throw InputError(key, "missing");
-    return *v;
-}
-
-bool boolean(const json& v, const std::string& field) {
-    if (!v.is_boolean()) wrongType(field, "true or false", v);
-    return v.get<bool>();
-}
-
-std::uint64_t count(const json& v, const std::string& field) {
-    if (v.is_number_unsigned()) return v.get<std::uint64_t>();
-    if (v.is_number_integer() && v.get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(v.get<std::int64_t>());
-    wrongType(field, "an integer >= 0", v);
-}
-
-}  // namespace
-
-Result resultFromJson(const json& j, const Problem& p) {
-    if (!j.is_object()) wrongType("", "a JSON object (a missionplan.result/1 document)", j);
-    checkSchema(j, kResultSchema);
-    Result r;
-    r.valid = boolean(required(j, "valid"), "valid");
-    const json& c = required(j, "cost");
-    if (c.is_null()) {
-        if (r.valid) throw InputError("cost", "must be a number when \"valid\" is true");
-    } else {
-        r.cost = number(c, "cost", "cost");
-    }
-    for (const std::string& name : names(required(j, "plan"), "plan")) {
-        const int s = p.siteIndex(name);
-        if (s < 0)
-            throw InputError(idx("plan", r.plan.size()),
-                             "unknown site " + inQuotes(name) + didYouMean(name, p.sites()));
-        r.plan.push_back(s);
-    }
-    const json& solver = required(j, "solver");
-    if (!solver.is_string()) wrongType("solver", "a string", solver);
-    r.solver = solver.get<std::string>();
-    r.optimal = boolean(required(j, "optimal"), "optimal");
-    r.seed = count(required(j, "seed"), "seed");
-    r.timeS = number(required(j, "time_s"), "time_s", "time_s");
-    r.evaluations = count(required(j, "evaluations"), "evaluations");
-
-    r.tasksCompleted = r.valid ? p.mission().numTasks() : 0;
-    if (const json* v = find(j, "tasks_completed")) r.tasksCompleted = static_cast<int>(count(*v, "tasks_completed"));
-    if (const json* v = find(j, "proved_infeasible")) r.provedInfeasible = boolean(*v, "proved_infeasible");
-    if (const json* v = find(j, "states")) r.states = count(*v, "states");
-    if (const json* v = find(j, "generations")) r.generations = static_cast<int>(count(*v, "generations"));
-    if (const json* v = find(j, "first_valid_s")) r.firstValidS = number(*v, "first_valid_s", "first_valid_s");
-    if (const json* v = find(j, "interrupted")) r.interrupted = boolean(*v, "interrupted");
-    if (const json* v = find(j, "stop_reason")) {
-        if (!v->is_string()) wrongType("stop_reason", "a string", *v);
-        r.stopReason = v->get<std::string>();
-    }
-    if (const json* v = find(j, "selected_by")) {
-        if (!v->is_string()) wrongType("selected_by", "a string", *v);
-        r.selectedBy = v->get<std::string>();
-    }
-    return r;
 }
 
 }  // namespace missionplan
