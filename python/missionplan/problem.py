@@ -165,7 +165,7 @@ class Problem:
 
     @property
     def mission(self) -> _core.Mission:
-        """The compiled mission (tasks, atoms, postfix programs, warnings)."""
+        """The compiled mission (tasks, their atoms and formula trees, warnings)."""
         return self._mission
 
     @property

@@ -343,12 +343,11 @@ def rename_site(text: str, name: str, root: str, old: str, new: str, x, y, headi
         return renamed
 
     def programs(sc: Scenario, swap: bool) -> list[str]:
+        # The core's trees as text (fully parenthesised, so equal texts are
+        # equal programs), with the old site's atoms renamed.
+        atom = re.compile(rf"<>{re.escape(old)}(?![A-Za-z0-9_])")
         tasks = compile_mission(sc.mission, sc.site_names, sc.avoid).tasks
-        out = []
-        for t in tasks:
-            toks = t.postfix.split()
-            out.append(" ".join(new if swap and tok == old else tok for tok in toks))
-        return out
+        return [atom.sub(f"<>{new}", t.formula.text) if swap else t.formula.text for t in tasks]
 
     if programs(before, True) == programs(after, False) and [
         new if a == old else a for a in before.avoid
