@@ -233,3 +233,18 @@ def test_the_runs_that_used_to_get_stuck_now_succeed(people, robots):
     assert m.success, m.summary()
     assert m.collisions_by_robot == []
     assert m.time < 300.0
+
+
+@pytest.mark.parametrize("wait", [5.5, 5.75, 6.0])
+def test_a_walker_stepping_into_the_robot_meets_it_standing(wait):
+    """Someone stands just beside the robot's way and, as it comes by,
+    walks off across it at 1.3 m/s, not looking: the robot cannot avoid
+    being walked into, but it must not be driving towards them when they
+    meet (it used to pass at 0.25-0.5 m/s and meet them closing at
+    0.15-0.23 m/s)."""
+    world = door_world()
+    person = Route([(5.0, 2.4), (5.0, 5.5)], waits=[wait, 0.0], speed=1.3)
+    legs = [Leg("A", np.array([(1.0, 3.0), (8.5, 3.0)]))]
+    m = run(world, legs, routes=[person], people_model="walkers").metrics
+    assert m.success, m.summary()
+    assert m.collisions_robot_moving_towards == [], m.collisions

@@ -54,6 +54,13 @@ __all__ = ["Command", "Leg", "Navigator", "resample"]
 ONCOMING_MISS = 0.2
 ONCOMING_TTC = 1.5
 ONCOMING_MARGIN = 0.15
+# Near someone who could reach the robot before it stops, it drives towards
+# them at most CONTACT_CLOSING m/s (the benchmark counts a contact with the
+# robot closing faster than 0.05 m/s as one while it moved towards them);
+# CONTACT_MARGIN (m), a fast stride, is added to the reach (someone standing
+# at the robot's side can start walking into it).
+CONTACT_CLOSING = 0.03
+CONTACT_MARGIN = 0.15
 
 
 @dataclass
@@ -387,7 +394,7 @@ class Navigator:
             else:
                 events.append(f"stalled: recovery {name}")
         if self.recovery.active is not None:
-            cmd = self._recover(t, here, goal, centers, radii)
+            cmd = self._recover(t, here, goal, centers, radii, velocities)
             if cmd is not None:
                 cmd.events = events + cmd.events
                 return cmd
@@ -487,6 +494,7 @@ class Navigator:
         site_dist = float(np.hypot(*(leg.point - here)))
         v = min(v, math.sqrt(2 * r.max_accel * site_dist) + 0.05)
         v = min(v, self._oncoming_cap(centers, radii, velocities))
+        v = min(v, self._contact_cap(w, centers, radii, velocities))
         v = self._monitor(v, w, centers, radii, velocities)
         state = "driving" if v > 1e-3 or abs(err) > 0.05 else "waiting"
         return Command(v, w, heading, (float(goal[0]), float(goal[1])), c_heading, scan, state)
@@ -553,6 +561,43 @@ class Navigator:
         c = closing[course]
         return float(np.min(-c + np.sqrt(c * c + 2 * a * gap)))
 
+    def _contact_cap(
+        self,
+        w: float,
+        centers: np.ndarray,
+        radii: np.ndarray,
+        velocities: np.ndarray | None,
+        reverse: bool = False,
+    ) -> float:
+        """The fastest the robot may drive with someone who could reach it
+        before it has stopped (their gap less than what they and the robot
+        close in the time the robot needs to brake): its velocity towards
+        each of them at most CONTACT_CLOSING, so that someone walking into
+        it meets a robot standing or moving aside, not one driving at them."""
+        if not len(centers):
+            return math.inf
+        r = self.robot
+        a = r.max_decel or r.max_accel
+        rel = centers - (r.x, r.y)
+        dist = np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-9)
+        gap = dist - radii - r.radius
+        th = r.theta + w * self.config.dt / 2 + (math.pi if reverse else 0.0)
+        cos = (rel[:, 0] * math.cos(th) + rel[:, 1] * math.sin(th)) / dist
+        closing = (
+            np.maximum(-(velocities * rel).sum(axis=1) / dist, 0.0)
+            if velocities is not None
+            else np.zeros(len(centers))
+        )
+        # The robot's speed: now, or what it may speed up to near people
+        # (the cap must hold before it is going too fast to brake in time).
+        v = max(-r.v if reverse else r.v, 0.0, min(self.config.social_speed, r.max_speed))
+        horizon = self.config.dt + v / a + 0.1
+        reach = (closing + v * np.maximum(cos, 0.0)) * horizon + CONTACT_MARGIN
+        near = (gap < reach) & (cos > CONTACT_CLOSING / self.config.max_speed)
+        if not near.any():
+            return math.inf
+        return float(CONTACT_CLOSING / cos[near].max())
+
     def _wall_monitor(self, v: float, th: float) -> float:
         """The fastest of v, v/2, v/4 from which the robot could still brake
         to a stop before touching a wall (the core's exact motion check along
@@ -575,7 +620,13 @@ class Navigator:
     # -- recovery behaviours -----------------------------------------------------------
 
     def _recover(
-        self, t: float, here: np.ndarray, goal: np.ndarray, centers: np.ndarray, radii: np.ndarray
+        self,
+        t: float,
+        here: np.ndarray,
+        goal: np.ndarray,
+        centers: np.ndarray,
+        radii: np.ndarray,
+        velocities: np.ndarray | None = None,
     ) -> Command | None:
         """One step of the running recovery behaviour, or None when it is
         over (the navigator then drives normally again)."""
@@ -593,7 +644,10 @@ class Navigator:
             moved = math.hypot(r.x - rec.origin[0], r.y - rec.origin[1])
             limit = cfg.backup_distance / cfg.backup_speed + 2.0
             if moved < cfg.backup_distance and elapsed < limit and self._rear_clear(centers, radii):
-                return Command(-cfg.backup_speed, 0.0, r.theta, goal_t, 0.0, state=state)
+                # Not backing towards someone who could walk into it.
+                v = min(cfg.backup_speed, self._contact_cap(0.0, centers, radii, velocities, True))
+                if v >= cfg.backup_speed - 1e-9:
+                    return Command(-v, 0.0, r.theta, goal_t, 0.0, state=state)
         elif name == "spin":
             if rec.heading is None:
                 scan = self.around.scan(r.x, r.y, r.theta, *self._sensed(centers, radii, None))
@@ -613,7 +667,10 @@ class Navigator:
                     )
                 scan = self.sensor.scan(r.x, r.y, rec.heading, *self._sensed(centers, radii, None))
                 c = float(self._clearances(scan, np.array([rec.heading, r.theta]))[0])
-                v = self._monitor(self._speed(c, err, centers, radii), 0.0, centers, radii, None)
+                v = self._speed(c, err, centers, radii)
+                v = min(v, self._oncoming_cap(centers, radii, velocities))
+                v = min(v, self._contact_cap(0.0, centers, radii, velocities))
+                v = self._monitor(v, 0.0, centers, radii, velocities)
                 if v > 1e-3:
                     return Command(v, cfg.heading_gain * err, rec.heading, goal_t, c, scan, state)
         elif name == "reroute":

@@ -442,7 +442,17 @@ class Agents:
         dist = np.hypot(delta[:, 0], delta[:, 1])
         stride = self.speed * dt
         arrive = moving & (dist <= stride)
-        go = moving & ~arrive & (dist > 0)
+        # A point of the way that the robot or someone else stands on is
+        # passed by, as in the social force model (near it is there: within
+        # 0.5 m of a point on the way, 1 m of the walk's end), instead of
+        # circling the body that covers it.
+        passed = moving & ~arrive & (dist <= 1.0)
+        if passed.any():
+            passed &= self._covered(np.asarray(robot_xy, dtype=float), robot_radius)
+        for i in np.flatnonzero(passed):
+            end = int(self.index[i]) + 1 >= len(self.paths[i])
+            passed[i] = self.routes[i] is None and dist[i] <= (1.0 if end else 0.5)
+        go = moving & ~arrive & ~passed & (dist > 0)
         if go.any():
             step = delta[go] / dist[go, None] * stride[go, None]
             step = self._slide(
@@ -453,6 +463,18 @@ class Agents:
         for i in np.flatnonzero(arrive):
             self.pos[i] = self.target[i]
             self._arrived(int(i), t)
+        for i in np.flatnonzero(passed):
+            self._arrived(int(i), t)
+
+    def _covered(self, robot_xy: np.ndarray, robot_radius: float) -> np.ndarray:
+        """Whose waypoint lies under a body: the robot's, or another's."""
+        d_robot = np.hypot(*(self.target - robot_xy).T)
+        covered = d_robot < robot_radius + self.radius
+        if len(self.pos) > 1:
+            occ = np.hypot(*(self.target[:, None, :] - self.pos[None, :, :]).transpose(2, 0, 1))
+            np.fill_diagonal(occ, np.inf)
+            covered |= (occ < self.radius[None, :] + self.radius[:, None]).any(axis=1)
+        return covered
 
     def _slide(
         self, idx: np.ndarray, step: np.ndarray, robot_xy: np.ndarray, robot_radius: float

@@ -293,8 +293,9 @@ def run_record(run) -> dict[str, Any]:
         "robot_radius": run.robot_radius,
         "sensor": {"range": cfg.sensor_range, "cone_deg": math.degrees(cfg.cone_angle)},
         "plan": list(run.metrics.plan),
-        # (site, time reached), in the order reached
-        "visits": [{"site": name, "t": float(t)} for name, t in run.metrics.visits],
+        # (site, time reached), in the order reached; times rounded as the
+        # frames' are (a visit at 17.900000000000002 s is the frame at 17.9)
+        "visits": [{"site": name, "t": round(float(t), 2)} for name, t in run.metrics.visits],
         "metrics": run.metrics.to_dict(),
         "summary": run.metrics.summary(),
         "steps_per_frame": step,
