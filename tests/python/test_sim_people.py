@@ -208,3 +208,29 @@ def test_random_people_on_a_map_stay_out_of_walls():
 
 def test_door_wall_constant_matches_the_world():
     assert door_world().boxes.tolist() == [list(b) for b in DOOR_WALL]
+
+
+def test_a_walker_passes_by_a_waypoint_the_robot_stands_on():
+    """The robot stands on a point of a random walker's way: the walker
+    walks round it and on to the next point (it used to circle the robot
+    trying to reach the point under it until it turned back)."""
+    from missionplan.planning import RoadmapCache, ScenarioPlanner
+
+    planner = ScenarioPlanner(two_rooms(), cache=RoadmapCache(enabled=False))
+    static = StaticMap.from_workspace(planner.workspace)
+    cfg = SimConfig(people=1, seed=2, people_model="walkers", person_pause=0.0)
+    agents = Agents(static, cfg, np.random.default_rng(2), planner.roadmap, (1.5, 4.0))
+    path = agents.paths[0]
+    assert len(path) >= 3 and static.clearance(*path[1]) > 1.0  # a point in the open
+    robot = (float(path[1][0]), float(path[1][1]))
+    touching = longest = 0.0
+    passed = None
+    for k in range(100):
+        agents.step(k * cfg.dt, cfg.dt, robot, 0.3)
+        gap = float(np.hypot(*(agents.pos[0] - robot)) - 0.25 - 0.3)
+        touching = touching + cfg.dt if gap < 0.05 else 0.0
+        longest = max(longest, touching)
+        if passed is None and agents.paths[0] is path and agents.index[0] >= 2:
+            passed = k * cfg.dt
+    assert passed is not None and passed < 5.0  # on to the next point of the same way
+    assert longest < ROBOT_PATIENCE  # it did not press on the robot until turning back

@@ -60,7 +60,8 @@ ONCOMING_MARGIN = 0.15
 # CONTACT_MARGIN (m), a fast stride, is added to the reach (someone standing
 # at the robot's side can start walking into it).
 CONTACT_CLOSING = 0.03
-CONTACT_MARGIN = 0.15
+CONTACT_MARGIN = 0.05
+CONTACT_START = 0.5
 
 
 @dataclass
@@ -569,34 +570,42 @@ class Navigator:
         velocities: np.ndarray | None,
         reverse: bool = False,
     ) -> float:
-        """The fastest the robot may drive with someone who could reach it
-        before it has stopped (their gap less than what they and the robot
-        close in the time the robot needs to brake): its velocity towards
-        each of them at most CONTACT_CLOSING, so that someone walking into
-        it meets a robot standing or moving aside, not one driving at them."""
+        """The fastest the robot may drive towards the people about it so
+        that it could still slow to CONTACT_CLOSING m/s towards each of
+        them (braking at ``max_decel``) before they meet, while they keep
+        coming at their closing speed, with CONTACT_MARGIN to spare; from
+        someone nearer than that it may drive at most CONTACT_CLOSING m/s
+        towards them. Someone who walks into the robot then meets one
+        standing or moving aside, not one driving at them."""
         if not len(centers):
             return math.inf
         r = self.robot
+        dt = self.config.dt
         a = r.max_decel or r.max_accel
         rel = centers - (r.x, r.y)
         dist = np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-9)
         gap = dist - radii - r.radius
-        th = r.theta + w * self.config.dt / 2 + (math.pi if reverse else 0.0)
+        th = r.theta + w * dt / 2 + (math.pi if reverse else 0.0)
         cos = (rel[:, 0] * math.cos(th) + rel[:, 1] * math.sin(th)) / dist
-        closing = (
-            np.maximum(-(velocities * rel).sum(axis=1) / dist, 0.0)
-            if velocities is not None
-            else np.zeros(len(centers))
-        )
-        # The robot's speed: now, or what it may speed up to near people
-        # (the cap must hold before it is going too fast to brake in time).
-        v = max(-r.v if reverse else r.v, 0.0, min(self.config.social_speed, r.max_speed))
-        horizon = self.config.dt + v / a + 0.1
-        reach = (closing + v * np.maximum(cos, 0.0)) * horizon + CONTACT_MARGIN
-        near = (gap < reach) & (cos > CONTACT_CLOSING / self.config.max_speed)
-        if not near.any():
+        ahead = cos > CONTACT_CLOSING / self.config.max_speed
+        if not ahead.any():
             return math.inf
-        return float(CONTACT_CLOSING / cos[near].max())
+        cos, gap = cos[ahead], gap[ahead]
+        # At least CONTACT_START: someone standing may set off towards it.
+        closing = (
+            np.maximum(-(velocities[ahead] * rel[ahead]).sum(axis=1) / dist[ahead], CONTACT_START)
+            if velocities is not None
+            else np.full(len(cos), CONTACT_START)
+        )
+        # The robot at speed v closes v cos (dt + v / 2a) while braking, the
+        # other closing (dt + v / a + dt): the largest v with both within
+        # the gap less the margin (a quadratic in v).
+        qa = cos / (2 * a)
+        qb = closing / a + cos * dt
+        qc = closing * 2 * dt + CONTACT_MARGIN - gap
+        disc = np.maximum(qb * qb - 4 * qa * qc, 0.0)
+        v = np.where(qc < 0, (-qb + np.sqrt(disc)) / (2 * qa), 0.0)
+        return float(np.maximum(v, CONTACT_CLOSING / cos).min())
 
     def _wall_monitor(self, v: float, th: float) -> float:
         """The fastest of v, v/2, v/4 from which the robot could still brake

@@ -444,14 +444,15 @@ class Agents:
         arrive = moving & (dist <= stride)
         # A point of the way that the robot or someone else stands on is
         # passed by, as in the social force model (near it is there: within
-        # 0.5 m of a point on the way, 1 m of the walk's end), instead of
-        # circling the body that covers it.
+        # 0.5 m of a point on the way, or touching the robot on it; 1 m of
+        # the walk's end), instead of circling the body that covers it.
         passed = moving & ~arrive & (dist <= 1.0)
         if passed.any():
             passed &= self._covered(np.asarray(robot_xy, dtype=float), robot_radius)
         for i in np.flatnonzero(passed):
             end = int(self.index[i]) + 1 >= len(self.paths[i])
-            passed[i] = self.routes[i] is None and dist[i] <= (1.0 if end else 0.5)
+            near = 1.0 if end else max(0.5, robot_radius + self.radius[i] + 0.05)
+            passed[i] = self.routes[i] is None and dist[i] <= near
         go = moving & ~arrive & ~passed & (dist > 0)
         if go.any():
             step = delta[go] / dist[go, None] * stride[go, None]
