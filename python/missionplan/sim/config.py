@@ -125,7 +125,7 @@ class SimConfig:
       which it drives at full speed); ``heading_gain`` 2.5 (rad/s per rad);
       ``site_tolerance`` 0.25 m; ``dwell_time`` 0 s at each site;
       ``lookahead`` 15 m of guide searched for the farthest visible point;
-      ``predict_time`` 1 s (people and robots coming closer are also sensed
+      ``predict_time`` 0.5 s (people and robots coming closer are also sensed
       where they will be after half and all of this time; 0 = off).
     Replanning:
       ``replan`` True; ``block_timeout`` 15 s that a site must stay blocked
@@ -198,7 +198,7 @@ class SimConfig:
     site_tolerance: float = 0.25
     dwell_time: float = 0.0
     lookahead: float = 15.0
-    predict_time: float = 1.0
+    predict_time: float = 0.5
     replan: bool = True
     block_timeout: float = 15.0
     block_radius: float = 3.0
