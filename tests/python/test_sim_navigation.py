@@ -248,3 +248,18 @@ def test_a_walker_stepping_into_the_robot_meets_it_standing(wait):
     m = run(world, legs, routes=[person], people_model="walkers").metrics
     assert m.success, m.summary()
     assert m.collisions_robot_moving_towards == [], m.collisions
+
+
+def test_a_dense_crowd_in_the_pillar_sandbox_seed_10_now_succeeds():
+    """The TurtleBot3 sandbox with 40 people (2 per m^2) who see the robot,
+    seed 10: with people predicted 1 s ahead their predicted discs shut the
+    robot's cone and it ran out of time (147 s) on the way to NORTH; with
+    0.5 s it gets round, touching nobody while driving at them."""
+    from pathlib import Path
+
+    from missionplan.sim import simulate
+
+    mission = Path(__file__).resolve().parents[2] / "examples" / "tb3_sandbox.mission"
+    m = simulate(mission, SimConfig(people=40, seed=10), baseline=False).metrics
+    assert m.success, m.summary()
+    assert m.collisions_by_robot == [] and m.collisions_robot_moving_towards == []
