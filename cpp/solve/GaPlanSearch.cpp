@@ -19,13 +19,14 @@ bool fitter(const PlanIndividual& a, const PlanIndividual& b) {
 
 }  // namespace
 
-GaPlanSearch::GaPlanSearch(const Problem& problem, const GaParams& params, std::uint64_t seed)
+GaPlanSearch::GaPlanSearch(const Problem& problem, const GaParams& params, std::uint64_t seed,
+                           std::shared_ptr<const CandidateLists> candidates)
     : problem_(&problem),
       params_(&params),
       rng_(seed),
       verifier_(problem.mission(), problem.costs()),
       construction_(problem.mission(), problem.costs()),
-      localSearch_(problem.mission(), problem.costs()) {
+      localSearch_(problem.mission(), problem.costs(), std::move(candidates)) {
     for (const Task& t : problem.mission().tasks()) segmentTasks_ += !t.trueOnEmpty();
     construction_.useCandidates(localSearch_.candidates());
 }

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "mission/Verifier.h"
@@ -33,7 +34,11 @@ struct PlanIndividual {
 
 class GaPlanSearch {
 public:
-    GaPlanSearch(const Problem& problem, const GaParams& params, std::uint64_t seed);
+    /// `candidates`: another island's candidate lists (large missions), or
+    /// nullptr to build them.
+    GaPlanSearch(const Problem& problem, const GaParams& params, std::uint64_t seed,
+                 std::shared_ptr<const CandidateLists> candidates = nullptr);
+    const LocalSearch& localSearch() const noexcept { return localSearch_; }
 
     /// Counts the island's work on `deadline` (which outlives the island's
     /// use of it); when it expires, initialise() and generation() return

@@ -26,7 +26,9 @@ Islands::Islands(const Problem& problem, const GaParams& params, std::uint64_t s
     : migrationInterval_(params.migrationInterval) {
     const std::size_t n = static_cast<std::size_t>(std::max(params.threads, 1));
     for (std::size_t i = 0; i < n; ++i)
-        islands_.push_back(std::make_unique<GaPlanSearch>(problem, params, islandSeed(seed, i)));
+        islands_.push_back(
+            std::make_unique<GaPlanSearch>(problem, params, islandSeed(seed, i),
+                                           i == 0 ? nullptr : islands_.front()->localSearch().sharedCandidates()));
     improved_.assign(n, 0);
     // Island 0 runs on the calling thread.
     for (std::size_t i = 1; i < n; ++i) threads_.emplace_back([this, i] { worker(i); });

@@ -5,7 +5,8 @@
 
 namespace missionplan {
 
-LocalSearch::LocalSearch(const Mission& mission, const CostMatrix& costs)
+LocalSearch::LocalSearch(const Mission& mission, const CostMatrix& costs,
+                         std::shared_ptr<const CandidateLists> candidates)
     : mission_(&mission), costs_(&costs), prefix_(mission, costs) {
     for (const Task& task : mission.tasks()) {
         std::vector<int> alt;
@@ -20,6 +21,32 @@ LocalSearch::LocalSearch(const Mission& mission, const CostMatrix& costs)
     // The sampled columns are copied first so that the inner loop reads
     // contiguous memory (column by column it missed the cache on every row:
     // 0.1 s at 2,000 sites); the triples and the test are the same.
+    if (n >= kLargeSites) {
+        // Large missions: the candidate lists first, and the triangle
+        // inequality checked on the triples a -> s -> b with s a candidate of
+        // a and b one of s (O(n k^2)), the only shortcuts the insert move
+        // looks for there (vias()).
+        std::vector<std::uint8_t> avoided(static_cast<std::size_t>(n), 0);
+        for (int q = 0; q < n; ++q) avoided[static_cast<std::size_t>(q)] = mission.isAvoided(q) ? 1 : 0;
+        cand_ = candidates ? std::move(candidates) : std::make_shared<CandidateLists>(costs, kCandidates, avoided);
+        findGroups();
+        queue_.assign(static_cast<std::size_t>(n), 0);
+        queued_.assign(static_cast<std::size_t>(n), 0);
+        for (int a = -1; a < n && metric_; ++a)
+            for (int x = 0; x < cand_->count(a) && metric_; ++x) {
+                const int v = cand_->of(a)[x];
+                for (int y = 0; y < cand_->count(v); ++y) {
+                    const int b = cand_->of(v)[y];
+                    if (b == a) continue;
+                    const double direct = leg(a, b);
+                    if (leg(a, v) + costs.at(v, b) < direct - 1e-9 * (1.0 + direct)) {
+                        metric_ = false;
+                        break;
+                    }
+                }
+            }
+        return;
+    }
     const int step = std::max(1, n / 60);
     std::vector<int> bs;
     for (int b = 0; b < n; b += step) bs.push_back(b);
@@ -38,16 +65,7 @@ LocalSearch::LocalSearch(const Mission& mission, const CostMatrix& costs)
                     break;
                 }
         }
-    if (!metric_ && n < kLargeSites)
-        via_.assign(static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n) * kVias, -2);
-    if (n >= kLargeSites) {
-        std::vector<std::uint8_t> avoided(static_cast<std::size_t>(n), 0);
-        for (int q = 0; q < n; ++q) avoided[static_cast<std::size_t>(q)] = mission.isAvoided(q) ? 1 : 0;
-        cand_ = std::make_unique<CandidateLists>(costs, kCandidates, avoided);
-        findGroups();
-        queue_.assign(static_cast<std::size_t>(n), 0);
-        queued_.assign(static_cast<std::size_t>(n), 0);
-    }
+    if (!metric_) via_.assign(static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n) * kVias, -2);
 }
 
 const int* LocalSearch::vias(int from, int to) {

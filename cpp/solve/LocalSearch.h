@@ -34,7 +34,11 @@ namespace missionplan {
 
 class LocalSearch {
 public:
-    LocalSearch(const Mission& mission, const CostMatrix& costs);
+    /// On large missions `candidates` (built for these costs and the
+    /// mission's avoided sites, e.g. by another island's search) is used
+    /// instead of building the lists again.
+    LocalSearch(const Mission& mission, const CostMatrix& costs,
+                std::shared_ptr<const CandidateLists> candidates = nullptr);
 
     /// Improves a valid, trimmed plan of cost `cost` until no move improves it
     /// (first improvement, scanning on after each kept move). Deterministic.
@@ -55,6 +59,7 @@ public:
     bool large() const noexcept { return cand_ != nullptr; }
     /// The candidate lists (large missions only, else nullptr).
     const CandidateLists* candidates() const noexcept { return cand_.get(); }
+    const std::shared_ptr<const CandidateLists>& sharedCandidates() const noexcept { return cand_; }
 
     /// Plans verified so far.
     std::uint64_t evaluations() const noexcept { return evaluations_; }
@@ -122,7 +127,7 @@ private:
     std::vector<int> via_;  // (n + 1) x n x kVias, -2 = not computed (small missions)
     int viaScratch_[kVias] = {};
     // Large missions.
-    std::unique_ptr<CandidateLists> cand_;
+    std::shared_ptr<const CandidateLists> cand_;
     std::vector<int> posHead_, posNext_;  // positions of each site: first, then a chain
     std::vector<int> count_;              // visits to each site
     // Tasks that are conjunctions of groups (an AND of sites and of ORs of
