@@ -76,6 +76,7 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
     for (const Task& task : m.tasks()) totalAtoms += static_cast<std::size_t>(task.numAtoms());
     const std::size_t maxRounds = plan.size() + 4 * totalAtoms + 16;
     const bool nearOnly = cand_ != nullptr && rng != nullptr;
+    const bool incremental = cand_ != nullptr;  // (the fast build's rounds too)
     // With candidates, a round that inserted a site for a task without
     // negations and did not finish it leaves the next round's reading known:
     // the same task, segment and circuit (with the site seen), the window one
@@ -115,7 +116,7 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
             hi = b;
             for (std::size_t q = b; q < plan.size(); ++q)
                 if (owner[q] <= t) hi = q + 1;
-            if (nearOnly) {
+            if (incremental) {
                 open_.clear();
                 for (int a = 0; a < task.numAtoms(); ++a)
                     if (!m.isAvoided(task.atoms()[static_cast<std::size_t>(a)]) && !circuit_.seen(a))
@@ -136,9 +137,9 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
         for (int pass = 0; pass < 2 && bestAtom < 0; ++pass) {
             // First only atoms that help; if none does (an odd formula), any
             // atom after which the task can still hold.
-            const int count = nearOnly ? static_cast<int>(open_.size()) : task.numAtoms();
+            const int count = incremental ? static_cast<int>(open_.size()) : task.numAtoms();
             for (int z = 0; z < count; ++z) {
-                const int a = nearOnly ? open_[static_cast<std::size_t>(z)] : z;
+                const int a = incremental ? open_[static_cast<std::size_t>(z)] : z;
                 const int site = task.atoms()[static_cast<std::size_t>(a)];
                 if (m.isAvoided(site) || circuit_.seen(a)) continue;
                 if (pass == 0 && !circuit_.useful(a)) continue;
@@ -182,20 +183,22 @@ bool Construction::insert(std::vector<int>& plan, std::vector<int>& owner, Rng* 
         plan.insert(plan.begin() + static_cast<std::ptrdiff_t>(bestPos), bestAtom);
         owner.insert(owner.begin() + static_cast<std::ptrdiff_t>(bestPos), t);
         ++insertions_;
-        if (nearOnly && mono) {
+        if (incremental && mono) {
             const int li = m.localAtom(t, bestAtom);
             const auto it = std::find(open_.begin(), open_.end(), li);
             if (li >= 0 && it != open_.end() && !circuit_.seen(li) && !circuit_.see(li)) {
                 resume = true;
                 ++hi;
                 open_.erase(it);
-                // The positions after the insertion moved by one.
-                for (std::size_t q = plan.size(); q-- > bestPos + 1;) {
-                    int& at = posOf_[static_cast<std::size_t>(plan[q])];
-                    if (at >= static_cast<int>(bestPos)) at = static_cast<int>(q);
+                if (nearOnly) {
+                    // The positions after the insertion moved by one.
+                    for (std::size_t q = plan.size(); q-- > bestPos + 1;) {
+                        int& at = posOf_[static_cast<std::size_t>(plan[q])];
+                        if (at >= static_cast<int>(bestPos)) at = static_cast<int>(q);
+                    }
+                    int& at = posOf_[static_cast<std::size_t>(bestAtom)];
+                    if (at < 0 || at > static_cast<int>(bestPos)) at = static_cast<int>(bestPos);
                 }
-                int& at = posOf_[static_cast<std::size_t>(bestAtom)];
-                if (at < 0 || at > static_cast<int>(bestPos)) at = static_cast<int>(bestPos);
             }
         }
     }

@@ -69,7 +69,9 @@ void GaPlanSearch::initialise() {
     // first individual is finished.
     PlanIndividual fast;
     if (deadline_ && deadline_->active()) {
-        Construction(problem_->mission(), problem_->costs()).buildFast(fast.plan);
+        Construction quick(problem_->mission(), problem_->costs());
+        quick.useCandidates(localSearch_.candidates());  // large missions: rounds without rescans
+        quick.buildFast(fast.plan);
         verifier_.verify(fast.plan.data(), fast.plan.size(), check_, 1, false);
         fast.valid = check_.valid;
         fast.tasksCompleted = check_.tasksCompleted;
