@@ -356,16 +356,23 @@ bool LocalSearch::replaceAt(std::size_t i) {
     const std::size_t row = static_cast<std::size_t>(owner_[i]) * static_cast<std::size_t>(costs_->numSites());
     for (int s : alternatives_[static_cast<std::size_t>(owner_[i])]) {
         if (s == here || inSegment_[row + static_cast<std::size_t>(s)]) continue;
-        const double delta = leg(prev, s) + (hasNext ? leg(s, p[i + 1]) : 0.0) - out;
-        if (!better(delta)) continue;
-        buf_.assign(p.begin(), p.end());
-        buf_[i] = s;
-        pend(prev);
-        pend(s);
-        if (hasNext) pend(p[i + 1]);
-        if (accept(i, static_cast<long>(i))) return true;
+        if (tryReplace(i, s, out)) return true;
     }
     return false;
+}
+
+bool LocalSearch::tryReplace(std::size_t i, int s, double out) {
+    const std::vector<int>& p = *plan_;
+    const int prev = i == 0 ? -1 : p[i - 1];
+    const bool hasNext = i + 1 < p.size();
+    const double delta = leg(prev, s) + (hasNext ? leg(s, p[i + 1]) : 0.0) - out;
+    if (!better(delta)) return false;
+    buf_.assign(p.begin(), p.end());
+    buf_[i] = s;
+    pend(prev);
+    pend(s);
+    if (hasNext) pend(p[i + 1]);
+    return accept(i, static_cast<long>(i));
 }
 
 bool LocalSearch::insertAt(std::size_t i) {
@@ -589,36 +596,16 @@ bool LocalSearch::replaceInGroup(std::size_t i, int group) {
         pend(s);
         if (hasNext) pend(p[i + 1]);
         if (sole && count_[static_cast<std::size_t>(s)] == 0) {
-            pending_ = 0;
-            const double cost = prefix_.permutedCost(buf_.data(), i, i);
-            ++evaluations_;
-            if (!(cost < cost_ - tolerance_)) continue;
-            prefix_.adoptPermutation(buf_.data(), i, i);
-            plan_->swap(buf_);
+            // Priced and adopted like a reordering (the site's chain is its
+            // position); then what a reordering keeps and a replace does not.
+            if (!acceptPermutation(i, i)) continue;
             posHead_[static_cast<std::size_t>(here)] = -1;
-            posHead_[static_cast<std::size_t>(s)] = static_cast<int>(i);
             count_[static_cast<std::size_t>(here)] = 0;
             count_[static_cast<std::size_t>(s)] = 1;
             inSegment_[row + static_cast<std::size_t>(here)] = 0;
             const std::size_t q = row + static_cast<std::size_t>(s);
             inSegment_[q] = 1;
             marked_.push_back(q);
-            const std::vector<int>& np = *plan_;
-            const std::size_t end = std::min(i + 1, np.size() - 1);
-            const double f0 = fwd_[end], r0 = rev_[end];
-            for (std::size_t z = std::max<std::size_t>(i, 1); z <= end; ++z) {
-                fwd_[z] = fwd_[z - 1] + leg(np[z - 1], np[z]);
-                rev_[z] = rev_[z - 1] + leg(np[z], np[z - 1]);
-            }
-            const double df = fwd_[end] - f0, dr = rev_[end] - r0;
-            for (std::size_t z = end + 1; z < np.size(); ++z) {
-                fwd_[z] += df;
-                rev_[z] += dr;
-            }
-            cost_ = std::min(cost_, cost);
-            if (prev >= 0) push(prev);
-            push(s);
-            if (hasNext) push(np[i + 1]);
             return true;
         }
         if (accept(i, static_cast<long>(i))) return true;
@@ -649,14 +636,7 @@ bool LocalSearch::replaceLarge(std::size_t i) {
             if (s == here || inSegment_[row + static_cast<std::size_t>(s)] ||
                 mission_->localAtom(static_cast<int>(t), s) < 0)
                 continue;
-            const double delta = leg(prev, s) + (hasNext ? leg(s, p[i + 1]) : 0.0) - out;
-            if (!better(delta)) continue;
-            buf_.assign(p.begin(), p.end());
-            buf_[i] = s;
-            pend(prev);
-            pend(s);
-            if (hasNext) pend(p[i + 1]);
-            if (accept(i, static_cast<long>(i))) return true;
+            if (tryReplace(i, s, out)) return true;
         }
     }
     return false;

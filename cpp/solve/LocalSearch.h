@@ -79,6 +79,9 @@ private:
     bool acceptPermutation(std::size_t first, std::size_t last);
     bool deleteAt(std::size_t i);
     bool replaceAt(std::size_t i);
+    /// Replaces the visit at i by site s (`out`: the legs into and out of i)
+    /// when cheaper and valid.
+    bool tryReplace(std::size_t i, int s, double out);
     bool insertAt(std::size_t i);
     bool orOptAt(std::size_t i);
     bool twoOptAt(std::size_t i);
