@@ -11,10 +11,13 @@
 #include <vector>
 
 #include "common/Error.h"
+#include "json_support.h"
 #include "problem/ProblemIO.h"
 
 using missionplan::InputError;
 using missionplan::Problem;
+using missionplan::test_support::keys;
+using missionplan::test_support::specExample;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
@@ -26,17 +29,6 @@ const std::string kDataDir = [] {
     const auto slash = f.find_last_of('/');
     return (slash == std::string::npos ? std::string(".") : f.substr(0, slash)) + "/../data/";
 }();
-
-json specExample() {
-    return json::parse(R"({
-      "schema": "missionplan.problem/1",
-      "sites": ["A1", "A2", "R1"],
-      "start_costs": [4.0, 2.5, 7.0],
-      "costs": [[0, 1.5, 3], [1.5, 0, 2], [3, 2, 0]],
-      "mission": "(<>A1 | <>A2) ; <>R1",
-      "avoid": []
-    })");
-}
 
 json coordinateExample() {
     return json::parse(R"({
@@ -90,12 +82,6 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
         EXPECT_EQ(c_.field, expectedField) << c_.what;                                       \
         EXPECT_TRUE(contains(c_.reason, reasonPart)) << c_.what << " lacks: " << reasonPart; \
     } while (0)
-
-std::vector<std::string> keys(const ordered_json& o) {
-    std::vector<std::string> k;
-    for (auto it = o.begin(); it != o.end(); ++it) k.push_back(it.key());
-    return k;
-}
 
 }  // namespace
 

@@ -8,35 +8,17 @@
 #include <vector>
 
 #include "common/Error.h"
+#include "json_support.h"
 #include "problem/ProblemIO.h"
 #include "solve/ResultIO.h"
 
 using missionplan::InputError;
 using missionplan::Problem;
 using missionplan::Result;
+using missionplan::test_support::keys;
+using missionplan::test_support::specExample;
 using nlohmann::json;
 using nlohmann::ordered_json;
-
-namespace {
-
-json specExample() {
-    return json::parse(R"({
-      "schema": "missionplan.problem/1",
-      "sites": ["A1", "A2", "R1"],
-      "start_costs": [4.0, 2.5, 7.0],
-      "costs": [[0, 1.5, 3], [1.5, 0, 2], [3, 2, 0]],
-      "mission": "(<>A1 | <>A2) ; <>R1",
-      "avoid": []
-    })");
-}
-
-std::vector<std::string> keys(const ordered_json& o) {
-    std::vector<std::string> k;
-    for (auto it = o.begin(); it != o.end(); ++it) k.push_back(it.key());
-    return k;
-}
-
-}  // namespace
 
 TEST(ResultIO, ValidGaResultKeysInOrder) {
     const Problem p = missionplan::problemFromJson(specExample());
