@@ -55,6 +55,7 @@ MEANINGS: dict[str, dict[str, str]] = {
         "stop_distance": "free distance ahead at which the robot stops (m)",
         "slow_distance": "free distance for full speed (m)",
         "heading_gain": "turn rate per radian of heading error (1/s)",
+        "heading_commitment": "among people, keep the heading while this share as free as the best (0-1; 0 = off)",
         "site_tolerance": "a site is reached this close (m)",
         "dwell_time": "time spent at each site (s); a site's own dwell wins if longer",
         "lookahead": "guide searched for the local goal (m)",

@@ -207,8 +207,9 @@ def test_counter_of_sites_done_matches_the_plan_and_the_replan(sandbox):
 
 
 def test_recoveries_shown_as_they_happen():
-    """Someone stands in a corridor for 20 s: the robot waits (a recovery);
-    that frame is drawn, captioned and marked, and the ones before are not."""
+    """Someone stands in the middle of a corridor too narrow to pass them
+    (a robot of radius 0.5 m) for 20 s: the robot waits (a recovery); that
+    frame is drawn, captioned and marked, and the ones before are not."""
     person = Route([(10.0, 3.0), (17.5, 3.0), (17.5, 0.8)], waits=[20.0, 0.0, 0.0], speed=1.0)
     legs = [Leg("B", np.array([(1.0, 3.0), (19.0, 3.0)]))]
     res = Simulation(
@@ -216,7 +217,7 @@ def test_recoveries_shown_as_they_happen():
         legs,
         SimConfig(routes=[person], people_model="walkers"),
         start=(1.0, 3.0, 0.0),
-        robot_radius=0.3,
+        robot_radius=0.5,
     ).run()
     assert res.metrics.recoveries, res.metrics.summary()
     k0 = next(k for k, s in enumerate(res.states) if s.startswith("recovery"))

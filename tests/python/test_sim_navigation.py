@@ -137,16 +137,22 @@ def test_head_on_with_a_person_in_a_hall_no_contact():
 
 def test_person_standing_on_the_path_for_20_s_then_the_robot_carries_on():
     """Someone stands in the middle of the 1.6 m corridor for 20 s (too
-    narrow to pass): the robot stalls, tries its recoveries, and carries
-    on once the person has walked away, without touching them."""
+    narrow to pass): the robot waits before them (standing, or in its wait
+    recovery) and carries on once the person has walked away, without
+    touching them."""
     person = Route([(10.0, 3.0), (17.5, 3.0), (17.5, 0.8)], waits=[20.0, 0.0, 0.0], speed=1.0)
     legs = [Leg("B", np.array([(1.0, 3.0), (19.0, 3.0)]))]
     res = run(corridor_world(), legs, routes=[person], people_model="walkers")
     m = res.metrics
     assert m.success, m.summary()
     assert m.collisions_by_robot == []
-    assert m.stalls >= 1 and m.recoveries and m.recoveries[0]["behaviour"] == "wait"
-    assert m.time > 20.0
+    tr = res.trajectory
+    standing = tr[:, 0] < 20.0
+    # Before them until they go: within 1 m for at least 6 s, never past.
+    assert (tr[standing, 1] < 10.0 - 0.5).all()
+    near = standing & (tr[:, 1] > 10.0 - 1.55)
+    assert near.sum() * res.config.dt >= 6.0
+    assert m.min_clearance_agents > 0.05 and m.time > 20.0
 
 
 def test_keepout_disc_the_guide_would_clip_is_respected():

@@ -123,6 +123,9 @@ class SimConfig:
       clearance is computed; dropped when no direction is free with it); ``stop_distance`` 0.15 m (free distance ahead
       at which the robot stops); ``slow_distance`` 1.2 m (free distance from
       which it drives at full speed); ``heading_gain`` 2.5 (rad/s per rad);
+      ``heading_commitment`` 0.75 (when no direction is free up to the cap,
+      the robot keeps its heading while that is at least this share as free
+      as the best direction and within 60 deg of the goal's; 0 = off);
       ``site_tolerance`` 0.25 m; ``dwell_time`` 0 s at each site;
       ``lookahead`` 15 m of guide searched for the farthest visible point;
       ``predict_time`` 0.5 s (people and robots coming closer are also sensed
@@ -195,6 +198,7 @@ class SimConfig:
     stop_distance: float = 0.15
     slow_distance: float = 1.2
     heading_gain: float = 2.5
+    heading_commitment: float = 0.75
     site_tolerance: float = 0.25
     dwell_time: float = 0.0
     lookahead: float = 15.0
@@ -277,8 +281,10 @@ class SimConfig:
             "min_start_distance",
             "predict_time",
             "destination_clearance",
+            "heading_commitment",
         ):
             _check(name, getattr(self, name), minimum=0.0)
+        _check("heading_commitment", self.heading_commitment, maximum=1.0)
         _check("dt", self.dt, maximum=1.0)
         _check("cone_angle", self.cone_angle, positive=True, maximum=2 * math.pi)
         for name in ("replan", "people_react", "robots_react"):

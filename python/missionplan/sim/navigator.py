@@ -62,6 +62,9 @@ ONCOMING_MARGIN = 0.15
 CONTACT_CLOSING = 0.03
 CONTACT_MARGIN = 0.05
 CONTACT_START = 0.5
+# Among people the robot keeps a heading within COMMIT_ANGLE of the goal's
+# (see SimConfig.heading_commitment).
+COMMIT_ANGLE = math.radians(60.0)
 
 
 @dataclass
@@ -480,6 +483,12 @@ class Navigator:
         scan = self.sensor.scan(r.x, r.y, goal_dir, seen_c, seen_r)
         dirs = np.append(scan.angles, r.theta)
         clear = self._clearances(scan, dirs)
+        if clear.max() <= cfg.stop_distance and len(seen_c) > len(centers):
+            # Boxed in by where people will be: steer by where they are
+            # (the contact cap and the monitor below still keep the robot
+            # from driving into anyone who comes on).
+            scan = self.sensor.scan(r.x, r.y, goal_dir, centers, radii)
+            clear = self._clearances(scan, dirs)
         c_dirs, c_now = clear[:-1], float(clear[-1])
         cap = min(cfg.clearance_threshold, max(goal_dist, 1e-3))
         capped = np.minimum(c_dirs, cap)
@@ -487,6 +496,17 @@ class Navigator:
         i = self._choose(capped >= best - 1e-9)
         heading = float(scan.angles[i])
         c_heading = float(c_dirs[i])
+        keep = cfg.heading_commitment
+        if keep > 0 and best < cap - 1e-9:
+            # Among people (no direction free to the cap) the most open
+            # direction jumps from step to step as they move, and a robot
+            # that turns to each one dithers on the spot: keep the current
+            # heading while it is nearly as open as the best and not far
+            # off the goal's.
+            off = abs(wrap_angle(r.theta - goal_dir))
+            good = min(c_now, cap)
+            if off <= COMMIT_ANGLE and good >= max(keep * best, cfg.stop_distance + 0.05):
+                heading, c_heading = r.theta, c_now
 
         err = wrap_angle(heading - r.theta)
         w = cfg.heading_gain * err
