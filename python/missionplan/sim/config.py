@@ -121,7 +121,7 @@ class SimConfig:
       direction at least this free counts as "free enough");
       ``safety_margin`` 0.05 m (added to the robot's radius when a direction's
       clearance is computed; dropped when no direction is free with it); ``stop_distance`` 0.15 m (free distance ahead
-      at which the robot stops); ``slow_distance`` 1.2 m (free distance from
+      at which the robot stops); ``slow_distance`` 0.8 m (free distance from
       which it drives at full speed); ``heading_gain`` 2.5 (rad/s per rad);
       ``heading_commitment`` 0.75 (when no direction is free up to the cap,
       the robot keeps its heading while that is at least this share as free
@@ -196,7 +196,7 @@ class SimConfig:
     clearance_threshold: float = 1.5
     safety_margin: float = 0.05
     stop_distance: float = 0.15
-    slow_distance: float = 1.2
+    slow_distance: float = 0.8
     heading_gain: float = 2.5
     heading_commitment: float = 0.75
     site_tolerance: float = 0.25
