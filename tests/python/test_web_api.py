@@ -524,3 +524,17 @@ def test_host_header_is_checked_on_loopback(folder):
         base_url="http://127.0.0.1:8765",
     )
     assert c.get("/api/files").status_code == 200
+
+
+def test_edit_missing_a_field_names_it(client):
+    """An edit without a field it needs is refused with that field's name,
+    not passed on as None."""
+    for op, field in (
+        ({"kind": "start", "x": 1.0}, "y"),
+        ({"kind": "site", "x": 1.0, "y": 2.0}, "name"),
+        ({"kind": "box", "xmin": 0, "ymin": 0, "xmax": 1}, "ymax"),
+        ({"kind": "delete_box"}, "index"),
+    ):
+        r = client.post("/api/edit", json={"text": ROOM, "op": op})
+        assert r.status_code == 400, op
+        assert r.json()["field"] == field and "missing" in r.json()["error"], r.json()

@@ -432,10 +432,10 @@ def write_run_bag(result: Any, path: str | os.PathLike[str], field: str = "--bag
             poses = []
             yaw = 0.0
             for leg in legs:
-                path = np.asarray(leg.path, dtype=float)
+                leg_path = np.asarray(leg.path, dtype=float)
                 heading = sc.site(leg.name).heading if leg.name in sc.site_names else None
-                yaw = arrival_yaw(path, yaw) if heading is None else normalize_angle(heading)
-                poses.append(leg_poses(path, yaw))
+                yaw = arrival_yaw(leg_path, yaw) if heading is None else normalize_angle(heading)
+                poses.append(leg_poses(leg_path, yaw))
             bag.write("/plan", "nav_msgs/msg/Path", m.path(frame, _route(poses), _ns(t)), _ns(t))
         pending = sorted(visits, key=lambda v: v[1])
         order = 0
@@ -553,18 +553,18 @@ def read_bag(path: str | os.PathLike[str]) -> dict[str, list[tuple[int, str, Any
                     (t, conn.msgtype, reader.deserialize(raw, conn.msgtype))
                 )
         return out
-    reader = McapReader(p)
-    reader.open()
+    mcap = McapReader(p)
+    mcap.open()
     try:
         ts = get_typestore(Stores.EMPTY)
-        for conn in reader.connections:
+        for conn in mcap.connections:
             ts.register(_types(conn.msgtype, conn.msgdef.data, get_types_from_msg))
-        for conn, t, raw in reader.messages(reader.connections):
+        for conn, t, raw in mcap.messages(mcap.connections):
             out.setdefault(conn.topic, []).append(
                 (t, conn.msgtype, ts.deserialize_cdr(raw, conn.msgtype))
             )
     finally:
-        reader.close()
+        mcap.close()
     return out
 
 

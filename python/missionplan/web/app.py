@@ -112,7 +112,7 @@ def create_app(
     use_cache: bool = True,
     config: str | None = None,
     discover_config: bool = True,
-) -> Starlette:
+) -> _Guard:
     """The app serving ``root`` (the scenario's folder); ``scenario`` the
     file opened first (relative to ``root``). ``token``: when given, every
     request must carry it (``?token=``, the ``X-Missionplan-Token`` header,
@@ -153,7 +153,7 @@ def create_app(
     async def api_file(request: Request) -> Response:
         rel = request.query_params.get("path")
         text = read_text(root, rel)
-        return JSONResponse(await run_in_threadpool(check_text, text, rel, root))
+        return JSONResponse(await run_in_threadpool(check_text, text, str(rel), root))
 
     async def api_check(request: Request) -> Response:
         body = await _json(request)
@@ -173,10 +173,10 @@ def create_app(
                 text,
                 _name(body, default_name),
                 root,
-                op.get("name"),
-                op.get("new_name"),
-                op.get("x"),
-                op.get("y"),
+                _field(op, "name"),
+                _field(op, "new_name"),
+                _field(op, "x"),
+                _field(op, "y"),
                 _heading(op.get("heading", True)),
             )
         else:
@@ -395,27 +395,39 @@ def apply_edit(text: str, op: dict[str, Any]) -> str:
     heading = op.get("heading", True)
     if kind == "site":
         return edit.set_site(
-            text, op.get("name"), op.get("x"), op.get("y"), _heading(heading), op.get("new_name")
+            text,
+            _field(op, "name"),
+            _field(op, "x"),
+            _field(op, "y"),
+            _heading(heading),
+            op.get("new_name"),
         )
     if kind == "delete_site":
-        return edit.delete_site(text, op.get("name"))
+        return edit.delete_site(text, _field(op, "name"))
     if kind == "start":
-        return edit.set_start(text, op.get("x"), op.get("y"), _heading(heading))
+        return edit.set_start(text, _field(op, "x"), _field(op, "y"), _heading(heading))
     if kind == "avoid":
         names = op.get("names")
         if not isinstance(names, list):
             raise InputError.of("names", "expected a list of site names")
         return edit.set_avoid(text, names)
     if kind == "mission":
-        return edit.set_mission(text, op.get("lines"))[0]
+        return edit.set_mission(text, _field(op, "lines"))[0]
     if kind == "box":
-        return edit.add_box(text, op.get("xmin"), op.get("ymin"), op.get("xmax"), op.get("ymax"))
+        return edit.add_box(text, *(_field(op, k) for k in ("xmin", "ymin", "xmax", "ymax")))
     if kind == "delete_box":
-        return edit.delete_box(text, op.get("index"))
+        return edit.delete_box(text, _field(op, "index"))
     raise InputError.of(
         "kind",
         f"unknown edit {kind!r} (known: site, delete_site, start, avoid, mission, box, delete_box)",
     )
+
+
+def _field(op: dict[str, Any], key: str) -> Any:
+    """A field the edit needs (its type is checked by the edit itself)."""
+    if op.get(key) is None:
+        raise InputError.of(key, f"missing: the {op.get('kind')!r} edit needs {key!r}")
+    return op[key]
 
 
 def _heading(h: Any) -> Any:
