@@ -397,7 +397,7 @@ def run(
     scenarios = tuple(scenarios) or tuple(SCENARIOS)
     people = tuple(people) or PEOPLE
     models = tuple(models) or MODELS
-    n_seeds = opts.seeds or (2 if opts.quick else 13)
+    n_seeds = opts.seeds or (2 if opts.quick else 17)
     seeds = tuple(range(1, n_seeds + 1))
     for name in scenarios:
         scenario_path(SCENARIOS[name])  # all there before the first run
