@@ -569,7 +569,7 @@ bool LocalSearch::mayDelete(std::size_t i) const {
 }
 
 bool LocalSearch::movesAtLarge(std::size_t i) {
-    return (mayDelete(i) && deleteAt(i)) || replaceLarge(i) || orOptLarge(i) || twoOptLarge(i) ||
+    return (mayDelete(i) && deleteAt(i)) || replaceLarge(i) || orOptLarge(i) || twoOptLarge(i) || threeOptLarge(i) ||
            (!metric_ && insertAt(i));
 }
 
@@ -722,6 +722,163 @@ bool LocalSearch::twoOptLarge(std::size_t i) {
                 if (tryReverse(i + 1, J) || tryReverse(i, J - 1)) return true;
             } else if (J + 1 < i) {
                 if (tryReverse(J + 1, i) || tryReverse(J, i - 1)) return true;
+            }
+        }
+    }
+    return false;
+}
+
+bool LocalSearch::tryThreeOpt(std::size_t x, std::size_t y, std::size_t z, int type) {
+    // Segments A = [0, x), B = [x, y), C = [y, z), D = [z, L): A's last
+    // visit (or the start) a, B's ends b1 b2, C's c1 c2, D's first d (none
+    // when z = L: the plan then ends with the reconnected part).
+    const std::vector<int>& p = *plan_;
+    const std::size_t L = p.size();
+    // Only inside one task's segment: a reordering across a task boundary
+    // visits a later task's sites before an earlier one completes and is
+    // nearly always invalid (random missions of small tasks: 6.2 million
+    // rejected verifications against 9,869 kept moves, a test's run time
+    // 3.8 -> 14.8 s); 2-opt and or-opt still try those moves.
+    if (owner_[x] != owner_[z - 1]) return false;
+    const int a = x == 0 ? -1 : p[x - 1], b1 = p[x], b2 = p[y - 1], c1 = p[y], c2 = p[z - 1];
+    const bool hasD = z < L;
+    const int d = hasD ? p[z] : -1;
+    const auto toD = [&](int u) { return hasD ? leg(u, d) : 0.0; };
+    const double old = leg(a, b1) + leg(b2, c1) + toD(c2);
+    // Reversing a segment changes its inner cost on asymmetric costs: the
+    // prefix sums give both directions in O(1).
+    const double flipB = backward(x, y - 1) - forward(x, y - 1), flipC = backward(y, z - 1) - forward(y, z - 1);
+    double now = 0.0;
+    switch (type) {
+        case 0:
+            now = leg(a, c1) + leg(c2, b1) + toD(b2);
+            break;
+        case 1:
+            now = leg(a, c2) + flipC + leg(c1, b1) + toD(b2);
+            break;
+        case 2:
+            now = leg(a, c1) + leg(c2, b2) + flipB + toD(b1);
+            break;
+        default:
+            now = leg(a, b2) + flipB + leg(b1, c2) + flipC + toD(c1);
+            break;
+    }
+    if (!better(now - old)) return false;
+    // The new order: C then B (types 0 to 2) or B then C (type 3), each
+    // reversed or not.
+    const bool revB = type >= 2, revC = type == 1 || type == 3;
+    const auto put = [&](std::size_t l, std::size_t r, bool rev) {
+        if (rev)
+            for (std::size_t q = r; q-- > l;) buf_.push_back(p[q]);
+        else
+            buf_.insert(buf_.end(), p.begin() + static_cast<std::ptrdiff_t>(l),
+                        p.begin() + static_cast<std::ptrdiff_t>(r));
+    };
+    buf_.assign(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(x));
+    if (type == 3) {
+        put(x, y, revB);
+        put(y, z, revC);
+    } else {
+        put(y, z, revC);
+        put(x, y, revB);
+    }
+    put(z, L, false);
+    pend(a);
+    pend(b1);
+    pend(b2);
+    pend(c1);
+    pend(c2);
+    pend(d);
+    // A reordering of positions [x, z): adopted without a verification
+    // inside one segment of a conjunction of groups, verified otherwise.
+    return accept(x, static_cast<long>(z - 1), false, true);
+}
+
+bool LocalSearch::threeOptLarge(std::size_t i) {
+    // Lin-Kernighan's sequential search to depth 3 from t1 = the site at i:
+    // remove a plan edge (t1, t2), add (t2, t3) with t3 a candidate of t2
+    // (gain g1 = c(t1, t2) - c(t2, t3) > 0), remove an edge (t3, t4) of t3,
+    // add (t4, t5) with t5 a candidate of t4 (g1 + c(t3, t4) - c(t4, t5) >
+    // 0), remove an edge (t5, t6) of t5 and close with (t6, t1). Of the
+    // ways to close, the four pure 3-opt reconnections of the three cuts
+    // (tryThreeOpt) give a plan; the others a cycle. Depth 2 (2-opt) and
+    // the moves of runs of up to 3 visits are tried before (twoOptLarge,
+    // orOptLarge); this finds the moves of longer segments, reversed or
+    // not, and the double reversals. An edge is a cut q between positions
+    // q - 1 and q (cut 0 leaves the start, cut L is the plan's open end);
+    // endpoint 2 q is its left end, 2 q + 1 its right end.
+    const std::vector<int>& p = *plan_;
+    const std::size_t L = p.size();
+    if (L < 3) return false;
+    constexpr int kNone = -4;  // the right end of cut L: no site
+    const auto site = [&](std::size_t e) -> int {
+        const std::size_t q = e / 2;
+        return e % 2 == 0 ? (q == 0 ? -1 : p[q - 1]) : (q < L ? p[q] : kNone);
+    };
+    const auto removed = [&](std::size_t q) { return q < L ? leg(q == 0 ? -1 : p[q - 1], p[q]) : 0.0; };
+    // The cheaper direction of an added edge (the start only leaves).
+    const auto added = [&](int u, int v) { return u < 0 ? leg(-1, v) : near(u, v); };
+    // Endpoints e1 .. e6 with (e2, e3), (e4, e5), (e6, e1) added: which pure
+    // reconnection of the sorted cuts that is, if any.
+    const auto close = [&](std::size_t e1, std::size_t e2, std::size_t e3, std::size_t e4, std::size_t e5,
+                           std::size_t e6) {
+        std::size_t cut[3] = {e1 / 2, e3 / 2, e5 / 2};
+        std::sort(cut, cut + 3);
+        const auto label = [&](std::size_t e) {
+            const std::size_t q = e / 2;
+            return 2 * static_cast<int>(q == cut[0] ? 0 : (q == cut[1] ? 1 : 2)) + static_cast<int>(e % 2);
+        };
+        int partner[6];
+        const std::size_t ends[6] = {e2, e3, e4, e5, e6, e1};
+        for (int q = 0; q < 6; q += 2) {
+            partner[label(ends[q])] = label(ends[q + 1]);
+            partner[label(ends[q + 1])] = label(ends[q]);
+        }
+        // Labels: a = 0, b1 = 1, b2 = 2, c1 = 3, c2 = 4, d = 5.
+        int type = -1;
+        if (partner[0] == 3 && partner[1] == 4)
+            type = 0;  // a-c1 c2-b1 b2-d: A C B D
+        else if (partner[0] == 4 && partner[1] == 3)
+            type = 1;  // a-c2 c1-b1 b2-d: A C' B D
+        else if (partner[0] == 3 && partner[1] == 5)
+            type = 2;  // a-c1 c2-b2 b1-d: A C B' D
+        else if (partner[0] == 2 && partner[1] == 4)
+            type = 3;  // a-b2 b1-c2 c1-d: A B' C' D
+        return type >= 0 && tryThreeOpt(cut[0], cut[1], cut[2], type);
+    };
+    for (std::size_t side = 0; side < 2; ++side) {
+        const std::size_t X = i + side;  // t1 is the right end of cut i, the left end of cut i + 1
+        const std::size_t e1 = side == 0 ? 2 * X + 1 : 2 * X, e2 = e1 ^ 1;
+        const int t2 = site(e2);
+        if (t2 == kNone) continue;
+        const double g0 = removed(X);
+        const int* c3 = cand_->of(t2);
+        for (int u = 0; u < cand_->count(t2); ++u) {
+            const int t3 = c3[u];
+            const double g1 = g0 - added(t2, t3);
+            if (!(g1 > 0.0)) break;  // nearest first: no later candidate gains
+            for (int j = posHead_[static_cast<std::size_t>(t3)]; j >= 0; j = posNext_[static_cast<std::size_t>(j)]) {
+                for (std::size_t s3 = 0; s3 < 2; ++s3) {
+                    const std::size_t Y = static_cast<std::size_t>(j) + s3;
+                    if (Y == X) continue;
+                    const std::size_t e3 = s3 == 0 ? 2 * Y + 1 : 2 * Y, e4 = e3 ^ 1;
+                    const int t4 = site(e4);
+                    if (t4 == kNone) continue;
+                    const double g1y = g1 + removed(Y);
+                    const int* c5 = cand_->of(t4);
+                    for (int w = 0; w < cand_->count(t4); ++w) {
+                        const int t5 = c5[w];
+                        if (!(g1y - added(t4, t5) > 0.0)) break;
+                        for (int k = posHead_[static_cast<std::size_t>(t5)]; k >= 0;
+                             k = posNext_[static_cast<std::size_t>(k)])
+                            for (std::size_t s5 = 0; s5 < 2; ++s5) {
+                                const std::size_t Z = static_cast<std::size_t>(k) + s5;
+                                if (Z == X || Z == Y) continue;
+                                const std::size_t e5 = s5 == 0 ? 2 * Z + 1 : 2 * Z;
+                                if (close(e1, e2, e3, e4, e5, e5 ^ 1)) return true;
+                            }
+                    }
+                }
             }
         }
     }

@@ -10,7 +10,8 @@
 // On large missions (kLargeSites sites or more) the moves look only at
 // candidate neighbours (CandidateLists: 2-opt and or-opt create an edge from
 // a site to one of its k nearest, as in Johnson and McGeoch's neighbour-list
-// 2-opt and 3-opt), cost deltas come from prefix sums of the plan's legs in
+// 2-opt and 3-opt; a sequential 3-opt move, Lin-Kernighan's search to depth
+// 3, two), cost deltas come from prefix sums of the plan's legs in
 // O(1), and a queue of sites (don't-look bits: a site leaves the queue when no
 // move at it improves, and the ends of every kept move go back in) replaces
 // the full passes; after a perturbation only the sites whose neighbours
@@ -93,6 +94,14 @@ private:
     bool replaceLarge(std::size_t i);
     bool orOptLarge(std::size_t i);
     bool twoOptLarge(std::size_t i);
+    /// Sequential 3-opt (Lin-Kernighan's search to depth 3) from the site at
+    /// i: the four pure reconnections of three removed edges (segment
+    /// insertion, with either segment reversed, and both reversed in place).
+    bool threeOptLarge(std::size_t i);
+    /// Tries the pure 3-opt reconnection `type` (0: A C B D, 1: A C' B D,
+    /// 2: A C B' D, 3: A B' C' D) of the cuts x < y < z (a cut q lies
+    /// between positions q - 1 and q; B = [x, y), C = [y, z)).
+    bool tryThreeOpt(std::size_t x, std::size_t y, std::size_t z, int type);
     /// Reverses positions [l, r] (l < r) when that is cheaper and valid.
     bool tryReverse(std::size_t l, std::size_t r);
     /// Moves the run [i, i + len) to gap g of the plan without it (between

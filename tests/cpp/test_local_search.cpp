@@ -340,6 +340,185 @@ TEST(LargeLocalSearch, ATourFromARandomOrderComesCloseToTheOptimum) {
     EXPECT_LT(cost, 1.1 * 2.0 * M_PI * 100.0);
 }
 
+namespace {
+
+// n sites on a circle of radius 100 (site i at angle 2 pi i / n, the start
+// at site 0's place) where the robot can only drive anticlockwise: c(a, b)
+// is the anticlockwise arc from a to b. The mission `tasks` tasks of
+// consecutive sites (s1 .. s(n-1) split evenly), then home (site 0). A
+// plan's cost is a lap per descent in its order plus a fixed part, so a
+// reversal of two or more visits never pays and the order 1, ..., n - 1, 0
+// (one lap) is the only optimum.
+Problem directedCircle(int n, int tasks = 1) {
+    std::vector<std::string> names;
+    for (int i = 0; i < n; ++i) names.push_back(site(i));
+    const double full = 2.0 * M_PI * 100.0;
+    const auto arc = [&](int a, int b) {
+        const int steps = ((b - a) % n + n) % n;
+        return full * steps / n;
+    };
+    std::vector<double> start;
+    std::vector<std::vector<double>> costs(static_cast<std::size_t>(n));
+    for (int a = 0; a < n; ++a) {
+        start.push_back(arc(0, a));
+        for (int b = 0; b < n; ++b) costs[static_cast<std::size_t>(a)].push_back(arc(a, b));
+    }
+    std::string text;
+    const int per = (n - 1 + tasks - 1) / tasks;
+    for (int i = 1; i < n; ++i) {
+        const bool first = (i - 1) % per == 0;
+        text += (first ? (i > 1 ? " ; " : "") : " & ") + site(i);
+    }
+    text += " ; " + site(0);
+    return Problem(names, start, costs, text);
+}
+
+}  // namespace
+
+TEST(LargeLocalSearch, FindsASegmentExchangeThatNoTwoOptOrOrOptMoveImproves) {
+    // On the directed circle, 0..9 30..49 10..29 50.. (two runs of 20 sites
+    // exchanged: A C B D) has one descent, as has every plan a 2-opt move or
+    // the move of a run of up to 3 visits leads to that does not add one:
+    // none of those improves. The sequential 3-opt move that puts B back
+    // before C (t1 = 10, t2 = 49, t3 = 50, t4 = 29, t5 = 30, t6 = 9) gives
+    // the optimum, priced without a verification (a reordering inside the
+    // conjunction's segment) and agreeing with the Verifier.
+    const int n = 300;
+    const Problem p = directedCircle(n);
+    LocalSearch ls(p.mission(), p.costs());
+    ASSERT_TRUE(ls.large());
+    Verifier ref(p.mission(), p.costs());
+    std::vector<int> best;
+    for (int i = 1; i < n; ++i) best.push_back(i);
+    best.push_back(0);
+    const double optimum = ref.verify(best).cost;
+    EXPECT_NEAR(optimum, 2.0 * M_PI * 100.0, 1e-6);
+    std::vector<int> plan(best.begin(), best.begin() + 9);          // sites 1..9
+    plan.insert(plan.end(), best.begin() + 29, best.begin() + 49);  // C: 30..49
+    plan.insert(plan.end(), best.begin() + 9, best.begin() + 29);   // B: 10..29
+    plan.insert(plan.end(), best.begin() + 49, best.end());         // D: 50.. and home
+    Verification v = ref.verify(plan);
+    ASSERT_TRUE(v.valid);
+    double cost = v.cost;
+    EXPECT_NEAR(cost, 2.0 * optimum, 1e-6);
+    EXPECT_TRUE(ls.improve(plan, cost));
+    v = ref.verify(plan);
+    ASSERT_TRUE(v.valid);
+    EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+    EXPECT_EQ(plan, best);
+}
+
+TEST(LargeLocalSearch, ThreeOptMovesOutsideAConjunctionAreVerified) {
+    // The same damage in three places, on a mission whose first task also
+    // names a site it must not visit (s(n-1): not a conjunction of groups,
+    // so no move is adopted unverified): each exchange is undone by a
+    // verified move, from the start of the search or from a reference.
+    const int n = 301;
+    std::vector<std::string> names;
+    for (int i = 0; i < n; ++i) names.push_back(site(i));
+    const Problem circle = directedCircle(n);
+    std::string text;
+    for (int i = 1; i < n - 1; ++i) text += (i > 1 ? " & " : "") + site(i);
+    text += " & !" + site(n - 1) + " ; " + site(0);
+    std::vector<std::vector<double>> costs(static_cast<std::size_t>(n));
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) costs[static_cast<std::size_t>(a)].push_back(circle.costs().at(a, b));
+    const Problem p(names, circle.costs().startCosts(), costs, text);
+    LocalSearch ls(p.mission(), p.costs());
+    ASSERT_TRUE(ls.large());
+    Verifier ref(p.mission(), p.costs());
+    std::vector<int> best;
+    for (int i = 1; i < n - 1; ++i) best.push_back(i);
+    best.push_back(0);
+    const double optimum = ref.verify(best).cost;
+    Rng rng(11);
+    for (int trial = 0; trial < 6; ++trial) {
+        std::vector<int> plan = best;
+        for (std::size_t w = 0; w < 3; ++w) {
+            // Exchange two adjacent runs of 4 to 20 visits in window w of
+            // 99 visits.
+            const std::size_t lb = 4 + rng.below(17), lc = 4 + rng.below(17);
+            const std::size_t x = 99 * w + rng.below(99 - lb - lc);
+            std::rotate(plan.begin() + static_cast<std::ptrdiff_t>(x),
+                        plan.begin() + static_cast<std::ptrdiff_t>(x + lb),
+                        plan.begin() + static_cast<std::ptrdiff_t>(x + lb + lc));
+        }
+        Verification v = ref.verify(plan);
+        ASSERT_TRUE(v.valid);
+        double cost = v.cost;
+        EXPECT_NEAR(cost, 4.0 * optimum, 1e-6 * optimum);
+        const std::uint64_t before = ls.evaluations();
+        if (trial % 2)
+            ls.improve(plan, cost, nullptr, best);
+        else
+            ls.improve(plan, cost);
+        EXPECT_GE(ls.evaluations(), before + 3);
+        v = ref.verify(plan);
+        ASSERT_TRUE(v.valid) << "trial " << trial;
+        EXPECT_EQ(v.length, plan.size());
+        EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+        EXPECT_EQ(plan, best) << "trial " << trial;
+    }
+}
+
+TEST(LargeLocalSearch, ThreeOptOnAsymmetricCostsAgreesWithTheVerifier) {
+    // Random asymmetric costs (each direction of a leg drawn on its own,
+    // so a reversal changes a segment's cost): from random orders of tour
+    // and staged missions (4 tasks: moves across them are verified) the
+    // search's plans are valid and its costs the Verifier's.
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        const int n = LocalSearch::kLargeSites + 20;
+        Rng rng(seed);
+        std::vector<std::string> names;
+        std::vector<std::array<double, 2>> xy;
+        for (int i = 0; i < n; ++i) {
+            names.push_back(site(i));
+            xy.push_back({rng.uniform() * 100.0, rng.uniform() * 100.0});
+        }
+        std::vector<double> start;
+        std::vector<std::vector<double>> costs(static_cast<std::size_t>(n));
+        for (int a = 0; a < n; ++a) {
+            start.push_back(std::hypot(xy[static_cast<std::size_t>(a)][0], xy[static_cast<std::size_t>(a)][1]));
+            for (int b = 0; b < n; ++b) {
+                const double d = std::hypot(xy[static_cast<std::size_t>(a)][0] - xy[static_cast<std::size_t>(b)][0],
+                                            xy[static_cast<std::size_t>(a)][1] - xy[static_cast<std::size_t>(b)][1]);
+                costs[static_cast<std::size_t>(a)].push_back(a == b ? 0.0 : d * (1.0 + rng.uniform()));
+            }
+        }
+        std::string text;
+        const int tasks = seed % 2 ? 1 : 4;
+        const int per = (n - 1 + tasks - 1) / tasks;
+        for (int i = 1; i < n; ++i) text += ((i - 1) % per == 0 ? (i > 1 ? " ; " : "") : " & ") + site(i);
+        text += " ; " + site(0);
+        const Problem p(names, start, costs, text);
+        LocalSearch ls(p.mission(), p.costs());
+        ASSERT_TRUE(ls.large());
+        Verifier ref(p.mission(), p.costs());
+        std::vector<int> plan;
+        for (int i = 1; i < n; ++i) plan.push_back(i);
+        // Shuffle inside each task's sites: the order of the tasks holds.
+        for (int t = 0; t < tasks; ++t) {
+            const std::size_t b = static_cast<std::size_t>(t * per),
+                              e = std::min(static_cast<std::size_t>((t + 1) * per), plan.size());
+            std::vector<int> part(plan.begin() + static_cast<std::ptrdiff_t>(b),
+                                  plan.begin() + static_cast<std::ptrdiff_t>(e));
+            rng.shuffle(part);
+            std::copy(part.begin(), part.end(), plan.begin() + static_cast<std::ptrdiff_t>(b));
+        }
+        plan.push_back(0);
+        Verification v = ref.verify(plan);
+        ASSERT_TRUE(v.valid) << text;
+        double cost = v.cost;
+        const double before = cost;
+        ls.improve(plan, cost);
+        v = ref.verify(plan);
+        ASSERT_TRUE(v.valid);
+        EXPECT_EQ(v.length, plan.size());
+        EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+        EXPECT_LT(cost, 0.5 * before);
+    }
+}
+
 TEST(PlanSearch, FindsTheProvenOptimumOnSmallMissions) {
     // Euclidean costs: every mission. Strongly non-metric random costs (where
     // optima chain detours through several sites): most of them.
