@@ -861,6 +861,9 @@ bool LocalSearch::threeOptLarge(std::size_t i) {
                 for (std::size_t s3 = 0; s3 < 2; ++s3) {
                     const std::size_t Y = static_cast<std::size_t>(j) + s3;
                     if (Y == X) continue;
+                    // The positions between the two cuts are reordered:
+                    // they must lie in one segment (see tryThreeOpt).
+                    if (owner_[std::min(X, Y)] != owner_[std::max(X, Y) - 1]) continue;
                     const std::size_t e3 = s3 == 0 ? 2 * Y + 1 : 2 * Y, e4 = e3 ^ 1;
                     const int t4 = site(e4);
                     if (t4 == kNone) continue;
