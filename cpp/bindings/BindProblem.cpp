@@ -1,5 +1,12 @@
 // Problem: sites, travel costs and a compiled mission. Costs come out as
 // numpy arrays (copies: the core's matrix is immutable).
+//
+// The problem JSON (missionplan.problem/1) is read and written by the core
+// (problem/ProblemIO.h) for every front end: from a file's text, from a
+// Python dict (converted to a JSON document at this boundary, see
+// Convert.h), and back to a dict. Metadata keys ("name", "description",
+// "comment", "x-...") are the front end's to keep: the readers return them
+// beside the Problem.
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -11,12 +18,66 @@
 #include "bindings/Convert.h"
 #include "common/Error.h"
 #include "problem/Problem.h"
+#include "problem/ProblemIO.h"
 
 namespace py = pybind11;
 
 namespace missionplan::bindings {
 
+namespace {
+
+// The document's metadata keys and their values, in the document's order.
+py::dict metadataOf(const py::handle& data) {
+    py::dict out;
+    for (const py::handle item : py::reinterpret_borrow<py::iterable>(data.attr("items")())) {
+        const auto pair = py::reinterpret_borrow<py::tuple>(item);
+        if (py::isinstance<py::str>(pair[0]) && isProblemMetadataKey(pair[0].cast<std::string>()))
+            out[pair[0]] = pair[1];
+    }
+    return out;
+}
+
+py::dict metadataOf(const nlohmann::json& j) {
+    py::dict out;
+    if (!j.is_object()) return out;
+    for (auto it = j.begin(); it != j.end(); ++it)
+        if (isProblemMetadataKey(it.key())) out[py::str(it.key())] = pythonFromJson(it.value());
+    return out;
+}
+
+}  // namespace
+
 void bindProblem(py::module_& m) {
+    m.def(
+        "problem_from_dict",
+        [](const py::object& data) {
+            // Metadata values are not converted: the reader ignores them, and
+            // they are given back as they are.
+            const nlohmann::json j = jsonFromPython(data, "", isProblemMetadataKey);
+            Problem problem = problemFromJson(j);
+            py::dict metadata = j.is_object() ? metadataOf(data) : py::dict();
+            return py::make_tuple(std::move(problem), std::move(metadata));
+        },
+        py::arg("data"),
+        "(Problem, metadata) from a parsed missionplan.problem/1 document (a Mapping; numpy arrays and scalars "
+        "are taken as JSON arrays and numbers). Raises InputError naming the field.");
+    m.def(
+        "problem_from_json_text",
+        [](const py::bytes& text, const std::string& path) {
+            const std::string bytes = text;
+            nlohmann::json j;
+            std::optional<Problem> problem;
+            {
+                py::gil_scoped_release release;
+                j = parseProblemText(bytes, path);
+                problem.emplace(problemFromJson(j));
+            }
+            return py::make_tuple(std::move(*problem), metadataOf(j));
+        },
+        py::arg("text"), py::arg("path"),
+        "(Problem, metadata) from the bytes of a problem file named path. Raises InputError without the path: "
+        "'line L, column C: reason' for JSON syntax, else naming the field.");
+
     py::class_<Problem>(m, "Problem", "A matrix-level mission problem: sites, travel costs and a compiled mission.")
         .def(py::init<std::vector<std::string>, std::vector<double>, std::vector<std::vector<double>>, std::string,
                       std::vector<std::string>>(),
@@ -66,6 +127,9 @@ void bindProblem(py::module_& m) {
         .def_property_readonly("coordinates", &Problem::coordinates,
                                "Site coordinates when built from coordinates, else [].")
         .def_property_readonly("warnings", [](const Problem& p) { return p.mission().warnings(); })
+        .def(
+            "to_dict", [](const Problem& p) { return pythonFromJson(problemToJson(p)); },
+            "The problem in the spec's format (missionplan.problem/1, keys in the spec's order).")
         .def(
             "site_index",
             [](const Problem& p, const std::string& name) -> std::optional<int> {

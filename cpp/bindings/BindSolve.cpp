@@ -13,7 +13,9 @@
 #include <sstream>
 
 #include "bindings/Bind.h"
+#include "bindings/Convert.h"
 #include "common/Error.h"
+#include "solve/ResultIO.h"
 #include "solve/Solve.h"
 #include "solve/StoppingCriterion.h"
 
@@ -257,6 +259,37 @@ void bindSolve(py::module_& m) {
             "stopping_criterion",
             [](const SolveOptions& o) { return std::const_pointer_cast<StoppingCriterion>(o.stoppingCriterion()); },
             "The GA's stopping criterion from generations / time limit / no-improvement.");
+
+    m.def(
+        "result_to_dict",
+        [](const py::object& result) {
+            // A missionplan.Result: cost and first_valid_s are None when absent,
+            // selected_by None unless "auto" chose, plan the site names.
+            Result r;
+            r.valid = result.attr("valid").cast<bool>();
+            const py::object cost = result.attr("cost");
+            if (!cost.is_none()) r.cost = cost.cast<double>();
+            r.solver = result.attr("solver").cast<std::string>();
+            r.optimal = result.attr("optimal").cast<bool>();
+            r.provedInfeasible = result.attr("proved_infeasible").cast<bool>();
+            r.tasksCompleted = result.attr("tasks_completed").cast<int>();
+            r.seed = result.attr("seed").cast<std::uint64_t>();
+            r.timeS = result.attr("time_s").cast<double>();
+            const py::object firstValid = result.attr("first_valid_s");
+            if (!firstValid.is_none()) r.firstValidS = firstValid.cast<double>();
+            r.evaluations = result.attr("evaluations").cast<std::uint64_t>();
+            r.states = result.attr("states").cast<std::uint64_t>();
+            r.generations = result.attr("generations").cast<int>();
+            r.interrupted = result.attr("interrupted").cast<bool>();
+            r.stopReason = result.attr("stop_reason").cast<std::string>();
+            const py::object selectedBy = result.attr("selected_by");
+            if (!selectedBy.is_none()) r.selectedBy = selectedBy.cast<std::string>();
+            const auto plan = result.attr("plan").cast<std::vector<std::string>>();
+            return pythonFromJson(resultToJson(r, plan));
+        },
+        py::arg("result"),
+        "The result JSON (missionplan.result/1) of a missionplan.Result as a dict: the core's writer, the keys "
+        "in the spec's order, exactly as missionplan-cli writes them.");
 
     m.def("solve", &solveFromPython, py::arg("problem"), py::arg("options") = SolveOptions{},
           py::arg("progress") = py::none(), py::arg("stop") = py::none(),

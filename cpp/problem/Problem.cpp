@@ -41,14 +41,14 @@ void checkCost(double c, const std::string& field) {
                          "cost must be at most 1e15 (got " + number(c) + "); to forbid a site, list it in avoid");
 }
 
+}  // namespace
+
 // Before any n x n allocation.
 void checkSiteCount(std::size_t n) {
     if (n > limits::kMaxSites)
         throw InputError("sites", "too many sites (" + std::to_string(n) + "; the limit is " +
                                       std::to_string(limits::kMaxSites) + ")");
 }
-
-}  // namespace
 
 Problem::Problem(std::vector<std::string> sites, std::vector<double> startCosts, std::vector<std::vector<double>> costs,
                  std::string mission, std::vector<std::string> avoid) {

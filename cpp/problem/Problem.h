@@ -11,6 +11,10 @@
 
 namespace missionplan {
 
+/// InputError("sites", "too many sites (...)") when n is over limits::kMaxSites
+/// (readers call it before any n x n work; Problem's constructors do too).
+void checkSiteCount(std::size_t n);
+
 class Problem {
 public:
     /// Validates everything and compiles the mission. Throws InputError naming

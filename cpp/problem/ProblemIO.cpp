@@ -67,7 +67,7 @@ std::array<double, 2> point(const json& v, const std::string& field) {
 void checkKeys(const json& j) {
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& key = it.key();
-        if (key.rfind("x-", 0) == 0) continue;
+        if (isProblemMetadataKey(key)) continue;
         if (std::find(std::begin(kKnownKeys), std::end(kKnownKeys), key) != std::end(kKnownKeys)) continue;
         std::string hint;
         std::size_t best = 3;
@@ -213,6 +213,10 @@ private:
 
 }  // namespace
 
+bool isProblemMetadataKey(const std::string& key) {
+    return key.rfind("x-", 0) == 0 || key == "name" || key == "description" || key == "comment";
+}
+
 Problem problemFromJson(const json& j) {
     if (!j.is_object()) wrongType("", "a JSON object (a missionplan.problem/1 document)", j);
     checkSchema(j, kProblemSchema);
@@ -222,6 +226,7 @@ Problem problemFromJson(const json& j) {
     if (!sitesJ) throw InputError("sites", "missing (an array of site names)");
     std::vector<std::string> sites = names(*sitesJ, "sites");
     const std::size_t n = sites.size();
+    checkSiteCount(n);  // before reading n x n costs
 
     const json* startCostsJ = find(j, "start_costs");
     const json* costsJ = find(j, "costs");
@@ -318,16 +323,9 @@ bool looksLikeScenario(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-Problem readProblemFile(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a problem file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, std::string("cannot open file: ") + std::strerror(errno));
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw InputError(path, std::string("cannot read file: ") + std::strerror(errno));
-
+json parseProblemText(const std::string& text, const std::string& path) {
     if (looksLikeScenario(path, text))
-        throw InputError(path,
+        throw InputError("",
                          "this is a scenario file (sites on a map and a mission), not a problem JSON: plan it "
                          "with 'missionplan plan " +
                              path +
@@ -337,14 +335,24 @@ Problem readProblemFile(const std::string& path) {
     json j;
     LocatingParser parser(j);
     json::sax_parse(text, &parser);
-    if (parser.structural) throw InputError(path, parser.reason);
+    if (parser.structural) throw InputError("", parser.reason);
     if (parser.failed) {
         const auto [line, column] = lineColumn(text, parser.offset(text));
-        throw InputError(path,
+        throw InputError("",
                          "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + parser.reason);
     }
+    return j;
+}
+
+Problem readProblemFile(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a problem file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, std::string("cannot open file: ") + std::strerror(errno));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw InputError(path, std::string("cannot read file: ") + std::strerror(errno));
     try {
-        return problemFromJson(j);
+        return problemFromJson(parseProblemText(text, path));
     } catch (const InputError& e) {
         throw InputError(e.field().empty() ? path : path + ": " + e.field(), e.reason());
     }

@@ -33,6 +33,18 @@ inline constexpr const char* kProblemSchema = "missionplan.problem/1";
 /// negative, plus everything Problem's constructor checks.
 Problem problemFromJson(const nlohmann::json& j);
 
+/// Whether `key` is a metadata key: "name", "description", "comment" or any
+/// key starting with "x-". problemFromJson allows and ignores them.
+bool isProblemMetadataKey(const std::string& key);
+
+/// Parses the text of a problem file (`path` names it only in the hint for a
+/// scenario file given instead). Errors are InputError with an empty field:
+///   "line L, column C: <reason>"   (JSON syntax; C counts code points)
+///   "JSON nested deeper than 64 levels", "duplicate key ..."
+///   "this is a scenario file ..."
+/// A UTF-8 byte order mark is skipped.
+nlohmann::json parseProblemText(const std::string& text, const std::string& path);
+
 /// Reads and parses a problem file. Errors are InputError whose message
 /// starts with the path:
 ///   "PATH: cannot open file: No such file or directory"

@@ -13,14 +13,16 @@ using nlohmann::json;
 using nlohmann::ordered_json;
 using namespace json_fields;
 
-ordered_json resultToJson(const Result& r, const Problem& p) {
+ordered_json resultToJson(const Result& r, const Problem& p) { return resultToJson(r, p.names(r.plan)); }
+
+ordered_json resultToJson(const Result& r, const std::vector<std::string>& planNames) {
     const bool hasCost = r.valid && std::isfinite(r.cost);
     ordered_json o;
     // Spec keys, in the spec's order.
     o["schema"] = kResultSchema;
     o["valid"] = r.valid;
     o["cost"] = hasCost ? ordered_json(r.cost) : ordered_json(nullptr);
-    o["plan"] = p.names(r.plan);
+    o["plan"] = planNames;
     o["solver"] = r.solver;
     o["optimal"] = r.optimal;
     o["seed"] = r.seed;

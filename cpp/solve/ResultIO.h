@@ -6,6 +6,9 @@
 // spec's order (nlohmann::json would sort them). An ordered_json converts
 // implicitly to nlohmann::json, so the reader accepts either.
 
+#include <string>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "problem/Problem.h"
@@ -16,8 +19,8 @@ namespace missionplan {
 /// Schema tag.
 inline constexpr const char* kResultSchema = "missionplan.result/1";
 
-/// The spec's result JSON. Key order (the Python writer uses the same keys in
-/// the same order; spec keys first, then extensions):
+/// The spec's result JSON (every front end writes it with this function). Key
+/// order (spec keys first, then extensions):
 ///
 ///   schema             "missionplan.result/1"
 ///   valid              bool
@@ -32,9 +35,15 @@ inline constexpr const char* kResultSchema = "missionplan.result/1";
 ///   proved_infeasible  true       -- only present when the solver proved it
 ///   states             integer    -- only for solver "exact" / "ucs"
 ///   generations        integer    -- only for solver "ga"
+///   first_valid_s      number     -- only with a cost and a time for it
 ///   interrupted        bool
 ///   stop_reason        string
+///   selected_by        string     -- only when solver "auto" chose
 nlohmann::ordered_json resultToJson(const Result& result, const Problem& problem);
+
+/// The same, the plan given by its site names (result.plan is not used): for
+/// a front end that holds the names, not the Problem (the Python Result).
+nlohmann::ordered_json resultToJson(const Result& result, const std::vector<std::string>& planNames);
 
 /// Reads a result JSON back (for round trips). Plan site names are looked up
 /// in `problem`. Spec keys are required; extension keys are optional.

@@ -349,3 +349,39 @@ TEST(ProblemIO, FieldErrorsInFilesArePrefixedWithThePath) {
     EXPECT_EQ(c.field, path + ": costs[2][1]");
     EXPECT_EQ(c.what.rfind(path + ": costs[2][1]: cost must be >= 0", 0), 0u) << c.what;
 }
+
+// The text reader the Python front end calls (readProblemFile adds the path).
+TEST(ProblemIO, ParseProblemTextErrorsHaveNoField) {
+    try {
+        missionplan::parseProblemText("{\n  \"sites\": @\n}", "p.json");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "");
+        EXPECT_EQ(e.reason().rfind("line 2, column 12: ", 0), 0u) << e.what();
+    }
+    try {
+        missionplan::parseProblemText("site A: 1 2\nmission: A\n", "office.mission");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "");
+        EXPECT_TRUE(contains(e.reason(), "'missionplan plan office.mission'")) << e.what();
+    }
+    // A byte order mark is skipped, as in a file.
+    const json j = missionplan::parseProblemText("\xEF\xBB\xBF" + specExample().dump(), "p.json");
+    EXPECT_EQ(missionplan::problemFromJson(j).numSites(), 3);
+}
+
+TEST(ProblemIO, MetadataKeys) {
+    for (const char* k : {"name", "description", "comment", "x-", "x-origin"})
+        EXPECT_TRUE(missionplan::isProblemMetadataKey(k)) << k;
+    for (const char* k : {"schema", "sites", "costs", "Name", "x", "X-a", ""})
+        EXPECT_FALSE(missionplan::isProblemMetadataKey(k)) << k;
+}
+
+TEST(ProblemIO, TooManySitesIsRefusedBeforeTheCosts) {
+    json j = specExample();
+    json sites = json::array();
+    for (int i = 0; i < 5001; ++i) sites.push_back("S" + std::to_string(i));
+    j["sites"] = sites;  // the 3 x 3 matrix is not read: the count is checked first
+    EXPECT_FIELD_ERROR(j, "sites", "too many sites (5001; the limit is 5000)");
+}

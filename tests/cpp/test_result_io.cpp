@@ -128,3 +128,19 @@ TEST(ResultIO, ReadErrorsNameTheField) {
     bad["schema"] = "missionplan.problem/1";
     EXPECT_EQ(fieldOf(bad), "schema");
 }
+
+TEST(ResultIO, PlanNamesGivenDirectlyWriteTheSameDocument) {
+    // The Python Result holds the plan's names, not the Problem.
+    const Problem p = missionplan::problemFromJson(specExample());
+    Result r;
+    r.solver = "exact";
+    r.valid = true;
+    r.cost = 4.5;
+    r.plan = {1, 2};
+    r.optimal = true;
+    r.states = 12;
+    r.firstValidS = 0.01;
+    r.selectedBy = "auto";
+    EXPECT_EQ(missionplan::resultToJson(r, p), missionplan::resultToJson(r, std::vector<std::string>{"A2", "R1"}));
+    EXPECT_EQ(keys(missionplan::resultToJson(r, p)).back(), "selected_by");
+}
