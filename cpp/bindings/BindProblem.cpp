@@ -11,6 +11,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -37,12 +38,18 @@ py::dict metadataOf(const py::handle& data) {
     return out;
 }
 
-py::dict metadataOf(const nlohmann::json& j) {
-    py::dict out;
-    if (!j.is_object()) return out;
-    for (auto it = j.begin(); it != j.end(); ++it)
-        if (isProblemMetadataKey(it.key())) out[py::str(it.key())] = pythonFromJson(it.value());
-    return out;
+// The metadata of a parsed file, in the file's order (nlohmann::json sorts
+// the keys of its objects: the metadata is parsed again, alone, as
+// ordered_json; the other values are discarded as they are read).
+py::dict metadataOf(const nlohmann::json& j, const std::string& text) {
+    if (!j.is_object() ||
+        std::none_of(j.items().begin(), j.items().end(), [](const auto& kv) { return isProblemMetadataKey(kv.key()); }))
+        return py::dict();
+    using ordered = nlohmann::ordered_json;
+    const ordered metadata = ordered::parse(text, [](int depth, ordered::parse_event_t event, ordered& parsed) {
+        return !(depth == 1 && event == ordered::parse_event_t::key) || isProblemMetadataKey(parsed.get<std::string>());
+    });
+    return pythonFromJson(metadata);
 }
 
 }  // namespace
@@ -72,7 +79,7 @@ void bindProblem(py::module_& m) {
                 j = parseProblemText(bytes, path);
                 problem.emplace(problemFromJson(j));
             }
-            return py::make_tuple(std::move(*problem), metadataOf(j));
+            return py::make_tuple(std::move(*problem), metadataOf(j, bytes));
         },
         py::arg("text"), py::arg("path"),
         "(Problem, metadata) from the bytes of a problem file named path. Raises InputError without the path: "

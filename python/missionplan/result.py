@@ -9,7 +9,7 @@ from typing import Any
 
 from . import _core
 
-SCHEMA = "missionplan.result/1"
+SCHEMA = "missionplan.result/1"  # the core writes it (cpp/solve/ResultIO.h)
 
 _SOLVER_NAMES = {
     "ga": "genetic algorithm",
@@ -112,32 +112,9 @@ class Result:
 
     def to_dict(self) -> dict[str, Any]:
         """The result JSON as a dict: the spec's keys in the spec's order, then
-        the extensions, exactly as ``missionplan-cli`` writes them."""
-        d: dict[str, Any] = {
-            "schema": SCHEMA,
-            "valid": self.valid,
-            "cost": self.cost,
-            "plan": list(self.plan),
-            "solver": self.solver,
-            "optimal": self.optimal,
-            "seed": self.seed,
-            "time_s": self.time_s,
-            "evaluations": self.evaluations,
-            "tasks_completed": self.tasks_completed,
-        }
-        if self.proved_infeasible:
-            d["proved_infeasible"] = True
-        if self.solver in ("exact", "ucs"):
-            d["states"] = self.states
-        if self.solver == "ga":
-            d["generations"] = self.generations
-        if self.first_valid_s is not None:
-            d["first_valid_s"] = self.first_valid_s
-        d["interrupted"] = self.interrupted
-        d["stop_reason"] = self.stop_reason
-        if self.selected_by:
-            d["selected_by"] = self.selected_by
-        return d
+        the extensions, exactly as ``missionplan-cli`` writes them (the core's
+        writer, cpp/solve/ResultIO.h)."""
+        return _core.result_to_dict(self)
 
     def to_json(self, indent: int | None = 2) -> str:
         return json.dumps(self.to_dict(), indent=indent, ensure_ascii=False)

@@ -12,6 +12,7 @@ import time
 import numpy as np
 import pytest
 from conftest import SPEC_EXAMPLE, grid_problem
+from prop_support import run_cli, solve_args
 
 import missionplan as mp
 from missionplan import InputError, MissionSyntaxError
@@ -111,6 +112,14 @@ def test_metadata_keys_are_kept(spec_dict):
     assert p.to_dict()["x-origin"] == [1]
 
 
+def test_metadata_from_a_file_keeps_the_files_order(spec_dict, write_json):
+    text = json.dumps({"x-b": {"z": 1, "a": [2]}, **spec_dict, "name": "n", "x-a": None})
+    p = mp.Problem.from_json(write_json(text))
+    assert list(p.metadata.items()) == [("x-b", {"z": 1, "a": [2]}), ("name", "n"), ("x-a", None)]
+    assert list(p.metadata["x-b"]) == ["z", "a"]
+    assert list(p.to_dict())[-3:] == ["x-b", "name", "x-a"]
+
+
 def test_warning_for_mixed_and_or(spec_dict):
     spec_dict["mission"] = "<>A1 & <>A2 | <>R1"
     p = mp.Problem.from_dict(spec_dict)
@@ -197,6 +206,102 @@ def test_json_syntax_error_gives_line_and_column(write_json, text, where):
 def test_missing_file_is_os_error(tmp_path):
     with pytest.raises(FileNotFoundError):
         mp.Problem.from_json(tmp_path / "nope.json")
+
+
+# -- one reader and writer: the core's (cpp/problem/ProblemIO.cpp, cpp/solve/ResultIO.cpp) --
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ('{"schema": "missionplan.problem/1", "sites": @}', "line 1, column 46: "),
+        (
+            '{"schema": "missionplan.problem/1", "sites": ["A"], "sites": ["B"]}',
+            'duplicate key "sites"',
+        ),
+        (
+            '{"schema": "missionplan.problem/1", "sites": ["A"], "costs": [1e400]}',
+            "line 1, column 63: ",
+        ),
+        ('{"schema": "missionplan.problem/1", "sites": ["A\\ud800"]}', "line 1, column "),
+        ("site A: 1 2\nmission: A\n", "this is a scenario file"),
+        ("[1, 2]", "expected a JSON object (a missionplan.problem/1 document), got array"),
+        (
+            json.dumps({**SPEC_EXAMPLE, "costs": [[0, 1.5, 3], [1.5, 0, 2], [3, -2, 0]]}),
+            "costs[2][1]: ",
+        ),
+    ],
+)
+def test_python_reads_files_with_the_cores_reader(write_json, text, message):
+    # Python and missionplan-cli say the same, word for word.
+    path = write_json(text)
+    with pytest.raises(InputError) as err:
+        mp.Problem.from_json(path)
+    assert str(err.value).startswith(f"{path}: ") and message in str(err.value)
+    assert err.value.path == path
+    out = run_cli("missionplan-cli", "solve", path)
+    assert out.returncode == 2
+    assert out.stderr.strip() == f"missionplan-cli: error: {err.value}"
+
+
+def test_from_dict_converts_python_values_at_the_boundary(spec_dict):
+    # numpy arrays and scalars are JSON arrays and numbers; a tuple is an array.
+    d = dict(
+        spec_dict, costs=np.array(spec_dict["costs"]), start_costs=tuple(spec_dict["start_costs"])
+    )
+    d["sites"] = [np.str_(s) for s in spec_dict["sites"]]
+    assert mp.Problem.from_dict(d).to_dict() == spec_dict
+    # What JSON cannot hold is named where it is.
+    cases = [
+        ({**spec_dict, 5: 1}, "5", "keys must be strings"),
+        (
+            {**spec_dict, "mission": "<>A1 \ud800"},
+            "mission",
+            "a lone surrogate \\ud800 at character 6",
+        ),
+        ({**spec_dict, "sites": ["A1", "A2", {1, 2}]}, "sites[2]", "got set"),
+        (
+            {**spec_dict, "start_costs": [4.0, 10**400, 7.0]},
+            "start_costs[1]",
+            "cost must be finite",
+        ),
+        ({**spec_dict, "start_costs": [4.0, np.nan, 7.0]}, "start_costs[1]", "cost must be finite"),
+        ({**spec_dict, "costs": np.array([[0, 1], [1, 0]])}, "costs", "expected 3 rows"),
+        (
+            {**spec_dict, "costs": [[0, True, 3], [1.5, 0, 2], [3, 2, 0]]},
+            "costs[0][1]",
+            "got boolean",
+        ),
+    ]
+    for doc, field, reason in cases:
+        with pytest.raises(InputError) as err:
+            mp.Problem.from_dict(doc)
+        assert err.value.field == field, str(err.value)
+        assert reason in err.value.reason, str(err.value)
+    # Metadata values are kept as given, not converted (the reader ignores them).
+    marker = object()
+    assert mp.Problem.from_dict({**spec_dict, "x-any": marker}).metadata == {"x-any": marker}
+
+
+def test_result_dict_is_what_missionplan_cli_writes(spec_file):
+    problem = mp.Problem.from_json(spec_file)
+    for kwargs, flags in [
+        (dict(solver="exact"), ["--solver", "exact"]),
+        (
+            dict(solver="ga", seed=5, generations=5),
+            ["--solver", "ga", "--seed", "5", "--generations", "5"],
+        ),
+        (dict(), []),  # "auto" chooses and says so
+    ]:
+        py = mp.solve(problem, **kwargs).to_dict()
+        out = run_cli("missionplan-cli", *solve_args(spec_file, *flags))
+        assert out.returncode == 0, out.stderr
+        cli = json.loads(out.stdout)
+        assert list(py) == list(cli)
+        for key in ("time_s", "first_valid_s"):
+            py.pop(key, None)
+            cli.pop(key, None)
+        assert py == cli, flags
 
 
 def test_unsatisfiable_task_is_reported_by_number(spec_dict):
