@@ -27,7 +27,22 @@ std::string typeName(const py::handle& obj) { return py::str(py::type::of(obj).a
 // A str as UTF-8. A lone surrogate (JSON allows the escape "\ud800", which
 // is not text) cannot be: the core's parser refuses it in a file, this names
 // the field and the character.
-std::string utf8(const py::handle& s, const std::string& field) {
+// Where a value is, for messages: its name ("costs[2][1]", or a key of a
+// top-level mapping) is only made for one (a matrix has n^2 entries).
+struct Place {
+    const std::string* field = nullptr;  // the top level's name
+    const Place* parent = nullptr;
+    const std::string* key = nullptr;  // a member of an object, or
+    std::size_t index = 0;             // an entry of an array
+    std::string name() const {
+        if (!parent) return *field;
+        const std::string up = parent->name();
+        if (key) return up.empty() ? *key : up + "." + *key;
+        return up + "[" + std::to_string(index) + "]";
+    }
+};
+
+std::string utf8(const py::handle& s, const Place& place) {
     Py_ssize_t size = 0;
     if (const char* text = PyUnicode_AsUTF8AndSize(s.ptr(), &size))
         return std::string(text, static_cast<std::size_t>(size));
@@ -38,11 +53,11 @@ std::string utf8(const py::handle& s, const std::string& field) {
         if (c >= 0xD800 && c <= 0xDFFF) {
             char hex[16];
             std::snprintf(hex, sizeof hex, "%04x", static_cast<unsigned>(c));
-            throw InputError(field, std::string("invalid text: a lone surrogate \\u") + hex + " at character " +
-                                        std::to_string(i + 1));
+            throw InputError(place.name(), std::string("invalid text: a lone surrogate \\u") + hex + " at character " +
+                                               std::to_string(i + 1));
         }
     }
-    throw InputError(field, "invalid text: not encodable as UTF-8");
+    throw InputError(place.name(), "invalid text: not encodable as UTF-8");
 }
 
 nlohmann::json integer(const py::handle& obj) {
@@ -86,10 +101,10 @@ bool isInstance(PyObject* o, PyObject* type) {
     throw InputError("", "JSON nested deeper than " + std::to_string(limits::kMaxJsonDepth) + " levels");
 }
 
-nlohmann::json convert(const py::handle& obj, const std::string& field, int depth,
+nlohmann::json convert(const py::handle& obj, const Place& place, int depth,
                        const std::function<bool(const std::string&)>* skip);
 
-nlohmann::json fromArray(const py::handle& obj, const std::string& field, int depth) {
+nlohmann::json fromArray(const py::handle& obj, const Place& place, int depth) {
     const auto arr = py::reinterpret_borrow<py::array>(obj);
     const char kind = arr.dtype().kind();
     if ((kind == 'f' || kind == 'i' || kind == 'u') && (arr.ndim() == 1 || arr.ndim() == 2)) {
@@ -106,26 +121,26 @@ nlohmann::json fromArray(const py::handle& obj, const std::string& field, int de
             out.push_back(std::vector<double>(data + i * cols, data + (i + 1) * cols));
         return out;
     }
-    return convert(arr.attr("tolist")(), field, depth - 1, nullptr);
+    return convert(arr.attr("tolist")(), place, depth - 1, nullptr);
 }
 
-nlohmann::json convert(const py::handle& obj, const std::string& field, int depth,
+nlohmann::json convert(const py::handle& obj, const Place& place, int depth,
                        const std::function<bool(const std::string&)>* skip) {
     PyObject* o = obj.ptr();
     if (o == Py_None) return nullptr;
     if (PyBool_Check(o)) return o == Py_True;
     if (PyLong_Check(o)) return integer(obj);
     if (PyFloat_Check(o)) return PyFloat_AS_DOUBLE(o);
-    if (PyUnicode_Check(o)) return utf8(obj, field);
+    if (PyUnicode_Check(o)) return utf8(obj, place);
     const bool sequence = PyList_Check(o) || PyTuple_Check(o);
     if (!sequence && !PyDict_Check(o)) {
-        if (py::isinstance<py::array>(obj)) return fromArray(obj, field, depth + 1);
+        if (py::isinstance<py::array>(obj)) return fromArray(obj, place, depth + 1);
         // numpy scalars (np.float64 is a float, np.int64 is not an int).
-        if (isInstance(o, numpyGeneric())) return convert(obj.attr("item")(), field, depth, nullptr);
+        if (isInstance(o, numpyGeneric())) return convert(obj.attr("item")(), place, depth, nullptr);
     }
     const bool mapping = !sequence && (PyDict_Check(o) || isInstance(o, mappingType()));
     if (!sequence && !mapping) {
-        throw InputError(field,
+        throw InputError(place.name(),
                          "expected a JSON value (null, true or false, a number, a string, an array or an "
                          "object), got " +
                              typeName(obj));
@@ -137,7 +152,7 @@ nlohmann::json convert(const py::handle& obj, const std::string& field, int dept
         nlohmann::json out = nlohmann::json::array();
         out.get_ref<nlohmann::json::array_t&>().reserve(n);
         for (std::size_t i = 0; i < n; ++i)
-            out.push_back(convert(items[i], field + "[" + std::to_string(i) + "]", depth + 1, nullptr));
+            out.push_back(convert(items[i], Place{nullptr, &place, nullptr, i}, depth + 1, nullptr));
         return out;
     }
     nlohmann::json out = nlohmann::json::object();
@@ -146,14 +161,13 @@ nlohmann::json convert(const py::handle& obj, const std::string& field, int dept
         const py::handle key = pair[0];
         if (!PyUnicode_Check(key.ptr())) {
             const std::string name = py::str(key).cast<std::string>();
-            throw InputError(field.empty() ? name : field + "." + name, "keys must be strings");
+            throw InputError(Place{nullptr, &place, &name, 0}.name(), "keys must be strings");
         }
-        const std::string name = utf8(key, field.empty() ? "" : field);
-        const std::string memberField = field.empty() ? name : field + "." + name;
+        const std::string name = utf8(key, place);
         if (skip && *skip && (*skip)(name))
             out[name] = nullptr;
         else
-            out[name] = convert(pair[1], memberField, depth + 1, nullptr);
+            out[name] = convert(pair[1], Place{nullptr, &place, &name, 0}, depth + 1, nullptr);
     }
     return out;
 }
@@ -176,7 +190,8 @@ py::object toPython(const Json& j) {
             return py::str(j.template get_ref<const std::string&>());
         case value_t::array: {
             py::list out(j.size());
-            for (std::size_t i = 0; i < j.size(); ++i) out[i] = toPython(j[i]);
+            Py_ssize_t i = 0;
+            for (const auto& v : j) PyList_SET_ITEM(out.ptr(), i++, toPython(v).release().ptr());  // steals
             return std::move(out);
         }
         case value_t::object: {
@@ -197,7 +212,7 @@ py::object toPython(const Json& j) {
 
 nlohmann::json jsonFromPython(const py::handle& obj, const std::string& field,
                               const std::function<bool(const std::string&)>& skip) {
-    return convert(obj, field, 0, &skip);
+    return convert(obj, Place{&field}, 0, &skip);
 }
 
 py::object pythonFromJson(const nlohmann::json& j) { return toPython(j); }

@@ -46,9 +46,16 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     return prev[b.size()];
 }
 
-double cost(const json& v, const std::string& field) {
-    const double d = number(v, field, "cost");
-    if (d < 0) throw InputError(field, "cost must be >= 0 (got " + fmt(d) + ")");
+// Entry i of the cost array `field`. A matrix has n^2 of them: the field's
+// name ("costs[2][1]") is only made for a message.
+double cost(const json& v, const std::string& field, std::size_t i) {
+    if (v.is_number()) {
+        const double d = v.get<double>();
+        if (std::isfinite(d) && d >= 0) return d;
+    }
+    const std::string name = idx(field, i);
+    const double d = number(v, name, "cost");
+    if (d < 0) throw InputError(name, "cost must be >= 0 (got " + fmt(d) + ")");
     return d;
 }
 
@@ -276,7 +283,7 @@ Problem problemFromJson(const json& j) {
                                             std::to_string(startCostsJ->size()));
     std::vector<double> startCosts;
     startCosts.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) startCosts.push_back(cost((*startCostsJ)[i], idx("start_costs", i)));
+    for (std::size_t i = 0; i < n; ++i) startCosts.push_back(cost((*startCostsJ)[i], "start_costs", i));
 
     array(*costsJ, "costs", "an array of rows (an n x n matrix)");
     if (costsJ->size() != n)
@@ -290,7 +297,7 @@ Problem problemFromJson(const json& j) {
         if (row.size() != n)
             throw InputError(rowField, "expected " + std::to_string(n) + " entries, got " + std::to_string(row.size()));
         costs[i].reserve(n);
-        for (std::size_t k = 0; k < n; ++k) costs[i].push_back(cost(row[k], idx(rowField, k)));
+        for (std::size_t k = 0; k < n; ++k) costs[i].push_back(cost(row[k], rowField, k));
     }
     return Problem(std::move(sites), std::move(startCosts), std::move(costs), readMission(), std::move(avoid));
 }
