@@ -143,9 +143,10 @@ std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::siz
 // instead of throwing: the number-overflow error (406) carries no position in
 // its message, and we want one message format for every syntax error.
 //
-// It also refuses what nlohmann accepts but Python's json module does not:
-// nesting deeper than limits::kMaxJsonDepth, and a key given twice in one
-// object (nlohmann and Python would both keep the last one silently).
+// It also refuses what nlohmann would accept: nesting deeper than
+// limits::kMaxJsonDepth, and a key given twice in one object (nlohmann, like
+// most JSON parsers, would keep the last one silently). This is the one
+// problem reader: the Python front end calls it too (parseProblemText).
 struct LocatingParser : nlohmann::detail::json_sax_dom_parser<json> {
     using Base = nlohmann::detail::json_sax_dom_parser<json>;
     explicit LocatingParser(json& root) : Base(root, false) {}

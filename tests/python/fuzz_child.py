@@ -330,7 +330,8 @@ def scenario_text(n: int) -> None:
 
 
 def json_text(n: int) -> None:
-    """Raw text near a problem file: both readers refuse the same inputs."""
+    """Raw text near a problem file: both command lines (one reader, the
+    core's) refuse the same inputs, cleanly."""
     good = json.dumps(SPEC)
     edits = st.sampled_from(
         [
