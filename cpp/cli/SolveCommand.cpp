@@ -1,19 +1,21 @@
 #include "cli/SolveCommand.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <regex>
 #include <string>
+#include <variant>
 
 #include "cli/Interrupt.h"
 #include "cli/Output.h"
 #include "cli/ProgressDisplay.h"
 #include "common/Error.h"
-#include "common/Limits.h"
 #include "problem/ProblemIO.h"
 #include "solve/ResultIO.h"
+#include "solve/SolverOptions.h"
 
 namespace missionplan::cli {
 
@@ -52,15 +54,14 @@ CLI::Validator numberAtLeast(double lo, bool strict, bool integer, const std::st
 
 // The seed: every integer 0 .. 2^64 - 1 and nothing else. CLI11's own
 // conversion saturates (36893488147419103232 became 2^64 - 1), Python refuses.
-CLI::Validator seedRange() {
+CLI::Validator fullRange(std::uint64_t maximum) {
     return CLI::Validator(
-        [](std::string& text) -> std::string {
-            const std::string why =
-                "must be an integer between 0 and " + std::to_string(limits::kMaxSeed) + " (got " + text + ")";
+        [maximum](std::string& text) -> std::string {
+            const std::string why = "must be an integer between 0 and " + std::to_string(maximum) + " (got " + text + ")";
             if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return why;
             errno = 0;
             const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
-            if (errno == ERANGE || v > limits::kMaxSeed) return why;
+            if (errno == ERANGE || v > maximum) return why;
             return {};
         },
         ">= 0");
@@ -71,39 +72,41 @@ CLI::Validator seedRange() {
 SolveCommand::SolveCommand(CLI::App& app) {
     cmd_ = app.add_subcommand("solve", "Solve a missionplan.problem/1 file; print the result JSON on stdout");
     cmd_->add_option("PROBLEM", path_, "Problem file (JSON, schema missionplan.problem/1)")->required();
-    cmd_->add_option("--solver", options_.solver,
-                     "Solver: auto (exact when its state space fits the time limit or a default budget, else ga), "
-                     "ga, exact or ucs")
-        ->check(CLI::IsMember({"auto", "ga", "exact", "ucs"}))
-        ->capture_default_str();
-    cmd_->add_option("--seed", options_.seed, "Random seed (ga)")->check(seedRange())->capture_default_str();
-    cmd_->add_option("--time-limit", options_.timeLimit, "Time limit in seconds (default: none)")
-        ->check(numberAtLeast(0, true, false, "> 0"));
-    cmd_->add_option("--generations", options_.generations, "Generations (ga; default: the preset's)")
-        ->check(numberAtLeast(0, false, true, ">= 0"));
-    cmd_->add_option("--population", options_.population,
-                     "Population size (ga; default: the preset's; 1 = local search alone)")
-        ->check(numberAtLeast(1, false, true, ">= 1"));
-    cmd_->add_option("--preset", options_.preset, "GA preset")
-        ->check(CLI::IsMember({"default", "paper"}))
-        ->capture_default_str();
-    cmd_->add_option("--genome-length", options_.genomeLength,
-                     "Genome length (ga; 0 or default: the number of distinct sites the mission names)")
-        ->check(numberAtLeast(0, false, true, ">= 0"));
-    cmd_->add_option("--no-improvement", options_.noImprovement, "Stop after N generations without improvement (ga)")
-        ->check(numberAtLeast(1, false, true, ">= 1"));
-    cmd_->add_option("--max-states", options_.maxStates, "Give up after storing N states (exact, ucs)")
-        ->check(numberAtLeast(1, false, true, ">= 1"));
-    cmd_->add_option("--threads", options_.threads,
-                     "Parallel islands of the default GA (same seed and thread count: same plan)")
-        ->check(numberAtLeast(1, false, true, ">= 1"));
+    // Every solver option from the one table (solve/SolverOptions.h): its
+    // flag, its help, and a check of its range with a plain message.
+    for (const SolverOption& o : solverOptions()) {
+        std::string help = o.help;
+        help[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(help[0])));
+        CLI::Option* opt = std::visit([&](auto member) { return cmd_->add_option(o.flag, options_.*member, help); },
+                                      o.member);
+        const std::string atLeast = (o.exclusiveMinimum ? "> " : ">= ") + CLI::detail::to_string(o.minimum);
+        switch (o.kind) {
+            case SolverOptionKind::Choice:
+                opt->check(CLI::IsMember(o.choices));
+                break;
+            case SolverOptionKind::Integer:
+                // The full unsigned 64-bit range from 0 (the seed): "between".
+                if (o.minimum == 0 && o.maximum == UINT64_MAX)
+                    opt->check(fullRange(o.maximum));
+                else
+                    opt->check(numberAtLeast(o.minimum, o.exclusiveMinimum, true, atLeast));
+                break;
+            case SolverOptionKind::Number:
+                opt->check(numberAtLeast(o.minimum, o.exclusiveMinimum, false, atLeast));
+                break;
+        }
+    }
     cmd_->add_flag("--json", json_, "Print the result JSON (always the case; accepted like the Python CLI's flag)");
 }
 
 int SolveCommand::run() {
     const Problem problem = readProblemFile(path_);
     printWarnings(problem);
-    options_.validate();
+    try {
+        options_.validate();
+    } catch (const InputError& e) {
+        throw InputError(solverOptionFlag(e.field()), e.reason());
+    }
 
     ProgressDisplay display(options_.solver);
     installInterruptHandler();
@@ -118,6 +121,8 @@ int SolveCommand::run() {
         // An unsatisfiable task is the file's fault: name it, as for every
         // other error in the file.
         if (e.field() == "mission") throw InputError(path_ + ": mission", e.reason());
+        // The core names an option by its keyword; here it is a flag.
+        if (findSolverOption(e.field())) throw InputError(solverOptionFlag(e.field()), e.reason());
         throw;
     } catch (...) {
         display.finish();

@@ -79,7 +79,7 @@ GaParams GaParams::defaults() {
 int GaParams::presetGenerations(const std::string& preset) {
     if (preset == "paper") return kPaperGenerations;
     if (preset == "default") return kDefaultGenerations;
-    throw InputError("--preset", "unknown preset '" + preset + "' (expected 'default' or 'paper')");
+    throw InputError("preset", "unknown preset '" + preset + "' (expected 'default' or 'paper')");
 }
 
 void GaParams::validate() const {

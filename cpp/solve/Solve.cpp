@@ -6,27 +6,30 @@
 
 #include "common/Error.h"
 #include "common/Limits.h"
+#include "solve/SolverOptions.h"
 
 namespace missionplan {
 
 void SolveOptions::validate() const {
     if (solver != "auto" && solver != "ga" && solver != "exact" && solver != "ucs")
-        throw InputError("--solver", "unknown solver '" + solver + "' (choose auto, ga, exact or ucs)");
+        throw InputError("solver", "unknown solver '" + solver + "' (choose auto, ga, exact or ucs)");
     if (preset != "default" && preset != "paper")
-        throw InputError("--preset", "unknown preset '" + preset + "' (choose default or paper)");
+        throw InputError("preset", "unknown preset '" + preset + "' (choose default or paper)");
     // Infinity is how the API says "no limit"; the command lines refuse "inf".
-    if (!(timeLimit > 0)) throw InputError("--time-limit", "must be a positive number of seconds");
-    if (generations < -1) throw InputError("--generations", "must be >= 0");
-    if (population != -1 && population < 1) throw InputError("--population", "must be at least 1");
+    if (!(timeLimit > 0)) throw InputError("time_limit", "must be a positive number of seconds");
+    if (generations < -1) throw InputError("generations", "must be >= 0");
+    if (population != -1 && population < 1) throw InputError("population", "must be at least 1");
     if (population > limits::kMaxPopulation)
-        throw InputError("--population", "must be at most " + std::to_string(limits::kMaxPopulation) + " (got " +
+        throw InputError("population", "must be at most " + std::to_string(limits::kMaxPopulation) + " (got " +
                                              std::to_string(population) + ")");
-    if (genomeLength < -1) throw InputError("--genome-length", "must be >= 0 (0 = automatic)");
+    if (genomeLength < -1) throw InputError("genome_length", "must be >= 0 (0 = automatic)");
     if (genomeLength > limits::kMaxGenomeLength)
-        throw InputError("--genome-length", "must be at most " + std::to_string(limits::kMaxGenomeLength) + " (got " +
+        throw InputError("genome_length", "must be at most " + std::to_string(limits::kMaxGenomeLength) + " (got " +
                                                 std::to_string(genomeLength) + ")");
-    if (noImprovement != -1 && noImprovement < 1) throw InputError("--no-improvement", "must be at least 1");
-    if (threads < 1 || threads > 1024) throw InputError("--threads", "must be between 1 and 1024");
+    if (noImprovement != -1 && noImprovement < 1) throw InputError("no_improvement", "must be at least 1");
+    const std::uint64_t maxThreads = findSolverOption("threads")->maximum;
+    if (threads < 1 || static_cast<std::uint64_t>(threads) > maxThreads)
+        throw InputError("threads", "must be between 1 and " + std::to_string(maxThreads));
     gaParams().validate();
     exactParams().validate();
 }
@@ -171,7 +174,7 @@ Result solve(const Problem& problem, const SolveOptions& options, const Progress
     if (options.solver != "exact" && options.solver != "ucs") {
         const std::int64_t cells = options.gaParams().genomeCells(problem);
         if (cells > limits::kMaxGenomeCells)
-            throw InputError(options.genomeLength > 0 ? "--genome-length" : "--population",
+            throw InputError(options.genomeLength > 0 ? "genome_length" : "population",
                              "population x genome length x threads is " + std::to_string(cells) +
                                  " sites, above the limit of " + std::to_string(limits::kMaxGenomeCells) +
                                  "; use a smaller population or genome length");

@@ -42,7 +42,8 @@ struct SolveOptions {
     std::uint64_t maxStates = 0;                                 ///< 0 = ExactParams' default
     int threads = 1;                                             ///< GA default preset: islands in parallel threads
 
-    /// Throws InputError naming the option ("--solver", "--seed", ...).
+    /// Throws InputError naming the option by its keyword ("solver", "time_limit",
+    /// ...: solve/SolverOptions.h); each front end names it in its own words.
     void validate() const;
     /// GA parameters after applying the preset and the overrides.
     GaParams gaParams() const;

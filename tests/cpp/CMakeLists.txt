@@ -77,6 +77,11 @@ if(TARGET missionplan-cli)
     "-DEXPECT_STDERR=--time-limit: must be a finite number")
   missionplan_cli_test(cli_population_too_large 2 "solve|${cli_data}/cli_small.json|--population|1000000000"
     "-DEXPECT_STDERR=--population: must be at most 100000")
+  # The core names the option by its keyword (threads); the CLI by its flag.
+  missionplan_cli_test(cli_threads_too_many 2 "solve|${cli_data}/cli_small.json|--threads|2000"
+    "-DEXPECT_STDERR=--threads: must be between 1 and 1024")
+  missionplan_cli_test(cli_genome_cells 2 "solve|${cli_data}/cli_small.json|--population|100000|--genome-length|1000"
+    "-DEXPECT_STDERR=--genome-length: population x genome length x threads is")
   if(EXISTS /dev/full)
     # Lost output is an error (exit 2), not success.
     add_test(NAME cli_stdout_full

@@ -380,7 +380,7 @@ TEST(GaParams, PresetsAndValidation) {
         GaParams::presetGenerations("fast");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_EQ(e.field(), "--preset");
+        EXPECT_EQ(e.field(), "preset");
     }
     auto fieldOf = [](const std::function<void(GaParams&)>& change) {
         GaParams p = GaParams::defaults();
