@@ -17,6 +17,7 @@
 #include "common/Error.h"
 #include "solve/ResultIO.h"
 #include "solve/Solve.h"
+#include "solve/SolverOptions.h"
 #include "solve/StoppingCriterion.h"
 
 namespace py = pybind11;
@@ -254,11 +255,67 @@ void bindSolve(py::module_& m) {
         .def_readwrite("no_improvement", &SolveOptions::noImprovement)
         .def_readwrite("max_states", &SolveOptions::maxStates)
         .def_readwrite("threads", &SolveOptions::threads)
-        .def("validate", &SolveOptions::validate, "Raises InputError naming the option ('--seed', ...).")
+        .def("validate", &SolveOptions::validate,
+             "Raises InputError naming the option by its keyword ('seed', 'time_limit', ...).")
         .def(
             "stopping_criterion",
             [](const SolveOptions& o) { return std::const_pointer_cast<StoppingCriterion>(o.stoppingCriterion()); },
             "The GA's stopping criterion from generations / time limit / no-improvement.");
+
+    // The one table of solver options (solve/SolverOptions.h): Python builds
+    // its argparse flags and checks solve()'s keywords from it.
+    py::class_<SolverOption>(m, "SolverOption",
+                             "One solver option: keyword, flag, kind, choices, default, range and help.")
+        .def_readonly("keyword", &SolverOption::keyword)
+        .def_readonly("flag", &SolverOption::flag)
+        .def_property_readonly("kind",
+                               [](const SolverOption& o) {
+                                   switch (o.kind) {
+                                       case SolverOptionKind::Choice:
+                                           return "choice";
+                                       case SolverOptionKind::Integer:
+                                           return "integer";
+                                       case SolverOptionKind::Number:
+                                           break;
+                                   }
+                                   return "number";
+                               })
+        .def_property_readonly("choices",
+                               [](const SolverOption& o) {
+                                   py::tuple t(o.choices.size());
+                                   for (std::size_t i = 0; i < o.choices.size(); ++i) t[i] = py::str(o.choices[i]);
+                                   return t;
+                               })
+        .def_property_readonly("default",
+                               [](const SolverOption& o) -> py::object {
+                                   if (o.defaultValue.empty()) return py::none();
+                                   if (o.kind == SolverOptionKind::Choice) return py::str(o.defaultValue);
+                                   if (o.kind == SolverOptionKind::Integer) return py::int_(py::str(o.defaultValue));
+                                   return py::float_(std::stod(o.defaultValue));
+                               })
+        .def_property_readonly("minimum",
+                               [](const SolverOption& o) -> py::object {
+                                   if (o.kind == SolverOptionKind::Choice) return py::none();
+                                   if (o.kind == SolverOptionKind::Integer)
+                                       return py::int_(static_cast<long long>(o.minimum));
+                                   return py::float_(o.minimum);
+                               })
+        .def_readonly("exclusive_minimum", &SolverOption::exclusiveMinimum)
+        .def_property_readonly("maximum",
+                               [](const SolverOption& o) -> py::object {
+                                   if (o.kind != SolverOptionKind::Integer) return py::none();
+                                   return py::int_(o.maximum);
+                               })
+        .def_readonly("unit", &SolverOption::unit)
+        .def_property_readonly("metavar",
+                               [](const SolverOption& o) -> py::object {
+                                   return o.metavar.empty() ? py::object(py::none()) : py::str(o.metavar);
+                               })
+        .def_readonly("help", &SolverOption::help)
+        .def("__repr__", [](const SolverOption& o) { return "<SolverOption " + o.keyword + " " + o.flag + ">"; });
+    m.def(
+        "solver_options", [] { return std::vector<SolverOption>(solverOptions()); },
+        "Every solver option, in the order the command lines list them (cpp/solve/SolverOptions.h).");
 
     m.def(
         "result_to_dict",

@@ -57,7 +57,8 @@ CLI::Validator numberAtLeast(double lo, bool strict, bool integer, const std::st
 CLI::Validator fullRange(std::uint64_t maximum) {
     return CLI::Validator(
         [maximum](std::string& text) -> std::string {
-            const std::string why = "must be an integer between 0 and " + std::to_string(maximum) + " (got " + text + ")";
+            const std::string why =
+                "must be an integer between 0 and " + std::to_string(maximum) + " (got " + text + ")";
             if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return why;
             errno = 0;
             const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
@@ -77,8 +78,8 @@ SolveCommand::SolveCommand(CLI::App& app) {
     for (const SolverOption& o : solverOptions()) {
         std::string help = o.help;
         help[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(help[0])));
-        CLI::Option* opt = std::visit([&](auto member) { return cmd_->add_option(o.flag, options_.*member, help); },
-                                      o.member);
+        CLI::Option* opt =
+            std::visit([&](auto member) { return cmd_->add_option(o.flag, options_.*member, help); }, o.member);
         const std::string atLeast = (o.exclusiveMinimum ? "> " : ">= ") + CLI::detail::to_string(o.minimum);
         switch (o.kind) {
             case SolverOptionKind::Choice:

@@ -21,11 +21,11 @@ void SolveOptions::validate() const {
     if (population != -1 && population < 1) throw InputError("population", "must be at least 1");
     if (population > limits::kMaxPopulation)
         throw InputError("population", "must be at most " + std::to_string(limits::kMaxPopulation) + " (got " +
-                                             std::to_string(population) + ")");
+                                           std::to_string(population) + ")");
     if (genomeLength < -1) throw InputError("genome_length", "must be >= 0 (0 = automatic)");
     if (genomeLength > limits::kMaxGenomeLength)
         throw InputError("genome_length", "must be at most " + std::to_string(limits::kMaxGenomeLength) + " (got " +
-                                                std::to_string(genomeLength) + ")");
+                                              std::to_string(genomeLength) + ")");
     if (noImprovement != -1 && noImprovement < 1) throw InputError("no_improvement", "must be at least 1");
     const std::uint64_t maxThreads = findSolverOption("threads")->maximum;
     if (threads < 1 || static_cast<std::uint64_t>(threads) > maxThreads)

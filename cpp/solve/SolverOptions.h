@@ -27,7 +27,7 @@ enum class SolverOptionKind {
 struct SolverOption {
     std::string keyword;  ///< "time_limit"
     std::string flag;     ///< "--time-limit"
-    SolverOptionKind kind;
+    SolverOptionKind kind = SolverOptionKind::Integer;
     std::vector<std::string> choices;  ///< Choice: the values accepted
     /// The default as a front end shows it ("auto", "1"); empty: not set
     /// (None in Python, the flag not given on a command line).

@@ -33,6 +33,7 @@ import tomllib
 from dataclasses import dataclass, field
 from typing import Any
 
+from . import _core
 from .errors import InputError
 
 __all__ = [
@@ -59,21 +60,12 @@ ROBOT_FIELDS = {
     "max_decel": "max_decel",
     "max_angular_accel": "max_angular_accel",
 }
-# solve()'s keyword arguments and their defaults (None: not set).
-SOLVER_DEFAULTS: dict[str, Any] = {
-    "solver": "auto",
-    "seed": 1,
-    "time_limit": None,
-    "generations": None,
-    "population": None,
-    "preset": "default",
-    "genome_length": None,
-    "no_improvement": None,
-    "max_states": None,
-    "threads": None,
-}
-SOLVERS = ("auto", "ga", "exact", "ucs")
-PRESETS = ("default", "paper")
+# solve()'s keyword arguments and their defaults (None: not set), and the
+# choices of solver and preset: the core's table (cpp/solve/SolverOptions.h).
+_SOLVER_TABLE = {o.keyword: o for o in _core.solver_options()}
+SOLVER_DEFAULTS: dict[str, Any] = {k: o.default for k, o in _SOLVER_TABLE.items()}
+SOLVERS = _SOLVER_TABLE["solver"].choices
+PRESETS = _SOLVER_TABLE["preset"].choices
 PLANNER_KEYS = ("milestones", "neighbors", "sampler", "seed", "expansion", "attach", "shortcut")
 SAMPLERS = ("uniform", "bridge", "gaussian", "obstacle")
 ROADMAP_SEED_MAX = 2**32 - 1
@@ -344,23 +336,26 @@ class Config:
         from .solve import _options
 
         for k, v in self._table("solver", value).items():
-            for name, choices in (("solver", SOLVERS), ("preset", PRESETS)):
-                if k == name and v not in choices:
-                    hint = _did_you_mean(v, choices) if isinstance(v, str) else ""
-                    raise self._error(
-                        "solver", k, f"expected one of {', '.join(choices)} (got {_show(v)}){hint}"
-                    )
-            if k == "time_limit":
+            option = _SOLVER_TABLE[k]
+            if option.kind == "choice" and v not in option.choices:
+                choices = option.choices
+                hint = _did_you_mean(v, choices) if isinstance(v, str) else ""
+                raise self._error(
+                    "solver", k, f"expected one of {', '.join(choices)} (got {_show(v)}){hint}"
+                )
+            if option.kind == "number":
                 if isinstance(v, bool) or not isinstance(v, int | float):
-                    raise self._error("solver", k, f"expected a number of seconds (got {_show(v)})")
-            elif k not in ("solver", "preset") and (isinstance(v, bool) or not isinstance(v, int)):
+                    raise self._error(
+                        "solver", k, f"expected a number of {option.unit} (got {_show(v)})"
+                    )
+            elif option.kind == "integer" and (isinstance(v, bool) or not isinstance(v, int)):
                 raise self._error("solver", k, f"expected a whole number (got {_show(v)})")
             try:
                 _options(**{**SOLVER_DEFAULTS, k: v})
             except InputError as e:
                 reason = e.reason if "(got" in e.reason else f"{e.reason} (got {_show(v)})"
                 raise self._error("solver", k, reason) from None
-            self.solver[k] = float(v) if k == "time_limit" else v
+            self.solver[k] = float(v) if option.kind == "number" else v
 
     def _read_simulation(self, value: Any, section: str | None) -> None:
         from .sim.config import SimConfig

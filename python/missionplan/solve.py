@@ -21,25 +21,15 @@ from .result import Result
 
 __all__ = ["solve"]
 
-# The core names options by their command-line flags; Python names them by
-# keyword argument.
-_FLAG_TO_ARG = {
-    "--solver": "solver",
-    "--preset": "preset",
-    "--seed": "seed",
-    "--time-limit": "time_limit",
-    "--generations": "generations",
-    "--population": "population",
-    "--genome-length": "genome_length",
-    "--no-improvement": "no_improvement",
-    "--max-states": "max_states",
-    "--threads": "threads",
-}
-
-_INT_MAX = 2**31 - 1
+# The core's table of solver options (cpp/solve/SolverOptions.h): keyword,
+# kind, default and range. The choices are checked first (the core names the
+# valid ones), then the rest in the table's order.
+SOLVER_OPTIONS: tuple[_core.SolverOption, ...] = tuple(
+    sorted(_core.solver_options(), key=lambda o: o.kind != "choice")
+)
 
 
-def _int(name: str, value: Any, minimum: int, maximum: int = _INT_MAX) -> int:
+def _int(name: str, value: Any, minimum: int, maximum: int) -> int:
     if isinstance(value, bool) or not isinstance(value, int):
         try:
             value = operator.index(value)  # numpy integers
@@ -58,42 +48,37 @@ def _str(name: str, value: Any) -> str:
     return value
 
 
-def _options(
-    solver: Any,
-    seed: Any,
-    time_limit: Any,
-    generations: Any,
-    population: Any,
-    preset: Any,
-    genome_length: Any,
-    no_improvement: Any,
-    max_states: Any,
-    threads: Any = None,
-) -> _core.SolveOptions:
+def _number(option: _core.SolverOption, value: Any) -> float:
+    name, unit = option.keyword, option.unit
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise InputError.of(name, f"must be a number of {unit}, got {type(value).__name__}")
+    v, lo = float(value), float(option.minimum or 0)
+    if not (v > lo if option.exclusive_minimum else v >= lo) or math.isinf(v):
+        if lo == 0 and option.exclusive_minimum:
+            raise InputError.of(name, f"must be a positive, finite number of {unit}")
+        sign = ">" if option.exclusive_minimum else ">="
+        raise InputError.of(name, f"must be a finite number of {unit} {sign} {option.minimum:g}")
+    return v
+
+
+def _options(**values: Any) -> _core.SolveOptions:
+    """The core's SolveOptions from solve()'s keyword arguments (missing or
+    None: the option's default; an option without one is then not set)."""
     o = _core.SolveOptions()
-    o.solver = _str("solver", solver)
-    o.preset = _str("preset", preset)
-    o.seed = _int("seed", seed, 0, 2**64 - 1)
-    if time_limit is not None:
-        if isinstance(time_limit, bool) or not isinstance(time_limit, numbers.Real):
-            raise InputError.of(
-                "time_limit", f"must be a number of seconds, got {type(time_limit).__name__}"
-            )
-        if not (float(time_limit) > 0) or math.isinf(time_limit):
-            raise InputError.of("time_limit", "must be a positive, finite number of seconds")
-        o.time_limit = float(time_limit)
-    if generations is not None:
-        o.generations = _int("generations", generations, 0)
-    if population is not None:
-        o.population = _int("population", population, 1)
-    if genome_length is not None:
-        o.genome_length = _int("genome_length", genome_length, 0)
-    if no_improvement is not None:
-        o.no_improvement = _int("no_improvement", no_improvement, 1)
-    if max_states is not None:
-        o.max_states = _int("max_states", max_states, 1, 2**64 - 1)
-    if threads is not None:
-        o.threads = _int("threads", threads, 1, 1024)
+    for option in SOLVER_OPTIONS:
+        name = option.keyword
+        value = values.get(name)
+        if value is None:
+            if option.default is None:
+                continue
+            value = values.get(name, option.default)
+        if option.kind == "choice":
+            setattr(o, name, _str(name, value))
+        elif option.kind == "integer":
+            assert option.minimum is not None and option.maximum is not None
+            setattr(o, name, _int(name, value, int(option.minimum), option.maximum))
+        else:
+            setattr(o, name, _number(option, value))
     return o
 
 
@@ -170,16 +155,16 @@ def solve(
         else:
             raise InputError.of("problem", f"expected a Problem, got {type(problem).__name__}")
     options = _options(
-        solver,
-        seed,
-        time_limit,
-        generations,
-        population,
-        preset,
-        genome_length,
-        no_improvement,
-        max_states,
-        threads,
+        solver=solver,
+        seed=seed,
+        time_limit=time_limit,
+        generations=generations,
+        population=population,
+        preset=preset,
+        genome_length=genome_length,
+        no_improvement=no_improvement,
+        max_states=max_states,
+        threads=threads,
     )
     if stop is not None:
         if not isinstance(stop, _core.StoppingCriterion):
@@ -200,10 +185,6 @@ def solve(
         options.solver = "ga"  # a stopping criterion is the GA's
     if progress is not None and not callable(progress):
         raise InputError.of("progress", "must be a callable taking a Progress, or None")
-    try:
-        raw = _core.solve(problem.core, options, progress, stop)
-    except InputError as e:
-        if e.field in _FLAG_TO_ARG:
-            raise e.with_field(_FLAG_TO_ARG[e.field]) from None
-        raise
+    # The core names a bad option by its keyword (cpp/solve/SolverOptions.h).
+    raw = _core.solve(problem.core, options, progress, stop)
     return Result._from_core(raw, problem, selected_by=selected_by)

@@ -84,7 +84,7 @@ TEST(SolverOptions, ChoicesAreWhatValidateAccepts) {
         if (o.kind != SolverOptionKind::Choice) continue;
         for (const std::string& c : o.choices) {
             SolveOptions s;
-            std::get<std::string SolveOptions::*>(o.member) == &SolveOptions::solver ? s.solver = c : s.preset = c;
+            std::get<std::string SolveOptions::*>(o.member) == & SolveOptions::solver ? s.solver = c : s.preset = c;
             EXPECT_EQ(fieldOf(s), "") << o.keyword << "=" << c;
         }
         SolveOptions bad;

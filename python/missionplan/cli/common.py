@@ -10,6 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from .._core import solver_options
 from ..problem import Problem
 
 PROG = "missionplan"
@@ -175,7 +176,7 @@ class SolverOption:
     """One solver option of the command line: ``keyword`` (solve()'s keyword
     argument and the settings file's ``[solver]`` key), its ``flag``, how
     the value is read (``kind``: :func:`integer`, :func:`number`, or None
-    with ``choices``), and its help."""
+    with ``choices``), its help and its ``default`` (None: not set)."""
 
     keyword: str
     flag: str
@@ -183,77 +184,50 @@ class SolverOption:
     help: str
     metavar: str | None = None
     choices: tuple[str, ...] | None = None
+    default: Any = None
 
 
-# Every solver option, declared once: solve, plan and export take all of them
-# (missionplan-cli the same flags, onto the core's SolveOptions, so the same
-# flags give the same plan).
-SOLVER_OPTIONS = (
+# Every solver option, from the core's one table (cpp/solve/SolverOptions.h,
+# the one missionplan-cli builds its flags from, so the same flags give the
+# same plan): every subcommand that solves takes all of them.
+_READERS: dict[str, Callable[[str], Any]] = {"integer": integer, "number": number}
+SOLVER_OPTIONS = tuple(
     SolverOption(
-        "solver",
-        "--solver",
-        None,
-        "solver (default: auto, the exact solver when its state space fits the time limit "
-        "or a default budget, else ga)",
-        choices=("auto", "ga", "exact", "ucs"),
-    ),
-    SolverOption("seed", "--seed", integer, "random seed, an integer >= 0 (default: 1)"),
-    SolverOption(
-        "time_limit", "--time-limit", number, "time limit in seconds (default: none)", "S"
-    ),
-    SolverOption(
-        "generations", "--generations", integer, "generations (ga; default: the preset's)", "N"
-    ),
-    SolverOption(
-        "population",
-        "--population",
-        integer,
-        "population size (ga; default: the preset's; 1 = local search alone)",
-        "N",
-    ),
-    SolverOption(
-        "preset", "--preset", None, "GA preset (default: default)", choices=("default", "paper")
-    ),
-    SolverOption(
-        "genome_length",
-        "--genome-length",
-        integer,
-        "genome length (ga; 0 or default: the number of distinct sites the mission names)",
-        "N",
-    ),
-    SolverOption(
-        "no_improvement",
-        "--no-improvement",
-        integer,
-        "stop after N generations without improvement (ga)",
-        "N",
-    ),
-    SolverOption(
-        "max_states", "--max-states", integer, "give up after storing N states (exact, ucs)", "N"
-    ),
-    SolverOption(
-        "threads",
-        "--threads",
-        integer,
-        "parallel islands of the default GA (same seed and thread count: same plan)",
-        "N",
-    ),
+        o.keyword,
+        o.flag,
+        _READERS.get(o.kind),
+        o.help,
+        o.metavar,
+        o.choices or None,
+        o.default,
+    )
+    for o in solver_options()
 )
 # solve()'s keyword argument -> its flag (for messages in the caller's words).
 SOLVER_FLAGS = {o.keyword: o.flag for o in SOLVER_OPTIONS}
 
 
-def add_solver_flags(p: argparse.ArgumentParser) -> None:
-    """Every solver option as a flag (see :data:`SOLVER_OPTIONS`)."""
+def add_solver_flags(
+    p: argparse.ArgumentParser, rename: dict[str, tuple[str, str]] | None = None
+) -> dict[str, str]:
+    """Every solver option as a flag (see :data:`SOLVER_OPTIONS`). ``rename``
+    gives a command's own flag and help for an option whose flag it uses for
+    something else (simulate: ``seed`` is ``--plan-seed``, as ``--seed`` is
+    the world's). Returns solve()'s keyword -> the attribute of args."""
+    rename = rename or {}
+    attrs = {}
     for o in SOLVER_OPTIONS:
-        extra: dict[str, Any] = {"help": o.help}
+        flag, help = rename.get(o.keyword, (o.flag, o.help))
+        extra: dict[str, Any] = {"help": help}
         if o.kind is not None:
             extra["type"] = o.kind
         if o.metavar is not None:
             extra["metavar"] = o.metavar
         if o.choices is not None:
             extra["choices"] = list(o.choices)
-        p.add_argument(o.flag, dest=o.keyword, **extra)
+        attrs[o.keyword] = flag.removeprefix("--").replace("-", "_")
+        p.add_argument(flag, dest=attrs[o.keyword], **extra)
+    return attrs
 
 
 def resolve_solver(args: argparse.Namespace, config, flags: dict[str, str]) -> dict:

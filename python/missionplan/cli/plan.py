@@ -75,16 +75,21 @@ def scenario_inputs(args: argparse.Namespace, scenario) -> list[str]:
     return [f for f in files if f]
 
 
-def make_planner(args: argparse.Namespace, outputs: list[Output] | None = None) -> ScenarioPlanner:
-    """Loads the scenario, prints its warnings, checks the output paths
-    against it, and builds the roadmap and costs with a progress line on a
-    terminal."""
+def check_roadmap_flags(args: argparse.Namespace) -> None:
+    """The flags of :func:`add_roadmap_flags`, checked before any work."""
     if args.roadmap_seed is not None and not 0 <= args.roadmap_seed <= 2**32 - 1:
         raise InputError.of(
             "--roadmap-seed", f"must be between 0 and 4294967295 (got {args.roadmap_seed})"
         )
     if args.cache_dir is not None and not args.cache_dir.strip():
         raise InputError.of("--cache-dir", "is empty (give a directory, or --no-cache)")
+
+
+def make_planner(args: argparse.Namespace, outputs: list[Output] | None = None) -> ScenarioPlanner:
+    """Loads the scenario, prints its warnings, checks the output paths
+    against it, and builds the roadmap and costs with a progress line on a
+    terminal."""
+    check_roadmap_flags(args)
     config = read_config(args, args.scenario)
     scenario = load_scenario(args.scenario)
     for w in scenario.warnings:

@@ -20,7 +20,9 @@ from ..planning import RoadmapCache
 from .common import (
     EXIT_INTERRUPTED,
     EXIT_OK,
+    SOLVER_FLAGS,
     add_config_flags,
+    add_solver_flags,
     read_config,
     resolve_solver,
     solver_input_error,
@@ -28,9 +30,10 @@ from .common import (
 )
 from .interrupt import InterruptGuard
 from .outputs import Output, check_outputs, write_stdout
-from .plan import add_roadmap_flags, scenario_inputs
+from .plan import add_roadmap_flags, check_roadmap_flags, scenario_inputs
 
 EXIT_FAILED = 1  # the run did not carry the mission out
+PLAN_SEED_FLAG = "--plan-seed"  # the solver's seed (--seed is the world's)
 
 # SimConfig fields set by flags, to name the flag in an error.
 _FLAGS = {
@@ -139,12 +142,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="mark SITE unavailable from time T (s); repeatable",
     )
     p.add_argument("--no-replan", action="store_true", help="stop when a site stays blocked")
-    p.add_argument(
-        "--solver",
-        choices=["auto", "ga", "exact", "ucs"],
-        help="solver for the plan and replans (default: auto)",
+    # The plan's and the replans' solver options; --seed is the world's.
+    p.set_defaults(
+        solver_attrs=add_solver_flags(
+            p, rename={"seed": (PLAN_SEED_FLAG, "the solver's seed (default: 1)")}
+        )
     )
-    p.add_argument("--plan-seed", type=int, metavar="N", help="the solver's seed (default: 1)")
     add_roadmap_flags(p)
     p.add_argument("--animate", metavar="FILE", help="write an animation (GIF)")
     p.add_argument("--plot", metavar="FILE", help="draw the trajectory over the plan (.png)")
@@ -222,6 +225,7 @@ def _run(args: argparse.Namespace) -> int:
     from ..scenario import load_scenario
     from ..sim import simulate
 
+    check_roadmap_flags(args)
     # Picture formats are plot.py's to say (_check_pictures); the rest here.
     outputs = [
         Output("--animate", args.animate),
@@ -249,10 +253,10 @@ def _run(args: argparse.Namespace) -> int:
         config.check_sites(scenario.site_names)
     except InputError as e:
         raise (settings.sim_error(e.field, e.reason) if settings.path else e) from None
-    kwargs = resolve_solver(args, settings, {"solver": "solver", "seed": "plan_seed"})
+    kwargs = resolve_solver(args, settings, args.solver_attrs)
     solver, plan_seed = kwargs.pop("solver"), kwargs.pop("seed")
     if not 0 <= plan_seed <= 2**64 - 1:
-        raise InputError.of("--plan-seed", f"must be between 0 and 2^64 - 1 (got {plan_seed})")
+        raise InputError.of(PLAN_SEED_FLAG, f"must be between 0 and 2^64 - 1 (got {plan_seed})")
     if args.bag:
         # Fail before the run, not after it.
         from ..export.files import check_writable
@@ -287,6 +291,10 @@ def _run(args: argparse.Namespace) -> int:
             raise settings.robot_error("radius", e.reason) from None
         if e.field in args.solver_from_file:
             raise solver_input_error(e, args, {}) from None
+        # A solver option's flag ("seed" is the world's: the plan's seed is
+        # checked above).
+        if e.field in SOLVER_FLAGS and e.field != "seed" and not e.path:
+            raise e.with_field(SOLVER_FLAGS[e.field]) from None
         if e.field in _FLAGS and not e.path:
             raise e.with_field(_FLAGS[e.field]) from None
         raise

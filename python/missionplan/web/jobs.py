@@ -16,14 +16,13 @@ from typing import Any
 
 import numpy as np
 
-from ..config import Config
+from ..config import SOLVERS, Config
 from ..errors import InputError
 from ..planning import PlannedMission, RoadmapCache, ScenarioPlanner
 from ..scenario import Scenario
 
 __all__ = ["SOLVERS", "Job", "Jobs", "plan_options", "sim_options"]
 
-SOLVERS = ("auto", "ga", "exact", "ucs")
 MAX_TIME_LIMIT = 600.0
 MAX_PEOPLE = 200
 MAX_FRAMES = 1500  # frames of a run sent to the page (every k-th step)
