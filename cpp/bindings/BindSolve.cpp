@@ -228,7 +228,7 @@ void bindSolve(py::module_& m) {
     py::class_<SolveOptions>(m, "SolveOptions",
                              "Options of solve(), the one entry point both command lines and Python call.")
         .def(py::init([](std::string solver, std::string preset, std::uint64_t seed, double timeLimit, int generations,
-                         int population, int genomeLength, int noImprovement, std::uint64_t maxStates) {
+                         int population, int genomeLength, int noImprovement, std::uint64_t maxStates, int threads) {
                  SolveOptions o;
                  o.solver = std::move(solver);
                  o.preset = std::move(preset);
@@ -239,12 +239,13 @@ void bindSolve(py::module_& m) {
                  o.genomeLength = genomeLength;
                  o.noImprovement = noImprovement;
                  o.maxStates = maxStates;
+                 o.threads = threads;
                  return o;
              }),
              py::arg("solver") = "auto", py::arg("preset") = "default", py::arg("seed") = 1,
              py::arg("time_limit") = std::numeric_limits<double>::infinity(), py::arg("generations") = -1,
              py::arg("population") = -1, py::arg("genome_length") = -1, py::arg("no_improvement") = -1,
-             py::arg("max_states") = 0)
+             py::arg("max_states") = 0, py::arg("threads") = 1)
         .def_readwrite("solver", &SolveOptions::solver)
         .def_readwrite("preset", &SolveOptions::preset)
         .def_readwrite("seed", &SolveOptions::seed)

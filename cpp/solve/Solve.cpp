@@ -10,26 +10,55 @@
 
 namespace missionplan {
 
+namespace {
+
+// The table's choices of an option, and how a message lists them
+// ("auto, ga, exact or ucs").
+const std::vector<std::string>& choicesOf(const char* keyword) { return findSolverOption(keyword)->choices; }
+bool isChoice(const char* keyword, const std::string& value) {
+    const auto& c = choicesOf(keyword);
+    return std::find(c.begin(), c.end(), value) != c.end();
+}
+std::string listChoices(const char* keyword) {
+    const auto& c = choicesOf(keyword);
+    std::string out;
+    for (std::size_t i = 0; i < c.size(); ++i) out += (i == 0 ? "" : i + 1 == c.size() ? " or " : ", ") + c[i];
+    return out;
+}
+// The table's minimum of an integer option.
+int minimumOf(const char* keyword) { return static_cast<int>(findSolverOption(keyword)->minimum); }
+
+}  // namespace
+
+// The ranges are the table's (solve/SolverOptions.cpp); -1 is "not set" for
+// the int options without a default.
 void SolveOptions::validate() const {
-    if (solver != "auto" && solver != "ga" && solver != "exact" && solver != "ucs")
-        throw InputError("solver", "unknown solver '" + solver + "' (choose auto, ga, exact or ucs)");
-    if (preset != "default" && preset != "paper")
-        throw InputError("preset", "unknown preset '" + preset + "' (choose default or paper)");
+    if (!isChoice("solver", solver))
+        throw InputError("solver", "unknown solver '" + solver + "' (choose " + listChoices("solver") + ")");
+    if (!isChoice("preset", preset))
+        throw InputError("preset", "unknown preset '" + preset + "' (choose " + listChoices("preset") + ")");
     // Infinity is how the API says "no limit"; the command lines refuse "inf".
-    if (!(timeLimit > 0)) throw InputError("time_limit", "must be a positive number of seconds");
-    if (generations < -1) throw InputError("generations", "must be >= 0");
-    if (population != -1 && population < 1) throw InputError("population", "must be at least 1");
+    if (!(timeLimit > findSolverOption("time_limit")->minimum))
+        throw InputError("time_limit", "must be a positive number of seconds");
+    if (generations != -1 && generations < minimumOf("generations"))
+        throw InputError("generations", "must be >= " + std::to_string(minimumOf("generations")));
+    if (population != -1 && population < minimumOf("population"))
+        throw InputError("population", "must be at least " + std::to_string(minimumOf("population")));
     if (population > limits::kMaxPopulation)
         throw InputError("population", "must be at most " + std::to_string(limits::kMaxPopulation) + " (got " +
                                            std::to_string(population) + ")");
-    if (genomeLength < -1) throw InputError("genome_length", "must be >= 0 (0 = automatic)");
+    if (genomeLength != -1 && genomeLength < minimumOf("genome_length"))
+        throw InputError("genome_length",
+                         "must be >= " + std::to_string(minimumOf("genome_length")) + " (0 = automatic)");
     if (genomeLength > limits::kMaxGenomeLength)
         throw InputError("genome_length", "must be at most " + std::to_string(limits::kMaxGenomeLength) + " (got " +
                                               std::to_string(genomeLength) + ")");
-    if (noImprovement != -1 && noImprovement < 1) throw InputError("no_improvement", "must be at least 1");
+    if (noImprovement != -1 && noImprovement < minimumOf("no_improvement"))
+        throw InputError("no_improvement", "must be at least " + std::to_string(minimumOf("no_improvement")));
     const std::uint64_t maxThreads = findSolverOption("threads")->maximum;
-    if (threads < 1 || static_cast<std::uint64_t>(threads) > maxThreads)
-        throw InputError("threads", "must be between 1 and " + std::to_string(maxThreads));
+    if (threads < minimumOf("threads") || static_cast<std::uint64_t>(threads) > maxThreads)
+        throw InputError("threads", "must be between " + std::to_string(minimumOf("threads")) + " and " +
+                                        std::to_string(maxThreads));
     gaParams().validate();
     exactParams().validate();
 }

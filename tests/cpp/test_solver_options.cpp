@@ -115,3 +115,35 @@ TEST(SolverOptions, ValidateNamesTheKeyword) {
     o.threads = static_cast<int>(findSolverOption("threads")->maximum);
     EXPECT_EQ(fieldOf(o), "");
 }
+
+TEST(SolverOptions, MessagesListTheTablesChoicesAndMinima) {
+    auto messageOf = [](SolveOptions o) -> std::string {
+        try {
+            o.validate();
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    SolveOptions o;
+    o.solver = "fast";
+    EXPECT_EQ(messageOf(o), "solver: unknown solver 'fast' (choose auto, ga, exact or ucs)");
+    o = {};
+    o.preset = "fast";
+    EXPECT_EQ(messageOf(o), "preset: unknown preset 'fast' (choose default or paper)");
+    o = {};
+    o.generations = -2;
+    EXPECT_EQ(messageOf(o), "generations: must be >= 0");
+    o = {};
+    o.population = 0;
+    EXPECT_EQ(messageOf(o), "population: must be at least 1");
+    o = {};
+    o.genomeLength = -2;
+    EXPECT_EQ(messageOf(o), "genome_length: must be >= 0 (0 = automatic)");
+    o = {};
+    o.noImprovement = 0;
+    EXPECT_EQ(messageOf(o), "no_improvement: must be at least 1");
+    o = {};
+    o.threads = 0;
+    EXPECT_EQ(messageOf(o), "threads: must be between 1 and 1024");
+}
