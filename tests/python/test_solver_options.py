@@ -139,3 +139,11 @@ def test_simulate_names_solver_options_by_flag(cli, flags: list[str], message: s
     status, _, err = cli("simulate", EXAMPLE, "--no-config", *flags)
     assert status == 2, err
     assert message in err
+
+
+def test_the_bound_solve_options_start_at_the_tables_defaults() -> None:
+    options = _core.SolveOptions()
+    for o in TABLE:
+        if o.default is not None:
+            assert getattr(options, o.keyword) == o.default, o.keyword
+    assert set(KEYWORDS) <= set(dir(options))
