@@ -13,8 +13,11 @@
 #include <sstream>
 
 #include "bindings/Bind.h"
+#include "bindings/Convert.h"
 #include "common/Error.h"
+#include "solve/ResultIO.h"
 #include "solve/Solve.h"
+#include "solve/SolverOptions.h"
 #include "solve/StoppingCriterion.h"
 
 namespace py = pybind11;
@@ -225,7 +228,7 @@ void bindSolve(py::module_& m) {
     py::class_<SolveOptions>(m, "SolveOptions",
                              "Options of solve(), the one entry point both command lines and Python call.")
         .def(py::init([](std::string solver, std::string preset, std::uint64_t seed, double timeLimit, int generations,
-                         int population, int genomeLength, int noImprovement, std::uint64_t maxStates) {
+                         int population, int genomeLength, int noImprovement, std::uint64_t maxStates, int threads) {
                  SolveOptions o;
                  o.solver = std::move(solver);
                  o.preset = std::move(preset);
@@ -236,12 +239,13 @@ void bindSolve(py::module_& m) {
                  o.genomeLength = genomeLength;
                  o.noImprovement = noImprovement;
                  o.maxStates = maxStates;
+                 o.threads = threads;
                  return o;
              }),
              py::arg("solver") = "auto", py::arg("preset") = "default", py::arg("seed") = 1,
              py::arg("time_limit") = std::numeric_limits<double>::infinity(), py::arg("generations") = -1,
              py::arg("population") = -1, py::arg("genome_length") = -1, py::arg("no_improvement") = -1,
-             py::arg("max_states") = 0)
+             py::arg("max_states") = 0, py::arg("threads") = 1)
         .def_readwrite("solver", &SolveOptions::solver)
         .def_readwrite("preset", &SolveOptions::preset)
         .def_readwrite("seed", &SolveOptions::seed)
@@ -252,11 +256,98 @@ void bindSolve(py::module_& m) {
         .def_readwrite("no_improvement", &SolveOptions::noImprovement)
         .def_readwrite("max_states", &SolveOptions::maxStates)
         .def_readwrite("threads", &SolveOptions::threads)
-        .def("validate", &SolveOptions::validate, "Raises InputError naming the option ('--seed', ...).")
+        .def("validate", &SolveOptions::validate,
+             "Raises InputError naming the option by its keyword ('seed', 'time_limit', ...).")
         .def(
             "stopping_criterion",
             [](const SolveOptions& o) { return std::const_pointer_cast<StoppingCriterion>(o.stoppingCriterion()); },
             "The GA's stopping criterion from generations / time limit / no-improvement.");
+
+    // The one table of solver options (solve/SolverOptions.h): Python builds
+    // its argparse flags and checks solve()'s keywords from it.
+    py::class_<SolverOption>(m, "SolverOption",
+                             "One solver option: keyword, flag, kind, choices, default, range and help.")
+        .def_readonly("keyword", &SolverOption::keyword)
+        .def_readonly("flag", &SolverOption::flag)
+        .def_property_readonly("kind",
+                               [](const SolverOption& o) {
+                                   switch (o.kind) {
+                                       case SolverOptionKind::Choice:
+                                           return "choice";
+                                       case SolverOptionKind::Integer:
+                                           return "integer";
+                                       case SolverOptionKind::Number:
+                                           break;
+                                   }
+                                   return "number";
+                               })
+        .def_property_readonly("choices",
+                               [](const SolverOption& o) {
+                                   py::tuple t(o.choices.size());
+                                   for (std::size_t i = 0; i < o.choices.size(); ++i) t[i] = py::str(o.choices[i]);
+                                   return t;
+                               })
+        .def_property_readonly("default",
+                               [](const SolverOption& o) -> py::object {
+                                   if (o.defaultValue.empty()) return py::none();
+                                   if (o.kind == SolverOptionKind::Choice) return py::str(o.defaultValue);
+                                   if (o.kind == SolverOptionKind::Integer) return py::int_(py::str(o.defaultValue));
+                                   return py::float_(std::stod(o.defaultValue));
+                               })
+        .def_property_readonly("minimum",
+                               [](const SolverOption& o) -> py::object {
+                                   if (o.kind == SolverOptionKind::Choice) return py::none();
+                                   if (o.kind == SolverOptionKind::Integer)
+                                       return py::int_(static_cast<long long>(o.minimum));
+                                   return py::float_(o.minimum);
+                               })
+        .def_readonly("exclusive_minimum", &SolverOption::exclusiveMinimum)
+        .def_property_readonly("maximum",
+                               [](const SolverOption& o) -> py::object {
+                                   if (o.kind != SolverOptionKind::Integer) return py::none();
+                                   return py::int_(o.maximum);
+                               })
+        .def_readonly("unit", &SolverOption::unit)
+        .def_property_readonly("metavar",
+                               [](const SolverOption& o) -> py::object {
+                                   return o.metavar.empty() ? py::object(py::none()) : py::str(o.metavar);
+                               })
+        .def_readonly("help", &SolverOption::help)
+        .def("__repr__", [](const SolverOption& o) { return "<SolverOption " + o.keyword + " " + o.flag + ">"; });
+    m.def(
+        "solver_options", [] { return std::vector<SolverOption>(solverOptions()); },
+        "Every solver option, in the order the command lines list them (cpp/solve/SolverOptions.h).");
+
+    m.def(
+        "result_to_dict",
+        [](const py::object& result) {
+            // A missionplan.Result: cost and first_valid_s are None when absent,
+            // selected_by None unless "auto" chose, plan the site names.
+            Result r;
+            r.valid = result.attr("valid").cast<bool>();
+            const py::object cost = result.attr("cost");
+            if (!cost.is_none()) r.cost = cost.cast<double>();
+            r.solver = result.attr("solver").cast<std::string>();
+            r.optimal = result.attr("optimal").cast<bool>();
+            r.provedInfeasible = result.attr("proved_infeasible").cast<bool>();
+            r.tasksCompleted = result.attr("tasks_completed").cast<int>();
+            r.seed = result.attr("seed").cast<std::uint64_t>();
+            r.timeS = result.attr("time_s").cast<double>();
+            const py::object firstValid = result.attr("first_valid_s");
+            if (!firstValid.is_none()) r.firstValidS = firstValid.cast<double>();
+            r.evaluations = result.attr("evaluations").cast<std::uint64_t>();
+            r.states = result.attr("states").cast<std::uint64_t>();
+            r.generations = result.attr("generations").cast<int>();
+            r.interrupted = result.attr("interrupted").cast<bool>();
+            r.stopReason = result.attr("stop_reason").cast<std::string>();
+            const py::object selectedBy = result.attr("selected_by");
+            if (!selectedBy.is_none()) r.selectedBy = selectedBy.cast<std::string>();
+            const auto plan = result.attr("plan").cast<std::vector<std::string>>();
+            return pythonFromJson(resultToJson(r, plan));
+        },
+        py::arg("result"),
+        "The result JSON (missionplan.result/1) of a missionplan.Result as a dict: the core's writer, the keys "
+        "in the spec's order, exactly as missionplan-cli writes them.");
 
     m.def("solve", &solveFromPython, py::arg("problem"), py::arg("options") = SolveOptions{},
           py::arg("progress") = py::none(), py::arg("stop") = py::none(),

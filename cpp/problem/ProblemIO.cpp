@@ -46,9 +46,16 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     return prev[b.size()];
 }
 
-double cost(const json& v, const std::string& field) {
-    const double d = number(v, field, "cost");
-    if (d < 0) throw InputError(field, "cost must be >= 0 (got " + fmt(d) + ")");
+// Entry i of the cost array `field`. A matrix has n^2 of them: the field's
+// name ("costs[2][1]") is only made for a message.
+double cost(const json& v, const std::string& field, std::size_t i) {
+    if (v.is_number()) {
+        const double d = v.get<double>();
+        if (std::isfinite(d) && d >= 0) return d;
+    }
+    const std::string name = idx(field, i);
+    const double d = number(v, name, "cost");
+    if (d < 0) throw InputError(name, "cost must be >= 0 (got " + fmt(d) + ")");
     return d;
 }
 
@@ -67,7 +74,7 @@ std::array<double, 2> point(const json& v, const std::string& field) {
 void checkKeys(const json& j) {
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& key = it.key();
-        if (key.rfind("x-", 0) == 0) continue;
+        if (isProblemMetadataKey(key)) continue;
         if (std::find(std::begin(kKnownKeys), std::end(kKnownKeys), key) != std::end(kKnownKeys)) continue;
         std::string hint;
         std::size_t best = 3;
@@ -136,9 +143,10 @@ std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::siz
 // instead of throwing: the number-overflow error (406) carries no position in
 // its message, and we want one message format for every syntax error.
 //
-// It also refuses what nlohmann accepts but Python's json module does not:
-// nesting deeper than limits::kMaxJsonDepth, and a key given twice in one
-// object (nlohmann and Python would both keep the last one silently).
+// It also refuses what nlohmann would accept: nesting deeper than
+// limits::kMaxJsonDepth, and a key given twice in one object (nlohmann, like
+// most JSON parsers, would keep the last one silently). This is the one
+// problem reader: the Python front end calls it too (parseProblemText).
 struct LocatingParser : nlohmann::detail::json_sax_dom_parser<json> {
     using Base = nlohmann::detail::json_sax_dom_parser<json>;
     explicit LocatingParser(json& root) : Base(root, false) {}
@@ -213,6 +221,10 @@ private:
 
 }  // namespace
 
+bool isProblemMetadataKey(const std::string& key) {
+    return key.rfind("x-", 0) == 0 || key == "name" || key == "description" || key == "comment";
+}
+
 Problem problemFromJson(const json& j) {
     if (!j.is_object()) wrongType("", "a JSON object (a missionplan.problem/1 document)", j);
     checkSchema(j, kProblemSchema);
@@ -222,6 +234,7 @@ Problem problemFromJson(const json& j) {
     if (!sitesJ) throw InputError("sites", "missing (an array of site names)");
     std::vector<std::string> sites = names(*sitesJ, "sites");
     const std::size_t n = sites.size();
+    checkSiteCount(n);  // before reading n x n costs
 
     const json* startCostsJ = find(j, "start_costs");
     const json* costsJ = find(j, "costs");
@@ -271,7 +284,7 @@ Problem problemFromJson(const json& j) {
                                             std::to_string(startCostsJ->size()));
     std::vector<double> startCosts;
     startCosts.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) startCosts.push_back(cost((*startCostsJ)[i], idx("start_costs", i)));
+    for (std::size_t i = 0; i < n; ++i) startCosts.push_back(cost((*startCostsJ)[i], "start_costs", i));
 
     array(*costsJ, "costs", "an array of rows (an n x n matrix)");
     if (costsJ->size() != n)
@@ -285,7 +298,7 @@ Problem problemFromJson(const json& j) {
         if (row.size() != n)
             throw InputError(rowField, "expected " + std::to_string(n) + " entries, got " + std::to_string(row.size()));
         costs[i].reserve(n);
-        for (std::size_t k = 0; k < n; ++k) costs[i].push_back(cost(row[k], idx(rowField, k)));
+        for (std::size_t k = 0; k < n; ++k) costs[i].push_back(cost(row[k], rowField, k));
     }
     return Problem(std::move(sites), std::move(startCosts), std::move(costs), readMission(), std::move(avoid));
 }
@@ -318,16 +331,9 @@ bool looksLikeScenario(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-Problem readProblemFile(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a problem file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, std::string("cannot open file: ") + std::strerror(errno));
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw InputError(path, std::string("cannot read file: ") + std::strerror(errno));
-
+json parseProblemText(const std::string& text, const std::string& path) {
     if (looksLikeScenario(path, text))
-        throw InputError(path,
+        throw InputError("",
                          "this is a scenario file (sites on a map and a mission), not a problem JSON: plan it "
                          "with 'missionplan plan " +
                              path +
@@ -337,14 +343,24 @@ Problem readProblemFile(const std::string& path) {
     json j;
     LocatingParser parser(j);
     json::sax_parse(text, &parser);
-    if (parser.structural) throw InputError(path, parser.reason);
+    if (parser.structural) throw InputError("", parser.reason);
     if (parser.failed) {
         const auto [line, column] = lineColumn(text, parser.offset(text));
-        throw InputError(path,
+        throw InputError("",
                          "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + parser.reason);
     }
+    return j;
+}
+
+Problem readProblemFile(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a problem file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, std::string("cannot open file: ") + std::strerror(errno));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw InputError(path, std::string("cannot read file: ") + std::strerror(errno));
     try {
-        return problemFromJson(j);
+        return problemFromJson(parseProblemText(text, path));
     } catch (const InputError& e) {
         throw InputError(e.field().empty() ? path : path + ": " + e.field(), e.reason());
     }
