@@ -94,13 +94,13 @@ def site_rows(cli: str, tmp: Path, sizes: list[int]) -> list[dict]:
 MILESTONES_CHILD = """
 import sys
 from missionplan import _core
-from missionplan.planning import ScenarioPlanner, roadmap_params, _required_points
+from missionplan.planning import ScenarioPlanner, required_points, roadmap_params
 from missionplan.scenario import load_scenario
 sc = load_scenario(sys.argv[1])
 p = ScenarioPlanner(sc, cache=False)
 params = roadmap_params(sc)
 params.milestones = int(sys.argv[2])
-rm = _core.build_roadmap(p.workspace, params, _required_points(sc), ["start"] + sc.site_names)
+rm = _core.build_roadmap(p.workspace, params, required_points(sc), ["start"] + sc.site_names)
 print(rm.num_vertices, rm.num_edges)
 """
 

@@ -13,7 +13,7 @@ from prop_support import EXAMPLES
 from test_planning import TWO_ROOMS, scenario, write
 
 from missionplan import _core
-from missionplan.planning import ScenarioPlanner, _required_points, grid_cell, roadmap_params
+from missionplan.planning import ScenarioPlanner, grid_cell, required_points, roadmap_params
 from missionplan.scenario import ScenarioError, load_scenario
 
 
@@ -32,17 +32,17 @@ def test_a_too_sparse_roadmap_is_connected_along_the_grid(tmp_path):
     sc = office(tmp_path, "milestones: 100\nexpansion: 50\nseed: 1\n")
     ws = ScenarioPlanner(sc, cache=False).workspace
     names = ["start"] + sc.site_names
-    sparse = _core.build_roadmap(ws, roadmap_params(sc), _required_points(sc), names)
+    sparse = _core.build_roadmap(ws, roadmap_params(sc), required_points(sc), names)
     assert sparse.stats["unconnected"]  # the situation this test is about
     planner = ScenarioPlanner(sc, cache=False)
     planned = planner.plan(seed=1, solver="exact")
     assert planned.valid and planned.plan[-1] == "H"
     rm = planner.roadmap
     assert rm.stats["unconnected"] == []
-    assert _core.check_roadmap(rm, planner.workspace, 0, _required_points(sc), names) == ""
+    assert _core.check_roadmap(rm, planner.workspace, 0, required_points(sc), names) == ""
     labels = rm.component_labels()
     vertex = {tuple(v): i for i, v in enumerate(rm.vertices)}
-    assert len({labels[vertex[p]] for p in _required_points(sc)}) == 1
+    assert len({labels[vertex[p]] for p in required_points(sc)}) == 1
     # Each leg is a collision-free polyline.
     for leg in planned.legs:
         for a, b in itertools.pairwise(leg):

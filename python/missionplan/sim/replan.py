@@ -24,8 +24,8 @@ from typing import Any
 
 import numpy as np
 
-from .. import _core
 from ..errors import InputError
+from ..planning import finite_costs
 from ..problem import Problem
 from ..solve import solve
 from .navigator import Leg
@@ -101,20 +101,10 @@ class Replanner:
         self.solve_kwargs = solve_kwargs
 
     def _costs_from(self, positions: list[tuple[float, float]]) -> Any:
-        sc = self.planner.scenario
         last: InputError | None = None
         for pos in positions:
             try:
-                return _core.compute_costs(
-                    self.planner.workspace,
-                    self.planner.roadmap,
-                    pos,
-                    [(s.name, s.point) for s in sc.sites],
-                    k_attach=sc.planner.attach,
-                    shortcut=sc.planner.shortcut,
-                    avoid=list(sc.avoid),
-                    avoid_radius=sc.keepout_radius if sc.avoid else 0.0,
-                )
+                return self.planner.costs_from(pos)
             except InputError as e:
                 last = e
         raise last or InputError.of("position", "no position to plan from")
@@ -127,28 +117,8 @@ class Replanner:
     ) -> np.ndarray | None:
         """A roadmap path from ``position`` to ``site`` (None if none) that
         keeps out of the avoided sites' discs and the ``keepout`` discs
-        (x, y, radius)."""
-        sc = self.planner.scenario
-        avoid = [a for a in sc.avoid if a != site]
-        try:
-            c = _core.compute_costs(
-                self.planner.workspace,
-                self.planner.roadmap,
-                position,
-                [(s.name, s.point) for s in sc.sites if s.name == site or s.name in avoid],
-                k_attach=sc.planner.attach,
-                avoid=avoid,
-                avoid_radius=sc.keepout_radius if avoid else 0.0,
-                keepout_discs=[tuple(d) for d in keepout],
-                threads=1,
-            )
-        except InputError:
-            return None
-        names = [s.name for s in sc.sites if s.name == site or s.name in avoid]
-        i = names.index(site)
-        if not np.isfinite(c.start_costs[i]):
-            return None
-        return np.asarray(c.start_paths[i], dtype=float)
+        (x, y, radius): :meth:`ScenarioPlanner.path_to`."""
+        return self.planner.path_to(position, site, keepout)
 
     def replan(
         self,
@@ -171,12 +141,7 @@ class Replanner:
             c = self._costs_from(positions)
         except InputError as e:
             return ReplanOutcome(blocked, t, rest.text, None, reason=f"cannot plan from here: {e}")
-        start_costs = np.array(c.start_costs, dtype=float)
-        costs = np.array(c.costs, dtype=float)
-        finite = np.concatenate([start_costs[np.isfinite(start_costs)], costs[np.isfinite(costs)]])
-        big = 10.0 * (float(finite.max()) + 1.0) * (len(start_costs) + 1) if finite.size else 1e6
-        start_costs[~np.isfinite(start_costs)] = big
-        costs[~np.isfinite(costs)] = big
+        start_costs, costs = finite_costs(c.start_costs, c.costs)
         avoid = list(dict.fromkeys(list(self.problem.avoid) + list(excluded)))
         names = self.problem.sites
         try:

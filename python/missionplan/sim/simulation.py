@@ -14,10 +14,13 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
+from ..planning import ScenarioPlanner
+from ..scenario import Scenario, load_scenario
 from ..verify import verify
 from .config import LIMITS, SimConfig
 from .metrics import Collision, KeepoutEntry, Metrics
 from .navigator import Leg, Navigator
+from .replan import Replanner
 from .robot import Robot
 from .world import Agents, StaticMap
 
@@ -578,10 +581,6 @@ def simulate(
     nobody about, for ``metrics.time_ratio``. ``progress`` as for
     :meth:`Simulation.run` (the main run only).
     """
-    from ..planning import ScenarioPlanner
-    from ..scenario import Scenario, load_scenario
-    from .replan import Replanner
-
     config = config or SimConfig()
     overrides = {
         k: v for k, v in (("people", people), ("robots", robots), ("seed", seed)) if v is not None
@@ -593,12 +592,7 @@ def simulate(
     if plot:
         _check_matplotlib("--plot")
     if planned is not None:
-        planner = ScenarioPlanner(planned.scenario, cache=cache, roadmap_seed=roadmap_seed)
-        planner._roadmap, planner._costs, planner._problem = (
-            planned.roadmap,
-            planned.costs,
-            planned.problem,
-        )
+        planner = ScenarioPlanner.from_planned(planned, cache=cache, roadmap_seed=roadmap_seed)
         sc = planned.scenario
     else:
         sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
