@@ -8,7 +8,7 @@ import hashlib
 import json
 import os
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -283,7 +283,7 @@ class ScenarioPlanner:
         self,
         position: tuple[float, float],
         site: str,
-        keepout: list[tuple[float, float, float]] | tuple = (),
+        keepout: Sequence[tuple[float, float, float]] = (),
     ) -> np.ndarray | None:
         """The roadmap path from ``position`` to ``site`` that keeps out of
         the other avoided sites' discs and the ``keepout`` discs (x, y,
@@ -301,7 +301,7 @@ class ScenarioPlanner:
                 k_attach=sc.planner.attach,
                 avoid=avoid,
                 avoid_radius=sc.keepout_radius if avoid else 0.0,
-                keepout_discs=[tuple(d) for d in keepout],
+                keepout_discs=[(float(x), float(y), float(r)) for x, y, r in keepout],
                 threads=1,
             )
         except InputError:

@@ -53,7 +53,8 @@ _GUIDES = ["#4a90c8", "#26a69a", "#8d6e63", "#7e57c2"]
 def _view(result: Any) -> tuple[float, float, float, float]:
     if result.scenario is not None:
         return view_bounds(result.scenario)
-    return tuple(float(v) for v in result.static.bounds)
+    xmin, ymin, xmax, ymax = (float(v) for v in result.static.bounds)
+    return xmin, ymin, xmax, ymax
 
 
 def _figure(result: Any, width: float, dpi: float, extra_height: float, side: float = 1.0):
@@ -365,7 +366,7 @@ class Animation:
         self.site_dots = ax.scatter(
             pts[:, 0], pts[:, 1], s=40, color=TODO, zorder=6, edgecolors="white", linewidths=0.6
         )
-        self.visit_times = {}
+        self.visit_times: dict[str, float] = {}
         for n, t in r.metrics.visits:
             self.visit_times.setdefault(n, t)
         (self.trail,) = ax.plot([], [], color="black", linewidth=1.0, zorder=5)
@@ -497,7 +498,9 @@ class Animation:
         coned = (1 - CONE_ALPHA) * still + CONE_ALPHA * 255 * np.array(to_rgb(CONE))
         both = np.vstack([still, coned]).round().astype(np.uint8)
         q = Image.fromarray(both, "RGB").quantize(colors=150, method=Image.Quantize.FASTOCTREE)
-        base = np.array(q.getpalette()[: 3 * 150], dtype=int).reshape(-1, 3)
+        palette = q.getpalette()
+        assert palette is not None  # an "RGB" image quantized: a palette image
+        base = np.array(palette[: 3 * 150], dtype=int).reshape(-1, 3)
         moving = [
             PERSON,
             OTHER_ROBOT,
@@ -599,7 +602,7 @@ def _fonts(size_px: float) -> tuple[Any, Any]:
     from PIL import ImageFont
 
     px = max(6, round(size_px))
-    out = []
+    out: list[Any] = []
     for weight in ("normal", "bold"):
         try:
             path = font_manager.findfont(

@@ -54,6 +54,11 @@ class Route:
     speed: float | None = None
     kind: str = "person"
 
+    def wait(self, k: int) -> float:
+        """The seconds spent standing at ``points[k]``."""
+        assert self.waits is not None  # filled in by __post_init__
+        return self.waits[k]
+
     def __post_init__(self) -> None:
         try:
             self.points = [(float(x), float(y)) for x, y in self.points]
@@ -386,18 +391,18 @@ class SimConfig:
             raise InputError.of(
                 "routes", f"at most {LIMITS['routes']} routes (got {len(self.routes)})"
             )
-        routes = []
-        for k, r in enumerate(self.routes):
-            if isinstance(r, Route):
-                routes.append(r)
-            elif isinstance(r, dict):
+        routes: list[Route] = []
+        for k, given in enumerate(self.routes):
+            if isinstance(given, Route):
+                routes.append(given)
+            elif isinstance(given, dict):
                 try:
-                    routes.append(Route(**r))
+                    routes.append(Route(**given))
                 except TypeError as e:
                     raise InputError.of(f"routes[{k}]", str(e)) from None
             else:
                 raise InputError.of(
-                    f"routes[{k}]", f"expected a table of route settings (got {r!r})"
+                    f"routes[{k}]", f"expected a table of route settings (got {given!r})"
                 )
         self.routes = routes
 

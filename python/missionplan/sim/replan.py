@@ -19,6 +19,7 @@ with :func:`missionplan.verify` against the original problem.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -113,7 +114,7 @@ class Replanner:
         self,
         position: tuple[float, float],
         site: str,
-        keepout: list[tuple[float, float, float]] = (),
+        keepout: Sequence[tuple[float, float, float]] = (),
     ) -> np.ndarray | None:
         """A roadmap path from ``position`` to ``site`` (None if none) that
         keeps out of the avoided sites' discs and the ``keepout`` discs

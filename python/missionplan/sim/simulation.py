@@ -300,10 +300,8 @@ class Simulation:
                             break
                     else:
                         positions = [(robot.x, robot.y)] + recent[::-1]
-                        visits = [n for n, _ in nav.visits]
-                        outcome = self.replanner.replan(
-                            t, positions, visits, excluded + [site], site
-                        )
+                        done = [n for n, _ in nav.visits]
+                        outcome = self.replanner.replan(t, positions, done, excluded + [site], site)
                         why = "stuck on the way" if stall else "blocked"
                         replans.append(outcome.describe().replace(" blocked;", f" {why};", 1))
                         event = (event + "; " if event else "") + f"replan ({site} {why})"
@@ -489,15 +487,15 @@ class Simulation:
             )
             for i in np.flatnonzero(depth > 1e-6):
                 now[len(discs) + int(i)] = float(depth[i])
-        for key, depth in now.items():
+        for key, deep in now.items():
             entry = inside_now.get(key)
             if entry is None:
                 name = self.keepout_names[key] if key < len(discs) else "a keep-out region"
-                entry = KeepoutEntry(t, name, r.x, r.y, depth, 0.0)
+                entry = KeepoutEntry(t, name, r.x, r.y, deep, 0.0)
                 inside_now[key] = entry
                 entries.append(entry)
                 event = (event + "; " if event else "") + f"entered {name}"
-            entry.depth = max(entry.depth, depth)
+            entry.depth = max(entry.depth, deep)
             entry.duration += dt
         for key in set(inside_now) - set(now):
             del inside_now[key]
@@ -582,7 +580,7 @@ def simulate(
     :meth:`Simulation.run` (the main run only).
     """
     config = config or SimConfig()
-    overrides = {
+    overrides: dict[str, Any] = {
         k: v for k, v in (("people", people), ("robots", robots), ("seed", seed)) if v is not None
     }
     if overrides:
@@ -596,9 +594,10 @@ def simulate(
         sc = planned.scenario
     else:
         sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
-        radius_override = config.robot_radius is not None and config.robot_radius != sc.robot_radius
-        if radius_override:
-            sc = dataclasses.replace(sc, robot_radius=float(config.robot_radius))
+        radius = config.robot_radius
+        radius_override = radius is not None and radius != sc.robot_radius
+        if radius is not None and radius_override:
+            sc = dataclasses.replace(sc, robot_radius=float(radius))
         planner = ScenarioPlanner(sc, cache=cache, roadmap_seed=roadmap_seed)
         try:
             planned = planner.plan(solver=solver, seed=plan_seed, **solve_kwargs)

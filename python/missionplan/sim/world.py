@@ -12,6 +12,7 @@ between their points, which are checked against the walls.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -68,14 +69,15 @@ class StaticMap:
     workspace: Any = field(repr=False)
 
     @classmethod
-    def from_workspace(cls, workspace: Any, polygons: list[Any] = ()) -> StaticMap:
-        segs = []
+    def from_workspace(cls, workspace: Any, polygons: Sequence[Any] = ()) -> StaticMap:
+        segs: list[np.ndarray] = []
         for poly in polygons:
             pts = np.asarray(poly, dtype=float)
             segs.extend(np.hstack([pts, np.roll(pts, -1, axis=0)]))
         boxes = np.asarray(workspace.obstacle_boxes, dtype=float).reshape(-1, 4)
+        xmin, ymin, xmax, ymax = (float(b) for b in workspace.bounds)
         return cls(
-            tuple(float(b) for b in workspace.bounds),
+            (xmin, ymin, xmax, ymax),
             boxes,
             np.asarray(segs, dtype=float).reshape(-1, 4),
             workspace,
@@ -161,7 +163,11 @@ class Agents:
                 "people", "random people and robots walk on a roadmap; this world has none"
             )
         self.vertices = np.asarray(roadmap.vertices) if roadmap is not None else np.zeros((0, 2))
-        kinds, radii, speeds, paths, routes = [], [], [], [], []
+        kinds: list[str] = []
+        radii: list[float] = []
+        speeds: list[float] = []
+        paths: list[np.ndarray] = []
+        routes: list[Route | None] = []
         lo, hi = cfg.person_speed
         for k, route in enumerate(cfg.routes):
             radius = cfg.person_radius if route.kind == "person" else cfg.other_robot_radius
@@ -203,9 +209,9 @@ class Agents:
         self.kind = np.array(kinds, dtype=object)
         counters = {"person": 0, "robot": 0}
         self.label = []
-        for k in kinds:
-            counters[k] += 1
-            self.label.append(f"{k} {counters[k]}")
+        for kind in kinds:
+            counters[kind] += 1
+            self.label.append(f"{kind} {counters[kind]}")
         self.radius = np.array(radii, dtype=float)
         self.speed = np.array(speeds, dtype=float)
         self.react = np.array(
@@ -231,14 +237,14 @@ class Agents:
         self.best_dist = np.full(n, np.inf)  # to the current waypoint
         self.progress_t = np.zeros(n)
         self.touch_since = np.full(n, np.nan)  # touching the robot since
-        self.walls = WallIndex(static) if n else None
+        self._walls: WallIndex | None = None  # built when first needed
         self._walls_cache: tuple[np.ndarray, np.ndarray] | None = None
         self._destinations(n_random)
         self.at_dest = np.full(n, -1)  # the destination a walker stands at
         self.to_dest = np.full(n, -1)  # the destination it walks to
         for i, r in enumerate(routes):
             if r is not None:
-                self.wait_until[i] = r.start_time + r.waits[0]
+                self.wait_until[i] = r.start_time + r.wait(0)
                 self._advance_route(i, arrived=0)
             else:
                 self.wait_until[i] = float(rng.uniform(0.0, cfg.person_pause))
@@ -246,6 +252,14 @@ class Agents:
 
     def __len__(self) -> int:
         return len(self.pos)
+
+    @property
+    def walls(self) -> WallIndex:
+        """The walls near each cell, for everyone's nearest-wall query
+        (built on first use: a world with nobody about never needs it)."""
+        if self._walls is None:
+            self._walls = WallIndex(self.static)
+        return self._walls
 
     # -- walking ----------------------------------------------------------------
 
@@ -372,14 +386,14 @@ class Agents:
         tries = (4 if have_dest else 8) * (2 if away_from is not None else 1)
         for _ in range(tries if len(cand) else 0):
             j = int(cand[self.rng.integers(len(cand))])
-            path = self._search(i, here, tuple(pts[j]), away_from)
-            if path is None:
+            found = self._search(i, here, tuple(pts[j]), away_from)
+            if found is None:
                 continue
-            if away_from is not None and not _clear_of(path, away_from):
-                fallback = fallback or (j, path)
+            if away_from is not None and not _clear_of(found, away_from):
+                fallback = fallback or (j, found)
                 continue
             self.at_dest[i], self.to_dest[i] = -1, (j if have_dest else -1)
-            self._walk_to(i, path)
+            self._walk_to(i, found)
             return
         if fallback is not None:
             j, path = fallback
@@ -555,7 +569,9 @@ class Agents:
             moving, np.minimum(self.speed, np.where(last, dist / cfg.sf_tau, np.inf)), 0.0
         )
         force = (v0[:, None] * e - self.vel) / cfg.sf_tau
-        kw = dict(lam=cfg.sf_lambda, gamma=cfg.sf_gamma, n=cfg.sf_n, n_prime=cfg.sf_n_prime)
+        kw: dict[str, Any] = dict(
+            lam=cfg.sf_lambda, gamma=cfg.sf_gamma, n=cfg.sf_n, n_prime=cfg.sf_n_prime
+        )
         force += social_forces(
             self.pos,
             self.vel,
@@ -675,7 +691,7 @@ class Agents:
         r = self.routes[i]
         if r is not None:
             k = int(self.index[i])
-            self.wait_until[i] = t + r.waits[k]
+            self.wait_until[i] = t + r.wait(k)
             self._advance_route(i, arrived=k)
             return
         path = self.paths[i]
