@@ -14,10 +14,13 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
+from ..planning import ScenarioPlanner
+from ..scenario import Scenario, load_scenario
 from ..verify import verify
 from .config import LIMITS, SimConfig
 from .metrics import Collision, KeepoutEntry, Metrics
 from .navigator import Leg, Navigator
+from .replan import Replanner
 from .robot import Robot
 from .world import Agents, StaticMap
 
@@ -297,10 +300,8 @@ class Simulation:
                             break
                     else:
                         positions = [(robot.x, robot.y)] + recent[::-1]
-                        visits = [n for n, _ in nav.visits]
-                        outcome = self.replanner.replan(
-                            t, positions, visits, excluded + [site], site
-                        )
+                        done = [n for n, _ in nav.visits]
+                        outcome = self.replanner.replan(t, positions, done, excluded + [site], site)
                         why = "stuck on the way" if stall else "blocked"
                         replans.append(outcome.describe().replace(" blocked;", f" {why};", 1))
                         event = (event + "; " if event else "") + f"replan ({site} {why})"
@@ -486,15 +487,15 @@ class Simulation:
             )
             for i in np.flatnonzero(depth > 1e-6):
                 now[len(discs) + int(i)] = float(depth[i])
-        for key, depth in now.items():
+        for key, deep in now.items():
             entry = inside_now.get(key)
             if entry is None:
                 name = self.keepout_names[key] if key < len(discs) else "a keep-out region"
-                entry = KeepoutEntry(t, name, r.x, r.y, depth, 0.0)
+                entry = KeepoutEntry(t, name, r.x, r.y, deep, 0.0)
                 inside_now[key] = entry
                 entries.append(entry)
                 event = (event + "; " if event else "") + f"entered {name}"
-            entry.depth = max(entry.depth, depth)
+            entry.depth = max(entry.depth, deep)
             entry.duration += dt
         for key in set(inside_now) - set(now):
             del inside_now[key]
@@ -578,12 +579,8 @@ def simulate(
     nobody about, for ``metrics.time_ratio``. ``progress`` as for
     :meth:`Simulation.run` (the main run only).
     """
-    from ..planning import ScenarioPlanner
-    from ..scenario import Scenario, load_scenario
-    from .replan import Replanner
-
     config = config or SimConfig()
-    overrides = {
+    overrides: dict[str, Any] = {
         k: v for k, v in (("people", people), ("robots", robots), ("seed", seed)) if v is not None
     }
     if overrides:
@@ -593,18 +590,14 @@ def simulate(
     if plot:
         _check_matplotlib("--plot")
     if planned is not None:
-        planner = ScenarioPlanner(planned.scenario, cache=cache, roadmap_seed=roadmap_seed)
-        planner._roadmap, planner._costs, planner._problem = (
-            planned.roadmap,
-            planned.costs,
-            planned.problem,
-        )
+        planner = ScenarioPlanner.from_planned(planned, cache=cache, roadmap_seed=roadmap_seed)
         sc = planned.scenario
     else:
         sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
-        radius_override = config.robot_radius is not None and config.robot_radius != sc.robot_radius
-        if radius_override:
-            sc = dataclasses.replace(sc, robot_radius=float(config.robot_radius))
+        radius = config.robot_radius
+        radius_override = radius is not None and radius != sc.robot_radius
+        if radius is not None and radius_override:
+            sc = dataclasses.replace(sc, robot_radius=float(radius))
         planner = ScenarioPlanner(sc, cache=cache, roadmap_seed=roadmap_seed)
         try:
             planned = planner.plan(solver=solver, seed=plan_seed, **solve_kwargs)
