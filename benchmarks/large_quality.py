@@ -1,7 +1,9 @@
 """Search quality at scale (issue 12): gap to the known optimum under a time
 limit on the large TSPLIB instances (575 to 2,392 cities) and the GTSPLIB
-instances of 152 to 1,084 nodes, by seed. (The peers, LKH through elkai and
-OR-Tools, are run by ``missionplan bench public --peers elkai,ortools``.)
+instances of 152 to 1,084 nodes, by seed; with ``--lkh``, LKH (through
+elkai, one run of LKH per instance, no time limit: elkai has none) on the
+same TSPLIB instances in the same sitting, for the side-by-side table. (OR-Tools
+is run by ``missionplan bench public --peers ortools``.)
 
 Each run is one ``missionplan.solve(problem, time_limit=L, seed=s,
 threads=1)`` in this process (the default solver, as on the command line);
@@ -14,6 +16,7 @@ upper bound on the best over all starts. Prints a table and writes
     python benchmarks/large_quality.py --family tsp --limit 10 --seeds 1,2
     python benchmarks/large_quality.py --family gtsp --limit 10 --seeds 1
     python benchmarks/large_quality.py --instances pr1002,217vm1084 --limit 60
+    python benchmarks/large_quality.py --family tsp --seeds 1 --lkh --tag _lkh
 """
 
 from __future__ import annotations
@@ -56,6 +59,11 @@ def main() -> int:
     ap.add_argument("--seeds", default="1", help="comma-separated seeds")
     ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
     ap.add_argument("--tag", default="", help="suffix of the output files")
+    ap.add_argument(
+        "--lkh",
+        action="store_true",
+        help="also run LKH (elkai, one run per TSP instance); its rows go to <stem>_lkh.{csv,md}",
+    )
     ap.add_argument(
         "--summarise",
         action="store_true",
@@ -116,12 +124,56 @@ def main() -> int:
                 flush=True,
             )
     args.out.mkdir(parents=True, exist_ok=True)
-    with open(args.out / f"{stem}.csv", "w", newline="") as f:
+    write(rows, args.out / f"{stem}.csv")
+    summarise(rows, names, seeds, args.limit, args, stem)
+    if args.lkh:
+        lkh = run_lkh(root, optima, [n for n in names if optima[n]["family"] == "tsp"])
+        write(lkh, args.out / f"{stem}_lkh.csv")
+        summarise(lkh, [r["instance"] for r in lkh], [0], 0.0, args, f"{stem}_lkh")
+    return 0
+
+
+def write(rows: list[dict], path: Path) -> None:
+    with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    summarise(rows, names, seeds, args.limit, args, stem)
-    return 0
+
+
+def run_lkh(root: Path, optima: dict, names: list[str]) -> list[dict]:
+    """One LKH run (elkai's solve_tsp(runs=1)) per TSP instance, timed from
+    the matrix handed over to the tour returned."""
+    try:
+        import elkai
+    except ImportError:
+        sys.exit("--lkh needs elkai: pip install elkai")
+    rows = []
+    print(f"LKH (elkai {getattr(elkai, '__version__', '')}), one run per instance")
+    for name in names:
+        row = optima[name]
+        inst = tsplib.read(root / row["file"])
+        m = inst.matrix
+        t0 = time.perf_counter()
+        tour = elkai.DistanceMatrix(m.tolist()).solve_tsp(runs=1)
+        wall = time.perf_counter() - t0
+        cost = float(sum(m[tour[k], tour[k + 1]] for k in range(len(tour) - 1)))
+        opt = float(row["value"])
+        gap = 100.0 * (cost / opt - 1.0)
+        rows.append(
+            {
+                "instance": name,
+                "family": "tsp",
+                "sites": inst.dimension,
+                "seed": 0,
+                "limit_s": 0.0,
+                "wall_s": round(wall, 3),
+                "cost": cost,
+                "optimum": opt,
+                "gap_pct": round(gap, 3),
+            }
+        )
+        print(f"{name:12s} lkh    {inst.dimension:6d}    - {wall:7.2f} {gap:7.2f}", flush=True)
+    return rows
 
 
 def summarise(
@@ -136,10 +188,16 @@ def summarise(
     below = sum(float(r["gap_pct"]) < -1e-9 for r in rows)
     families = sorted({r["family"] for r in rows})
     family = families[0] if len(families) == 1 else "all"
-    lines = [
+    head = (
         f"Time limit {limit:g} s, seeds {','.join(map(str, seeds))}, one thread "
         f"(`python benchmarks/large_quality.py --family {family} --limit {limit:g} "
-        f"--seeds {','.join(map(str, seeds))}`). Gaps below 0 (the mission's optimum below the "
+        f"--seeds {','.join(map(str, seeds))}`)."
+        if limit > 0
+        else "LKH through elkai, one run per instance, no time limit "
+        "(`python benchmarks/large_quality.py --family tsp --lkh`)."
+    )
+    lines = [
+        f"{head} Gaps below 0 (the mission's optimum below the "
         f"published one: {below} runs) count as 0.",
         "",
         "| family | instances | runs | mean gap % | max gap % | at the optimum |",
