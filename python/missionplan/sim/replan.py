@@ -19,7 +19,6 @@ with :func:`missionplan.verify` against the original problem.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -109,17 +108,6 @@ class Replanner:
             except InputError as e:
                 last = e
         raise last or InputError.of("position", "no position to plan from")
-
-    def path_to(
-        self,
-        position: tuple[float, float],
-        site: str,
-        keepout: Sequence[tuple[float, float, float]] = (),
-    ) -> np.ndarray | None:
-        """A roadmap path from ``position`` to ``site`` (None if none) that
-        keeps out of the avoided sites' discs and the ``keepout`` discs
-        (x, y, radius): :meth:`ScenarioPlanner.path_to`."""
-        return self.planner.path_to(position, site, keepout)
 
     def replan(
         self,

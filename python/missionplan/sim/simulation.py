@@ -189,7 +189,7 @@ class Simulation:
             max_decel=config.max_decel,
         )
         self.agents = Agents(static, config, self.rng, roadmap, (x, y))
-        reguide = replanner.path_to if replanner is not None else None
+        reguide = replanner.planner.path_to if replanner is not None else None
         # The keep-outs bind the robot's centre: the workspace's regions and
         # the discs of avoided sites.
         ws = static.workspace
