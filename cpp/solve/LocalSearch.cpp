@@ -432,24 +432,30 @@ bool LocalSearch::tryRunMove(std::size_t i, std::size_t len, std::size_t g, bool
     return accept(std::min(g, i), lastChanged, false, true);
 }
 
+LocalSearch::SegmentOut LocalSearch::segmentOut(std::size_t i, std::size_t len) const {
+    const std::vector<int>& p = *plan_;
+    SegmentOut s;
+    s.last = i + len - 1;
+    s.pp = i == 0 ? -1 : p[i - 1];
+    s.hasNext = s.last + 1 < p.size();
+    for (std::size_t q = i; q < s.last; ++q) {
+        s.inner += leg(p[q], p[q + 1]);
+        s.innerRev += leg(p[q + 1], p[q]);
+    }
+    s.removeGain =
+        leg(s.pp, p[i]) + s.inner + (s.hasNext ? leg(p[s.last], p[s.last + 1]) - leg(s.pp, p[s.last + 1]) : 0.0);
+    return s;
+}
+
 bool LocalSearch::orOptAt(std::size_t i) {
     const std::vector<int>& p = *plan_;
     const std::size_t L = p.size();
     for (std::size_t len = 1; len <= 3 && i + len <= L; ++len) {
-        const std::size_t last = i + len - 1;
-        const int pp = i == 0 ? -1 : p[i - 1];
-        const bool hasNext = last + 1 < L;
-        double inner = 0.0, innerRev = 0.0;
-        for (std::size_t q = i; q < last; ++q) {
-            inner += leg(p[q], p[q + 1]);
-            innerRev += leg(p[q + 1], p[q]);
-        }
-        const double removeGain =
-            leg(pp, p[i]) + inner + (hasNext ? leg(p[last], p[last + 1]) - leg(pp, p[last + 1]) : 0.0);
+        const SegmentOut out = segmentOut(i, len);
         const std::size_t R = L - len;
         for (std::size_t g = 0; g <= R; ++g)
             for (int rev = 0; rev < (len > 1 ? 2 : 1); ++rev)
-                if (tryRunMove(i, len, g, rev != 0, removeGain, inner, innerRev)) return true;
+                if (tryRunMove(i, len, g, rev != 0, out.removeGain, out.inner, out.innerRev)) return true;
     }
     return false;
 }
@@ -646,16 +652,9 @@ bool LocalSearch::orOptLarge(std::size_t i) {
     const std::vector<int>& p = *plan_;
     const std::size_t L = p.size();
     for (std::size_t len = 1; len <= 3 && i + len <= L; ++len) {
-        const std::size_t last = i + len - 1;
-        const int pp = i == 0 ? -1 : p[i - 1];
-        const bool hasNext = last + 1 < L;
-        double inner = 0.0, innerRev = 0.0;
-        for (std::size_t q = i; q < last; ++q) {
-            inner += leg(p[q], p[q + 1]);
-            innerRev += leg(p[q + 1], p[q]);
-        }
-        const double removeGain =
-            leg(pp, p[i]) + inner + (hasNext ? leg(p[last], p[last + 1]) - leg(pp, p[last + 1]) : 0.0);
+        const SegmentOut out = segmentOut(i, len);
+        const std::size_t last = out.last;
+        const double inner = out.inner, innerRev = out.innerRev, removeGain = out.removeGain;
         const int revs = len > 1 ? 2 : 1;
         const std::size_t R = L - len;
         // The ends of the plan, then the gaps next to the candidates of the

@@ -84,6 +84,17 @@ private:
     /// when cheaper and valid.
     bool tryReplace(std::size_t i, int s, double out);
     bool insertAt(std::size_t i);
+    /// The segment p[i .. i+len-1] taken out of the plan, for or-opt: its
+    /// last position, the site before it (-1: the start), whether a visit
+    /// follows, its inner legs forwards and reversed, and the cost saved by
+    /// taking it out (its legs in and out, less the leg that closes the gap).
+    struct SegmentOut {
+        std::size_t last = 0;
+        int pp = -1;
+        bool hasNext = false;
+        double inner = 0.0, innerRev = 0.0, removeGain = 0.0;
+    };
+    SegmentOut segmentOut(std::size_t i, std::size_t len) const;
     bool orOptAt(std::size_t i);
     bool twoOptAt(std::size_t i);
     bool swapAt(std::size_t i);
