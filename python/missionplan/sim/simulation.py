@@ -78,6 +78,36 @@ class _Record:
             setattr(self, name, new)
 
 
+@dataclass
+class _Run:
+    """What a run accumulates step by step (the per-step arrays are in
+    :class:`_Record`)."""
+
+    guides: list[tuple[float, list[Leg]]]
+    t: float = 0.0
+    k: int = 0
+    success: bool = False
+    interrupted: bool = False
+    verified: bool | None = None
+    stop_reason: str = "time limit reached"
+    distance: float = 0.0
+    guide_done: float = 0.0  # the guide's length in the legs done before each replan
+    min_walls: float = math.inf
+    min_agents: float = math.inf
+    intrusions: int = 0
+    intrusion_time: float = 0.0
+    states: list[str] = field(default_factory=lambda: ["driving"])
+    log: list[dict[str, Any]] = field(default_factory=list)
+    collisions: list[Collision] = field(default_factory=list)
+    in_contact: set[str] = field(default_factory=set)
+    intruding: set[int] = field(default_factory=set)
+    excluded: list[str] = field(default_factory=list)
+    replans: list[str] = field(default_factory=list)
+    recent: list[tuple[float, float]] = field(default_factory=list)  # positions, every 10 steps
+    entries: list[KeepoutEntry] = field(default_factory=list)
+    inside_now: dict[int, KeepoutEntry] = field(default_factory=dict)
+
+
 def _length(path: np.ndarray) -> float:
     p = np.asarray(path, dtype=float)
     return float(np.hypot(*np.diff(p, axis=0).T).sum()) if len(p) > 1 else 0.0
@@ -218,251 +248,268 @@ class Simulation:
         when given, is called every 100 steps as ``progress(t, max_time,
         sites_done, sites_planned)`` (a long run shows how far it is)."""
         cfg = self.config
-        robot, nav, agents, static = self.robot, self.navigator, self.agents, self.static
-        plan_cost = sum(_length(leg.path) for leg in self.legs)
-        guide_done = 0.0  # the legs completed before each replan
+        robot, nav, agents = self.robot, self.navigator, self.agents
+        max_time, n_steps = self._time_limit(max_time)
+        rec = _Record(min(n_steps + 1, 4096), n_steps + 1, len(agents), cfg.num_rays)
+        run = _Run(guides=[(0.0, list(self.legs))])
+        rec.traj[0] = (0.0, robot.x, robot.y, robot.theta, robot.v, robot.w)
+        rec.agent_pos[0] = agents.pos
+        rec.goals[0] = self.start
+        rec.headings[0] = robot.theta
+        wall0 = time.perf_counter()
+        try:
+            while True:
+                cmd = nav.command(run.t, agents.pos, agents.radius, agents.vel)
+                event = "; ".join(cmd.events)
+                if cmd.state == "done":
+                    run.stop_reason = "every site reached"
+                    run.success = True
+                    self._log_row(run.log, run.t, cmd, event, math.nan, math.nan, run.k)
+                    break
+                action, event = self._on_blocked(run, event)
+                if action == "stop":
+                    break
+                if action == "new guide":
+                    continue
+                if run.k >= n_steps:
+                    break
+                self._step(run, cmd, event, rec)
+                if progress is not None and run.k % 100 == 0:
+                    progress(
+                        run.t, max_time, len(nav.visits), len(nav.visits) + len(nav.legs) - nav.leg
+                    )
+        except KeyboardInterrupt:
+            run.interrupted = True
+            run.stop_reason = "interrupted (Ctrl-C)"
+        wall = time.perf_counter() - wall0
+        self._judge(run, max_time)
+        return self._result(run, rec, wall)
+
+    def _time_limit(self, max_time: float | None) -> tuple[float, int]:
+        """The run's time limit (the configured one, else 3 x the plan's
+        driving time + 120 s + the dwell times) and its number of steps,
+        both checked against the limits before the start."""
+        cfg = self.config
         if max_time is None:
             max_time = cfg.max_time
         if max_time is None:
+            plan_cost = sum(_length(leg.path) for leg in self.legs)
             site_dwell = self.navigator.site_dwell
             dwell = sum(max(cfg.dwell_time, site_dwell.get(leg.name, 0.0)) for leg in self.legs)
             max_time = 3 * plan_cost / cfg.max_speed + 120 + dwell
-        dt = cfg.dt
-        n_steps = math.ceil(max_time / dt - 1e-9)
+        n_steps = math.ceil(max_time / cfg.dt - 1e-9)
         if n_steps > LIMITS["steps"]:
             raise InputError.of(
                 "max_time" if cfg.max_time is not None else "dt",
-                f"{max_time:g} s at a time step of {dt:g} s is {n_steps:,} steps "
+                f"{max_time:g} s at a time step of {cfg.dt:g} s is {n_steps:,} steps "
                 f"(at most {LIMITS['steps']:,})",
             )
         # What is kept per step grows with the run (doubling), so a long
         # time limit costs memory only if the run lasts; the worst case is
         # bounded before the start.
-        per_step = 8 * (6 + 1 + 2 + 1) + 16 * len(agents) + 8 * cfg.num_rays
+        per_step = 8 * (6 + 1 + 2 + 1) + 16 * len(self.agents) + 8 * cfg.num_rays
         if (n_steps + 1) * per_step > MAX_RECORD_BYTES:
             raise InputError.of(
                 "max_time",
-                f"{n_steps:,} steps with {len(agents)} people and robots and {cfg.num_rays} rays "
-                f"would keep up to {(n_steps + 1) * per_step / 2**30:.1f} GiB of trajectory "
-                f"(at most {MAX_RECORD_BYTES / 2**30:.0f} GiB): shorten max_time or raise dt",
+                f"{n_steps:,} steps with {len(self.agents)} people and robots and "
+                f"{cfg.num_rays} rays would keep up to {(n_steps + 1) * per_step / 2**30:.1f} GiB "
+                f"of trajectory (at most {MAX_RECORD_BYTES / 2**30:.0f} GiB): shorten max_time "
+                "or raise dt",
             )
-        rec = _Record(min(n_steps + 1, 4096), n_steps + 1, len(agents), cfg.num_rays)
-        traj, headings, goals, scans, agent_pos, done_counts = rec.arrays()
-        states: list[str] = ["driving"]
-        log: list[dict[str, Any]] = []
-        guides: list[tuple[float, list[Leg]]] = [(0.0, list(self.legs))]
-        collisions: list[Collision] = []
-        in_contact: set[str] = set()
-        excluded: list[str] = []
-        replans: list[str] = []
-        recent: list[tuple[float, float]] = []
-        entries: list[KeepoutEntry] = []
-        inside_now: dict[int, KeepoutEntry] = {}
-        intruding: set[int] = set()
-        intrusions = 0
-        intrusion_time = 0.0
-        min_walls = math.inf
-        min_agents = math.inf
-        distance = 0.0
-        stop_reason = "time limit reached"
-        t = 0.0
-        k = 0
-        wall0 = time.perf_counter()
-        traj[0] = (t, robot.x, robot.y, robot.theta, robot.v, robot.w)
-        agent_pos[0] = agents.pos
-        goals[0] = self.start
-        headings[0] = robot.theta
-        success = False
-        interrupted = False
-        try:
-            while True:
-                cmd = nav.command(t, agents.pos, agents.radius, agents.vel)
-                event = "; ".join(cmd.events)
-                if cmd.state == "done":
-                    stop_reason = "every site reached"
-                    success = True
-                    self._log_row(log, t, cmd, event, math.nan, math.nan, k)
-                    break
-                site = nav.blocked_site
-                stall = site is None and nav.stall_exhausted
-                if stall:
-                    site = nav.target.name if nav.target is not None else None
-                if site is not None:
-                    nav.stall_exhausted = False
-                    if self.replanner is None or not cfg.replan:
-                        if stall:
-                            nav.recovery.restart()
-                        else:
-                            stop_reason = (
-                                f"{site} stayed blocked for {cfg.block_timeout:g} s "
-                                "and replanning is off"
-                            )
-                            break
-                    else:
-                        positions = [(robot.x, robot.y)] + recent[::-1]
-                        done = [n for n, _ in nav.visits]
-                        outcome = self.replanner.replan(t, positions, done, excluded + [site], site)
-                        why = "stuck on the way" if stall else "blocked"
-                        replans.append(outcome.describe().replace(" blocked;", f" {why};", 1))
-                        event = (event + "; " if event else "") + f"replan ({site} {why})"
-                        if outcome.legs is None:
-                            if not stall and nav.site_unavailable:
-                                stop_reason = f"replanning impossible: {outcome.reason}"
-                                break
-                            # People in the way (on the site or the passage),
-                            # and the site cannot be given up: wait for them
-                            # and keep trying the recoveries (the time limit
-                            # decides).
-                            if stall:
-                                nav.recovery.restart()
-                            else:
-                                nav.blocked_site = None
-                                nav.blocked_since = t
-                        else:
-                            excluded.append(site)
-                            guide_done += sum(_length(leg.path) for leg in nav.legs[: nav.leg])
-                            nav.set_legs(outcome.legs)
-                            guides.append((t, list(outcome.legs)))
-                            continue
-                if k >= n_steps:
-                    break
-                distance += robot.step(cmd.v, cmd.w, dt)
-                rv = np.array([robot.v * math.cos(robot.theta), robot.v * math.sin(robot.theta)])
-                agents.step(t, dt, (robot.x, robot.y), robot.radius, tuple(rv))
-                t = (k + 1) * dt
-                k += 1
-                # Contacts and clearances after the move.
-                cw = static.clearance(robot.x, robot.y) - robot.radius
-                min_walls = min(min_walls, cw)
-                touching: dict[str, tuple[float, float]] = {}
-                if cw < -1e-6:
-                    touching["wall"] = (abs(robot.v), 0.0)
-                ca = math.inf
-                if len(agents):
-                    rel = agents.pos - (robot.x, robot.y)
-                    dist = np.hypot(rel[:, 0], rel[:, 1])
-                    gaps = dist - agents.radius - robot.radius
-                    ca = float(gaps.min())
-                    # Bodies are solid: touching (within 1 mm) is a contact.
-                    for i in np.flatnonzero(gaps < 1e-3):
-                        u = rel[i] / max(dist[i], 1e-9)  # robot -> agent
-                        closing = (float(rv @ u), float(-(agents.intent_vel[i] @ u)))
-                        touching[agents.label[int(i)]] = closing
-                    close = set(
-                        np.flatnonzero(
-                            (gaps < cfg.personal_space) & (agents.kind == "person")
-                        ).tolist()
-                    )
-                    intrusions += len(close - intruding)
-                    if close:
-                        intrusion_time += dt
-                    intruding = close
-                min_agents = min(min_agents, ca)
-                for other in sorted(set(touching) - in_contact):
-                    collisions.append(
-                        Collision(t, other, robot.x, robot.y, robot.v, *touching[other])
-                    )
-                    event = (event + "; " if event else "") + f"collision with {other}"
-                in_contact = set(touching)
-                event = self._keepouts(t, dt, entries, inside_now, event)
-                if k >= len(traj):
-                    rec.grow()
-                    traj, headings, goals, scans, agent_pos, done_counts = rec.arrays()
-                traj[k] = (t, robot.x, robot.y, robot.theta, robot.v, robot.w)
-                headings[k] = cmd.heading
-                goals[k] = cmd.goal
-                states.append(cmd.state)
-                done_counts[k] = len(nav.visits)
-                if cmd.scan is not None and len(cmd.scan.angles) == cfg.num_rays:
-                    scans[k, :, 0] = cmd.scan.angles
-                    scans[k, :, 1] = cmd.scan.ranges
-                agent_pos[k] = agents.pos
-                if k % 10 == 0 and static.workspace.is_valid(robot.x, robot.y):
-                    recent.append((robot.x, robot.y))
-                    del recent[:-20]
-                if k % cfg.record_every == 0 or event:
-                    depth = max((e.depth for e in inside_now.values()), default=0.0)
-                    self._log_row(log, t, cmd, event, cw, ca, k, len(intruding), depth)
-                if progress is not None and k % 100 == 0:
-                    progress(
-                        t, max_time, len(nav.visits), len(nav.visits) + len(nav.legs) - nav.leg
-                    )
-        except KeyboardInterrupt:
-            interrupted = True
-            stop_reason = "interrupted (Ctrl-C)"
-        wall = time.perf_counter() - wall0
-        guide_length = guide_done + sum(_length(leg.path) for leg in nav.legs)
-        visits = list(nav.visits)
-        verified = None
+        return max_time, n_steps
+
+    def _on_blocked(self, run: _Run, event: str) -> tuple[str | None, str]:
+        """A site blocked for ``block_timeout``, or every recovery tried
+        without progress: plan the rest without the site. Returns
+        ("new guide", event) when the robot has new legs, ("stop", event)
+        when the run ends here, (None, event) to drive on."""
+        cfg, nav, robot = self.config, self.navigator, self.robot
+        site = nav.blocked_site
+        stall = site is None and nav.stall_exhausted
+        if stall:
+            site = nav.target.name if nav.target is not None else None
+        if site is None:
+            return None, event
+        nav.stall_exhausted = False
+        if self.replanner is None or not cfg.replan:
+            if not stall:
+                run.stop_reason = (
+                    f"{site} stayed blocked for {cfg.block_timeout:g} s and replanning is off"
+                )
+                return "stop", event
+            nav.recovery.restart()
+            return None, event
+        positions = [(robot.x, robot.y)] + run.recent[::-1]
+        done = [n for n, _ in nav.visits]
+        outcome = self.replanner.replan(run.t, positions, done, run.excluded + [site], site)
+        why = "stuck on the way" if stall else "blocked"
+        run.replans.append(outcome.describe().replace(" blocked;", f" {why};", 1))
+        event = (event + "; " if event else "") + f"replan ({site} {why})"
+        if outcome.legs is not None:
+            run.excluded.append(site)
+            run.guide_done += sum(_length(leg.path) for leg in nav.legs[: nav.leg])
+            nav.set_legs(outcome.legs)
+            run.guides.append((run.t, list(outcome.legs)))
+            return "new guide", event
+        if not stall and nav.site_unavailable:
+            run.stop_reason = f"replanning impossible: {outcome.reason}"
+            return "stop", event
+        # People in the way (on the site or the passage), and the site
+        # cannot be given up: wait for them and keep trying the recoveries
+        # (the time limit decides).
+        if stall:
+            nav.recovery.restart()
+        else:
+            nav.blocked_site = None
+            nav.blocked_since = run.t
+        return None, event
+
+    def _step(self, run: _Run, cmd: Any, event: str, rec: _Record) -> None:
+        """One time step: the robot and everyone move, then the contacts,
+        clearances, intrusions and keep-outs are measured and recorded."""
+        cfg, robot, agents = self.config, self.robot, self.agents
+        run.distance += robot.step(cmd.v, cmd.w, cfg.dt)
+        rv = np.array([robot.v * math.cos(robot.theta), robot.v * math.sin(robot.theta)])
+        agents.step(run.t, cfg.dt, (robot.x, robot.y), robot.radius, tuple(rv))
+        run.k += 1
+        run.t = run.k * cfg.dt
+        cw, ca, event = self._contacts(run, rv, event)
+        event = self._keepouts(run.t, cfg.dt, run.entries, run.inside_now, event)
+        self._record(run, cmd, rec)
+        if run.k % cfg.record_every == 0 or event:
+            depth = max((e.depth for e in run.inside_now.values()), default=0.0)
+            self._log_row(run.log, run.t, cmd, event, cw, ca, run.k, len(run.intruding), depth)
+
+    def _contacts(self, run: _Run, rv: np.ndarray, event: str) -> tuple[float, float, str]:
+        """After a move: the robot's clearance to the walls (cw) and to
+        people and robots (ca), the new collisions (bodies are solid:
+        touching within 1 mm is a contact) and personal-space intrusions."""
+        cfg, robot, agents = self.config, self.robot, self.agents
+        cw = self.static.clearance(robot.x, robot.y) - robot.radius
+        run.min_walls = min(run.min_walls, cw)
+        touching: dict[str, tuple[float, float]] = {}
+        if cw < -1e-6:
+            touching["wall"] = (abs(robot.v), 0.0)
+        ca = math.inf
+        if len(agents):
+            rel = agents.pos - (robot.x, robot.y)
+            dist = np.hypot(rel[:, 0], rel[:, 1])
+            gaps = dist - agents.radius - robot.radius
+            ca = float(gaps.min())
+            for i in np.flatnonzero(gaps < 1e-3):
+                u = rel[i] / max(dist[i], 1e-9)  # robot -> agent
+                closing = (float(rv @ u), float(-(agents.intent_vel[i] @ u)))
+                touching[agents.label[int(i)]] = closing
+            close = set(
+                np.flatnonzero((gaps < cfg.personal_space) & (agents.kind == "person")).tolist()
+            )
+            run.intrusions += len(close - run.intruding)
+            if close:
+                run.intrusion_time += cfg.dt
+            run.intruding = close
+        run.min_agents = min(run.min_agents, ca)
+        for other in sorted(set(touching) - run.in_contact):
+            run.collisions.append(
+                Collision(run.t, other, robot.x, robot.y, robot.v, *touching[other])
+            )
+            event = (event + "; " if event else "") + f"collision with {other}"
+        run.in_contact = set(touching)
+        return cw, ca, event
+
+    def _record(self, run: _Run, cmd: Any, rec: _Record) -> None:
+        """The step's row of the per-step arrays (grown when full)."""
+        robot, k = self.robot, run.k
+        if k >= len(rec.traj):
+            rec.grow()
+        rec.traj[k] = (run.t, robot.x, robot.y, robot.theta, robot.v, robot.w)
+        rec.headings[k] = cmd.heading
+        rec.goals[k] = cmd.goal
+        run.states.append(cmd.state)
+        rec.done_counts[k] = len(self.navigator.visits)
+        if cmd.scan is not None and len(cmd.scan.angles) == self.config.num_rays:
+            rec.scans[k, :, 0] = cmd.scan.angles
+            rec.scans[k, :, 1] = cmd.scan.ranges
+        rec.agent_pos[k] = self.agents.pos
+        if k % 10 == 0 and self.static.workspace.is_valid(robot.x, robot.y):
+            run.recent.append((robot.x, robot.y))
+            del run.recent[:-20]
+
+    def _judge(self, run: _Run, max_time: float) -> None:
+        """The run's outcome: the visits checked against the original
+        mission, the reason a run that timed out stopped, and a keep-out
+        entered fails the run."""
+        nav = self.navigator
         if self.problem is not None:
-            verified = bool(verify(self.problem, [n for n, _ in visits]).valid)
-            if success and not verified:
-                stop_reason = "every site reached, but the visits do not satisfy the mission"
-            success = success and verified
-        if not success and not interrupted and stop_reason == "time limit reached":
+            run.verified = bool(verify(self.problem, [n for n, _ in nav.visits]).valid)
+            if run.success and not run.verified:
+                run.stop_reason = "every site reached, but the visits do not satisfy the mission"
+            run.success = run.success and run.verified
+        if not run.success and not run.interrupted and run.stop_reason == "time limit reached":
             target = nav.target.name if nav.target is not None else "-"
             stuck = nav.recovery.events and not nav.recovery.events[-1].succeeded
-            stop_reason = f"time limit {max_time:.0f} s reached on the way to {target}" + (
+            run.stop_reason = f"time limit {max_time:.0f} s reached on the way to {target}" + (
                 " (stuck: the recoveries did not get the robot going)" if stuck else ""
             )
-        if entries:
-            e = max(entries, key=lambda e: e.depth)
-            if success:
-                stop_reason = (
+        if run.entries:
+            e = max(run.entries, key=lambda e: e.depth)
+            if run.success:
+                run.stop_reason = (
                     f"keep-out entered: {e.region} at t={e.time:.1f} s, ({e.x:.2f}, {e.y:.2f}), "
                     f"{e.depth:.3f} m deep"
                 )
-            success = False
+            run.success = False
+
+    def _result(self, run: _Run, rec: _Record, wall: float) -> SimResult:
+        cfg, nav, agents, k = self.config, self.navigator, self.agents, run.k
         metrics = Metrics(
-            success=success,
-            stop_reason=stop_reason,
-            time=t,
+            success=run.success,
+            stop_reason=run.stop_reason,
+            time=run.t,
             wall_time=wall,
             steps=k,
-            distance=distance,
+            distance=run.distance,
             plan=[leg.name for leg in self.legs],
-            plan_cost=plan_cost,
-            guide_length=guide_length,
-            visits=visits,
-            verified=verified,
-            collisions=collisions,
-            min_clearance_walls=min_walls,
-            min_clearance_agents=min_agents,
-            replans=replans,
+            plan_cost=sum(_length(leg.path) for leg in self.legs),
+            guide_length=run.guide_done + sum(_length(leg.path) for leg in nav.legs),
+            visits=list(nav.visits),
+            verified=run.verified,
+            collisions=run.collisions,
+            min_clearance_walls=run.min_walls,
+            min_clearance_agents=run.min_agents,
+            replans=run.replans,
             people=cfg.people,
             robots=cfg.robots,
             seed=cfg.seed,
             people_model=cfg.people_model,
-            intrusions=intrusions,
-            intrusion_time=intrusion_time,
+            intrusions=run.intrusions,
+            intrusion_time=run.intrusion_time,
             personal_space=cfg.personal_space,
             stalls=nav.recovery.stalls,
             recoveries=[dataclasses.asdict(e) for e in nav.recovery.events],
-            keepout_entries=entries,
+            keepout_entries=run.entries,
         )
-        result = SimResult(
+        return SimResult(
             metrics,
-            traj[: k + 1],
-            agent_pos[: k + 1],
+            rec.traj[: k + 1],
+            rec.agent_pos[: k + 1],
             list(agents.label),
             agents.radius.copy(),
-            log,
-            guides,
-            static,
+            run.log,
+            run.guides,
+            self.static,
             cfg,
             self.start,
             self.scenario,
-            headings[: k + 1],
-            goals[: k + 1],
+            rec.headings[: k + 1],
+            rec.goals[: k + 1],
             self.radius,
-            scans[: k + 1],
-            states[: k + 1],
-            done_counts[: k + 1],
+            rec.scans[: k + 1],
+            run.states[: k + 1],
+            rec.done_counts[: k + 1],
             self.keepout_discs,
             self.keepout_rects,
             list(agents.kind),
         )
-        return result
 
     def _keepouts(
         self,
