@@ -131,9 +131,8 @@ py::dict statsDict(const RoadmapStats& s) {
     return d;
 }
 
-}  // namespace
-
-void bindGeometry(py::module_& m) {
+// The Workspace class: map bounds, obstacles, keep-outs and the robot disc.
+void bindWorkspace(py::module_& m) {
     py::class_<Workspace>(m, "Workspace",
                           "The robot's 2-D world: map bounds, a disc robot, static obstacles (FCL) and keep-out "
                           "regions. Grid cell (i, j) covers x in [ox + j*res, ox + (j+1)*res), y in [oy + i*res, "
@@ -255,7 +254,9 @@ void bindGeometry(py::module_& m) {
         .def_property_readonly("robot_radius", &Workspace::robotRadius)
         .def_property_readonly("num_obstacle_shapes", &Workspace::numObstacleShapes)
         .def_property_readonly("obstacle_boxes", [](const Workspace& ws) { return rectArray(ws.obstacleBoxes()); });
+}
 
+void bindRoadmapParams(py::module_& m) {
     py::class_<RoadmapParams>(m, "RoadmapParams", "Settings of the roadmap build (OMPL PRM, mixture sampler).")
         .def(py::init([](int milestones, int kNeighbors, bool star, double uniformWeight, double bridgeWeight,
                          double gaussianWeight, double obstacleWeight, double samplerStddev, int samplerAttempts,
@@ -308,7 +309,10 @@ void bindGeometry(py::module_& m) {
                           p.expansionStep, p.bridgeAttempts, p.seed);
             return std::string(buf);
         });
+}
 
+// The Roadmap class and what builds, connects and checks one.
+void bindRoadmap(py::module_& m) {
     py::class_<Roadmap>(m, "Roadmap", "A roadmap as plain data: vertices (N, 2), edges (M, 2) and their lengths.")
         .def(py::init([](const py::handle& vertices,
                          const py::array_t<long long, py::array::c_style | py::array::forcecast>& edges,
@@ -444,7 +448,10 @@ void bindGeometry(py::module_& m) {
         "'' when every vertex is valid in the workspace, every edge length is the distance between its ends "
         "and the sampled edges (edge_samples of them spread over the list; 0 = all) are collision-free, "
         "and each required point is a vertex; else the first reason the roadmap does not fit.");
+}
 
+// compute_costs and its result.
+void bindCosts(py::module_& m) {
     py::class_<CostMatrixResult>(m, "CostMatrixResult",
                                  "Travel costs and leg paths: start_costs (n), costs (n, n), start_paths[i] (S -> i) "
                                  "and paths[i][j] (i -> j) as (P, 2) arrays.")
@@ -519,6 +526,15 @@ void bindGeometry(py::module_& m) {
         "(x, y, radius) discs every path stays out of (never lifted). Raises InputError naming "
         "the site: off the map, in an obstacle or keep-out region, or 'R2 is unreachable from the start'. "
         "threads=0 uses one per hardware thread (at most 8); the result does not depend on it.");
+}
+
+}  // namespace
+
+void bindGeometry(py::module_& m) {
+    bindWorkspace(m);
+    bindRoadmapParams(m);
+    bindRoadmap(m);
+    bindCosts(m);
 }
 
 }  // namespace missionplan::bindings

@@ -161,79 +161,50 @@ void parallelFor(std::size_t count, int threads, Fn fn) {
     for (std::thread& t : pool) t.join();
 }
 
-}  // namespace
-
-CostMatrixBuilder::CostMatrixBuilder(const Workspace& workspace, const Roadmap& roadmap, CostOptions options)
-    : workspace_(workspace), roadmap_(roadmap), options_(std::move(options)) {
-    if (options_.kAttach < 1) throw InputError("k_attach", "must be at least 1");
-    if (!(options_.avoidRadius >= 0.0) || !std::isfinite(options_.avoidRadius))
-        throw InputError("avoid_radius", "must be finite and >= 0");
-    for (const Disc& d : options_.keepoutDiscs)
-        if (!std::isfinite(d.center.x) || !std::isfinite(d.center.y) || !(d.radius >= 0.0) || !std::isfinite(d.radius))
-            throw InputError("keepout_discs", "expected finite (x, y, radius) with radius >= 0");
-    if (options_.threads < 0) throw InputError("threads", "must be >= 0");
-    if (options_.threads == 0)
-        options_.threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
-}
-
-CostMatrixResult CostMatrixBuilder::compute(Point2 start, const std::vector<NamedPoint>& sites) const {
-    const auto t0 = std::chrono::steady_clock::now();
-    const Workspace& ws = workspace_;
-    const int n = static_cast<int>(sites.size());
-    const auto un = static_cast<std::size_t>(n);
-
-    CostMatrixResult res;
+/// The sites' names in res.names and the avoided ones in res.avoided;
+/// a name given twice or an unknown avoided site is an InputError.
+void nameSites(const std::vector<NamedPoint>& sites, const std::vector<std::string>& avoid, CostMatrixResult& res) {
     std::unordered_map<std::string, int> index;
-    for (int i = 0; i < n; ++i) {
-        res.names.push_back(sites[static_cast<std::size_t>(i)].name);
-        if (!index.emplace(sites[static_cast<std::size_t>(i)].name, i).second)
-            throw InputError(sites[static_cast<std::size_t>(i)].name,
-                             "site " + sites[static_cast<std::size_t>(i)].name + " is given twice");
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+        res.names.push_back(sites[i].name);
+        if (!index.emplace(sites[i].name, static_cast<int>(i)).second)
+            throw InputError(sites[i].name, "site " + sites[i].name + " is given twice");
     }
-    res.avoided.assign(un, false);
-    for (const std::string& a : options_.avoid) {
+    res.avoided.assign(sites.size(), false);
+    for (const std::string& a : avoid) {
         auto it = index.find(a);
         if (it == index.end()) throw InputError("avoid", "unknown site '" + a + "'" + didYouMean(a, res.names));
         res.avoided[static_cast<std::size_t>(it->second)] = true;
     }
+}
 
-    // Points: terminal 0 is the start, 1 + i is site i.
-    std::vector<Point2> pts{start};
-    for (const NamedPoint& s : sites) pts.push_back(s.point);
-    ws.requireValid("start", "the start", start);
-    for (const NamedPoint& s : sites) ws.requireValid(s.name, "site " + s.name, s.point);
-
-    std::vector<Disc> discs;
-    std::vector<int> own(un + 1, kNoDisc);  // the disc a search from each terminal lifts
-    for (int i = 0; i < n; ++i)
-        if (res.avoided[static_cast<std::size_t>(i)]) {
-            own[static_cast<std::size_t>(i) + 1] = static_cast<int>(discs.size());
-            discs.push_back({pts[static_cast<std::size_t>(i) + 1], options_.avoidRadius});
-        }
-    discs.insert(discs.end(), options_.keepoutDiscs.begin(), options_.keepoutDiscs.end());
-    for (std::size_t t = 0; t <= un; ++t) {
-        if (t > 0 && res.avoided[t - 1]) continue;
+/// Terminal t (0 the start, 1 + i site i) that is not avoided must not lie
+/// in a keep-out region or within the keep-out radius of an avoided site.
+void requireOutsideKeepouts(const Workspace& ws, const std::vector<Point2>& pts, const std::vector<NamedPoint>& sites,
+                            const std::vector<bool>& avoided, double avoidRadius) {
+    for (std::size_t t = 0; t < pts.size(); ++t) {
+        if (t > 0 && avoided[t - 1]) continue;
         const std::string what = t == 0 ? "the start" : "site " + sites[t - 1].name;
         const std::string name = t == 0 ? "start" : sites[t - 1].name;
         const std::string where = what + " at (" + fmt(pts[t].x) + ", " + fmt(pts[t].y) + ")";
         if (ws.keepout().contains(pts[t])) throw InputError(name, where + " is inside a keep-out region");
-        for (int i = 0; i < n; ++i)
-            if (res.avoided[static_cast<std::size_t>(i)] &&
-                distance(pts[t], pts[static_cast<std::size_t>(i) + 1]) < options_.avoidRadius)
-                throw InputError(name, where + " is within the keep-out radius (" + fmt(options_.avoidRadius) +
-                                           ") of the avoided site " + sites[static_cast<std::size_t>(i)].name);
+        for (std::size_t i = 0; i < sites.size(); ++i)
+            if (avoided[i] && distance(pts[t], pts[i + 1]) < avoidRadius)
+                throw InputError(name, where + " is within the keep-out radius (" + fmt(avoidRadius) +
+                                           ") of the avoided site " + sites[i].name);
     }
+}
 
-    // The graph: roadmap edges, then each terminal's attachment edges.
-    const std::vector<Point2>& verts = roadmap_.vertices();
+/// Each terminal's attachment edges (nodes N + t): straight, collision-free
+/// edges to its nearest roadmap vertices until k of them are usable by the
+/// terminal's own search (looking past the shortlist of the nearest
+/// max(4k, 50) only until a first usable one).
+void attachTerminals(SearchGraph& graph, const Workspace& ws, const std::vector<Point2>& verts,
+                     const std::vector<Point2>& pts, const std::vector<int>& own, int k) {
     const int N = static_cast<int>(verts.size());
-    SearchGraph graph(ws, discs);
-    for (const RoadmapEdge& e : roadmap_.edges())
-        graph.addEdge(e.a, e.b, verts[static_cast<std::size_t>(e.a)], verts[static_cast<std::size_t>(e.b)]);
-    const int k = options_.kAttach;
     const std::size_t shortlist = std::min<std::size_t>(verts.size(), static_cast<std::size_t>(std::max(4 * k, 50)));
     std::vector<int> order(verts.size());
-    for (std::size_t t = 0; t <= un; ++t) {
+    for (std::size_t t = 0; t < pts.size(); ++t) {
         const Point2 p = pts[t];
         std::iota(order.begin(), order.end(), 0);
         auto closer = [&](int a, int b) {
@@ -256,23 +227,94 @@ CostMatrixResult CostMatrixBuilder::compute(Point2 start, const std::vector<Name
             if (graph.usable(e, own[t])) ++usable;
         }
     }
+}
+
+/// Every site that is not avoided is reachable from the start (node N;
+/// `fromStart` its search); else an InputError naming the first that is not,
+/// and whether the keep-outs are the cause (`keepouts`: there are some).
+void requireReachable(const SearchGraph& graph, std::size_t N, const SearchGraph::Tree& fromStart,
+                      const std::vector<NamedPoint>& sites, const std::vector<bool>& avoided, bool keepouts) {
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+        if (avoided[i] || std::isfinite(fromStart.dist[N + 1 + i])) continue;
+        const std::string& name = sites[i].name;
+        const bool keepoutIsCause =
+            keepouts && std::isfinite(graph.dijkstra(static_cast<int>(N), kIgnoreKeepout).dist[N + 1 + i]);
+        throw InputError(name, name + " is unreachable from the start" +
+                                   std::string(keepoutIsCause ? " without entering a keep-out region" : ""));
+    }
+}
+
+/// The matrices from the legs computed once each (S -> i, and i -> j for
+/// i < j): j -> i is the reverse of i -> j, i -> i costs 0.
+void fillSymmetric(CostMatrixResult& res, const std::vector<Point2>& pts, const std::vector<char>& ok) {
+    const std::size_t un = res.names.size();
+    res.reachable.assign(un * un, false);
+    for (std::size_t i = 0; i < un; ++i) {
+        res.costs[i * un + i] = 0.0;
+        res.paths[i * un + i] = Path({pts[i + 1]});
+        res.reachable[i * un + i] = true;
+        for (std::size_t j = i + 1; j < un; ++j) {
+            res.costs[j * un + i] = res.costs[i * un + j];
+            res.paths[j * un + i] = res.paths[i * un + j].reversed();
+            res.reachable[i * un + j] = res.reachable[j * un + i] = ok[i * un + j] != 0;
+        }
+    }
+}
+
+}  // namespace
+
+CostMatrixBuilder::CostMatrixBuilder(const Workspace& workspace, const Roadmap& roadmap, CostOptions options)
+    : workspace_(workspace), roadmap_(roadmap), options_(std::move(options)) {
+    if (options_.kAttach < 1) throw InputError("k_attach", "must be at least 1");
+    if (!(options_.avoidRadius >= 0.0) || !std::isfinite(options_.avoidRadius))
+        throw InputError("avoid_radius", "must be finite and >= 0");
+    for (const Disc& d : options_.keepoutDiscs)
+        if (!std::isfinite(d.center.x) || !std::isfinite(d.center.y) || !(d.radius >= 0.0) || !std::isfinite(d.radius))
+            throw InputError("keepout_discs", "expected finite (x, y, radius) with radius >= 0");
+    if (options_.threads < 0) throw InputError("threads", "must be >= 0");
+    if (options_.threads == 0)
+        options_.threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+}
+
+CostMatrixResult CostMatrixBuilder::compute(Point2 start, const std::vector<NamedPoint>& sites) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Workspace& ws = workspace_;
+    const int n = static_cast<int>(sites.size());
+    const auto un = static_cast<std::size_t>(n);
+
+    CostMatrixResult res;
+    nameSites(sites, options_.avoid, res);
+
+    // Points: terminal 0 is the start, 1 + i is site i.
+    std::vector<Point2> pts{start};
+    for (const NamedPoint& s : sites) pts.push_back(s.point);
+    ws.requireValid("start", "the start", start);
+    for (const NamedPoint& s : sites) ws.requireValid(s.name, "site " + s.name, s.point);
+
+    std::vector<Disc> discs;
+    std::vector<int> own(un + 1, kNoDisc);  // the disc a search from each terminal lifts
+    for (std::size_t i = 0; i < un; ++i)
+        if (res.avoided[i]) {
+            own[i + 1] = static_cast<int>(discs.size());
+            discs.push_back({pts[i + 1], options_.avoidRadius});
+        }
+    discs.insert(discs.end(), options_.keepoutDiscs.begin(), options_.keepoutDiscs.end());
+    requireOutsideKeepouts(ws, pts, sites, res.avoided, options_.avoidRadius);
+
+    // The graph: roadmap edges, then each terminal's attachment edges.
+    const std::vector<Point2>& verts = roadmap_.vertices();
+    const int N = static_cast<int>(verts.size());
+    SearchGraph graph(ws, discs);
+    for (const RoadmapEdge& e : roadmap_.edges())
+        graph.addEdge(e.a, e.b, verts[static_cast<std::size_t>(e.a)], verts[static_cast<std::size_t>(e.b)]);
+    attachTerminals(graph, ws, verts, pts, own, options_.kAttach);
     graph.finish(N + n + 1);
 
     std::vector<SearchGraph::Tree> trees(un + 1);
     parallelFor(un + 1, options_.threads,
                 [&](std::size_t t) { trees[t] = graph.dijkstra(N + static_cast<int>(t), own[t]); });
 
-    // Every site that is not avoided must be reachable from the start.
-    for (int i = 0; i < n; ++i) {
-        if (res.avoided[static_cast<std::size_t>(i)]) continue;
-        if (std::isfinite(trees[0].dist[static_cast<std::size_t>(N + 1 + i)])) continue;
-        const std::string& name = sites[static_cast<std::size_t>(i)].name;
-        const bool keepoutIsCause =
-            (!ws.keepout().empty() || !discs.empty()) &&
-            std::isfinite(graph.dijkstra(N, kIgnoreKeepout).dist[static_cast<std::size_t>(N + 1 + i)]);
-        throw InputError(name, name + " is unreachable from the start" +
-                                   std::string(keepoutIsCause ? " without entering a keep-out region" : ""));
-    }
+    requireReachable(graph, verts.size(), trees[0], sites, res.avoided, !ws.keepout().empty() || !discs.empty());
 
     // A leg a -> b (terminals) taken from the search of terminal `from` (a or b).
     auto leg = [&](std::size_t a, std::size_t b, std::size_t from, double& cost, Path& path) {
@@ -320,17 +362,7 @@ CostMatrixResult CostMatrixBuilder::compute(Point2 start, const std::vector<Name
         ok[i * un + j] = leg(a, b, from, res.costs[i * un + j], res.paths[i * un + j]);
     });
     res.startReachable.assign(startOk.begin(), startOk.end());
-    res.reachable.assign(un * un, false);
-    for (std::size_t i = 0; i < un; ++i) {
-        res.costs[i * un + i] = 0.0;
-        res.paths[i * un + i] = Path({pts[i + 1]});
-        res.reachable[i * un + i] = true;
-        for (std::size_t j = i + 1; j < un; ++j) {
-            res.costs[j * un + i] = res.costs[i * un + j];
-            res.paths[j * un + i] = res.paths[i * un + j].reversed();
-            res.reachable[i * un + j] = res.reachable[j * un + i] = ok[i * un + j] != 0;
-        }
-    }
+    fillSymmetric(res, pts, ok);
     res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;
 }

@@ -149,6 +149,132 @@ RoadmapBuilder::RoadmapBuilder(const Workspace& workspace, RoadmapParams params)
     params_.validate();
 }
 
+namespace {
+
+/// The OMPL space of the robot's centre (the map's bounds less its radius),
+/// checked against the workspace, sampled by the mixture sampler.
+ob::SpaceInformationPtr makeSpaceInformation(const Workspace& ws, const RoadmapParams& params) {
+    const double r = ws.robotRadius();
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, ws.bounds().xmin + r);
+    bounds.setHigh(0, ws.bounds().xmax - r);
+    bounds.setLow(1, ws.bounds().ymin + r);
+    bounds.setHigh(1, ws.bounds().ymax - r);
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<WorkspaceValidityChecker>(si, ws));
+    si->setMotionValidator(std::make_shared<WorkspaceMotionValidator>(si, ws));
+    si->setValidStateSamplerAllocator([params, r](const ob::SpaceInformation* s) -> ob::ValidStateSamplerPtr {
+        return std::make_shared<MixtureValidStateSampler>(s, params, 3.0 * r);
+    });
+    si->setup();
+    return si;
+}
+
+/// A PRM (or PRM*) set up to grow a roadmap; PRM::setup() wants a problem
+/// definition even when we only build a roadmap, so `start` is both ends.
+std::shared_ptr<BridgingPrm> makePrm(const ob::SpaceInformationPtr& si, const RoadmapParams& params, Point2 start) {
+    auto prm = std::make_shared<BridgingPrm>(si, params.star);
+    if (!params.star) prm->setMaxNearestNeighbors(static_cast<unsigned>(params.kNeighbors));
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> startState(si->getStateSpace());
+    startState[0] = start.x;
+    startState[1] = start.y;
+    pdef->setStartAndGoalStates(startState, startState);
+    prm->setProblemDefinition(pdef);
+    prm->setup();
+    return prm;
+}
+
+/// Count-based termination: stop at the milestone count, or after a bounded
+/// number of checks when the free space is (nearly) empty.
+ob::PlannerTerminationCondition untilMilestones(const BridgingPrm& prm, unsigned long target, unsigned long maxChecks) {
+    auto checks = std::make_shared<unsigned long>(0);
+    return ob::PlannerTerminationCondition(
+        [&prm, target, maxChecks, checks] { return prm.milestoneCount() >= target || ++*checks > maxChecks; });
+}
+
+/// Connects the required points (req[0] the start) to the start's
+/// component: bridges first, then expansion rounds (OMPL's expansion, random
+/// bounce walks from poorly connected vertices, then milestones from a
+/// narrow-passage sampler, bridge test falling back to Gaussian, half the
+/// step each) until every point is connected or expansionMilestones are spent;
+/// `left` the indices in req still unconnected.
+void connectRequired(BridgingPrm& prm, const ob::SpaceInformation& si, const Workspace& ws, const RoadmapParams& params,
+                     const std::vector<Vertex>& req, RoadmapStats& stats, std::vector<std::size_t>& left) {
+    auto unconnected = [&] {
+        std::vector<std::size_t> out;
+        const Vertex s = prm.component(req[0]);
+        for (std::size_t i = 1; i < req.size(); ++i)
+            if (prm.component(req[i]) != s) out.push_back(i);
+        return out;
+    };
+    auto components = [&] {
+        std::vector<Vertex> comp(prm.milestoneCount());
+        for (Vertex v = 0; v < comp.size(); ++v) comp[v] = prm.component(v);
+        return comp;
+    };
+    // Bridges each unconnected point's component: to the start's component
+    // first, else to any other component.
+    auto bridgeAll = [&] {
+        std::set<Vertex> tried;
+        for (std::size_t i : unconnected()) {
+            std::vector<Vertex> comp = components();
+            const Vertex c = comp[req[i]], s = comp[req[0]];
+            if (c == s || !tried.insert(c).second) continue;
+            if (bridge(
+                    prm, ws, comp, c, [s](Vertex x) { return x == s; }, params.bridgeAttempts) ||
+                bridge(
+                    prm, ws, comp, c, [c](Vertex x) { return x != c; }, params.bridgeAttempts))
+                ++stats.bridgeEdges;
+        }
+    };
+
+    RoadmapParams narrow = params;
+    narrow.uniformWeight = narrow.obstacleWeight = 0.0;
+    narrow.bridgeWeight = 0.8;
+    narrow.gaussianWeight = 0.2;
+    narrow.samplerAttempts = 5 * params.samplerAttempts;
+    const double r = ws.robotRadius();
+    int spent = 0;
+    while (!unconnected().empty()) {
+        bridgeAll();
+        if (unconnected().empty() || spent >= params.expansionMilestones) break;
+        ++stats.expansionRounds;
+        const int step = std::min(params.expansionStep, params.expansionMilestones - spent);
+        const auto expandStep = static_cast<unsigned long>((step + 1) / 2);
+        const auto growStep = static_cast<unsigned long>(step / 2);
+        unsigned long before = prm.milestoneCount();
+        prm.expandRoadmap(untilMilestones(prm, before + expandStep, 20 * expandStep + 100));
+        if (growStep > 0) {
+            if (stats.expansionRounds == 1)
+                prm.setSampler(std::make_shared<MixtureValidStateSampler>(&si, narrow, 3.0 * r));
+            const unsigned long mid = prm.milestoneCount();
+            prm.growRoadmap(untilMilestones(prm, mid + growStep, 20 * growStep + 100));
+        }
+        // A round that adds nothing still costs its share, so the loop ends.
+        spent += std::max(static_cast<int>(prm.milestoneCount() - before), step);
+    }
+    left = unconnected();
+}
+
+/// The PRM's graph as plain data, edge lengths the distances between ends.
+Roadmap toRoadmap(const BridgingPrm& prm, RoadmapStats stats) {
+    const og::PRM::Graph& g = prm.getRoadmap();
+    std::vector<Point2> vertices(boost::num_vertices(g));
+    for (Vertex v = 0; v < vertices.size(); ++v) vertices[v] = prm.point(v);
+    std::vector<RoadmapEdge> edges;
+    edges.reserve(boost::num_edges(g));
+    for (auto [it, end] = boost::edges(g); it != end; ++it) {
+        const int a = static_cast<int>(boost::source(*it, g)), b = static_cast<int>(boost::target(*it, g));
+        edges.push_back({a, b, distance(vertices[static_cast<std::size_t>(a)], vertices[static_cast<std::size_t>(b)])});
+    }
+    return Roadmap(std::move(vertices), std::move(edges), std::move(stats));
+}
+
+}  // namespace
+
 Roadmap RoadmapBuilder::build(const std::vector<NamedPoint>& required) const {
     if (required.empty()) throw InputError("required points", "need at least the start");
     for (std::size_t i = 0; i < required.size(); ++i)
@@ -165,44 +291,10 @@ Roadmap RoadmapBuilder::build(const std::vector<NamedPoint>& required) const {
     ompl::RNG::setSeed(params_.seed == 0 ? 1 : params_.seed);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-    const Workspace& ws = workspace_;
-    const double r = ws.robotRadius();
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(0, ws.bounds().xmin + r);
-    bounds.setHigh(0, ws.bounds().xmax - r);
-    bounds.setLow(1, ws.bounds().ymin + r);
-    bounds.setHigh(1, ws.bounds().ymax - r);
-    space->setBounds(bounds);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(std::make_shared<WorkspaceValidityChecker>(si, ws));
-    si->setMotionValidator(std::make_shared<WorkspaceMotionValidator>(si, ws));
-    const RoadmapParams params = params_;
-    si->setValidStateSamplerAllocator([params, r](const ob::SpaceInformation* s) -> ob::ValidStateSamplerPtr {
-        return std::make_shared<MixtureValidStateSampler>(s, params, 3.0 * r);
-    });
-    si->setup();
-
-    auto prm = std::make_shared<BridgingPrm>(si, params.star);
-    if (!params.star) prm->setMaxNearestNeighbors(static_cast<unsigned>(params.kNeighbors));
-    // PRM::setup() wants a problem definition even when we only build a roadmap.
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<> startState(space);
-    startState[0] = required[0].point.x;
-    startState[1] = required[0].point.y;
-    pdef->setStartAndGoalStates(startState, startState);
-    prm->setProblemDefinition(pdef);
-    prm->setup();
-
-    // Count-based termination: stop at the milestone count, or after a bounded
-    // number of checks when the free space is (nearly) empty.
-    auto until = [&prm](unsigned long target, unsigned long maxChecks) {
-        auto checks = std::make_shared<unsigned long>(0);
-        return ob::PlannerTerminationCondition(
-            [&prm, target, maxChecks, checks] { return prm->milestoneCount() >= target || ++*checks > maxChecks; });
-    };
-    const auto milestones = static_cast<unsigned long>(params.milestones);
-    prm->growRoadmap(until(milestones, 50 * milestones + 1000));
+    const ob::SpaceInformationPtr si = makeSpaceInformation(workspace_, params_);
+    const std::shared_ptr<BridgingPrm> prm = makePrm(si, params_, required[0].point);
+    const auto milestones = static_cast<unsigned long>(params_.milestones);
+    prm->growRoadmap(untilMilestones(*prm, milestones, 50 * milestones + 1000));
     RoadmapStats stats;
     stats.sampledMilestones = static_cast<int>(prm->milestoneCount());
 
@@ -213,77 +305,13 @@ Roadmap RoadmapBuilder::build(const std::vector<NamedPoint>& required) const {
         s->as<ob::RealVectorStateSpace::StateType>()->values[1] = p.point.y;
         req.push_back(prm->addRequired(s));
     }
-
-    auto unconnected = [&] {
-        std::vector<std::size_t> out;
-        const Vertex s = prm->component(req[0]);
-        for (std::size_t i = 1; i < req.size(); ++i)
-            if (prm->component(req[i]) != s) out.push_back(i);
-        return out;
-    };
-    auto components = [&] {
-        std::vector<Vertex> comp(prm->milestoneCount());
-        for (Vertex v = 0; v < comp.size(); ++v) comp[v] = prm->component(v);
-        return comp;
-    };
-    // Bridges each unconnected point's component: to the start's component
-    // first, else to any other component.
-    auto bridgeAll = [&] {
-        std::set<Vertex> tried;
-        for (std::size_t i : unconnected()) {
-            std::vector<Vertex> comp = components();
-            const Vertex c = comp[req[i]], s = comp[req[0]];
-            if (c == s || !tried.insert(c).second) continue;
-            if (bridge(
-                    *prm, ws, comp, c, [s](Vertex x) { return x == s; }, params.bridgeAttempts) ||
-                bridge(
-                    *prm, ws, comp, c, [c](Vertex x) { return x != c; }, params.bridgeAttempts))
-                ++stats.bridgeEdges;
-        }
-    };
-
-    // Each expansion round: OMPL's expansion (random bounce walks from poorly
-    // connected vertices), then milestones from a narrow-passage sampler
-    // (bridge test, falling back to Gaussian), half the step each.
-    RoadmapParams narrow = params;
-    narrow.uniformWeight = narrow.obstacleWeight = 0.0;
-    narrow.bridgeWeight = 0.8;
-    narrow.gaussianWeight = 0.2;
-    narrow.samplerAttempts = 5 * params.samplerAttempts;
-    int spent = 0;
-    while (!unconnected().empty()) {
-        bridgeAll();
-        if (unconnected().empty() || spent >= params.expansionMilestones) break;
-        ++stats.expansionRounds;
-        const int step = std::min(params.expansionStep, params.expansionMilestones - spent);
-        const auto expandStep = static_cast<unsigned long>((step + 1) / 2);
-        const auto growStep = static_cast<unsigned long>(step / 2);
-        unsigned long before = prm->milestoneCount();
-        prm->expandRoadmap(until(before + expandStep, 20 * expandStep + 100));
-        if (growStep > 0) {
-            if (stats.expansionRounds == 1)
-                prm->setSampler(std::make_shared<MixtureValidStateSampler>(si.get(), narrow, 3.0 * r));
-            const unsigned long mid = prm->milestoneCount();
-            prm->growRoadmap(until(mid + growStep, 20 * growStep + 100));
-        }
-        // A round that adds nothing still costs its share, so the loop ends.
-        spent += std::max(static_cast<int>(prm->milestoneCount() - before), step);
-    }
+    std::vector<std::size_t> unconnected;
+    connectRequired(*prm, *si, workspace_, params_, req, stats, unconnected);
     stats.expansionMilestones =
         static_cast<int>(prm->milestoneCount()) - stats.sampledMilestones - static_cast<int>(required.size());
-    for (std::size_t i : unconnected()) stats.unconnected.push_back(required[i].name);
-
-    const og::PRM::Graph& g = prm->getRoadmap();
-    std::vector<Point2> vertices(boost::num_vertices(g));
-    for (Vertex v = 0; v < vertices.size(); ++v) vertices[v] = prm->point(v);
-    std::vector<RoadmapEdge> edges;
-    edges.reserve(boost::num_edges(g));
-    for (auto [it, end] = boost::edges(g); it != end; ++it) {
-        const int a = static_cast<int>(boost::source(*it, g)), b = static_cast<int>(boost::target(*it, g));
-        edges.push_back({a, b, distance(vertices[static_cast<std::size_t>(a)], vertices[static_cast<std::size_t>(b)])});
-    }
+    for (std::size_t i : unconnected) stats.unconnected.push_back(required[i].name);
     stats.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return Roadmap(std::move(vertices), std::move(edges), std::move(stats));
+    return toRoadmap(*prm, std::move(stats));
 }
 
 }  // namespace missionplan::geometry
