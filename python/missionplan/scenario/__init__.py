@@ -12,8 +12,8 @@ located ``FILE:LINE:COLUMN``; several in one file are one
 """
 
 from .errors import Location, ScenarioError, ScenarioErrors
+from .loader import load_scenario, parse_scenario
 from .model import Box, PlannerSettings, Polygon, Scenario, Site, TaskLine
-from .parser import load_scenario, parse_scenario
 
 __all__ = [
     "Box",

@@ -6,7 +6,10 @@ from dataclasses import dataclass
 
 from ..errors import FileError
 
-__all__ = ["Location", "ScenarioError", "ScenarioErrors"]
+__all__ = ["MAX_ERRORS", "ErrorLog", "Location", "ScenarioError", "ScenarioErrors"]
+
+# A file is read to the end and every error found is reported, up to this many.
+MAX_ERRORS = 20
 
 
 @dataclass(frozen=True)
@@ -72,3 +75,33 @@ class ScenarioErrors(ScenarioError):
 
     def __reduce__(self):
         return (type(self), (self.errors, self.more))
+
+
+class ErrorLog:
+    """The errors found in one reading of a scenario file, in the order they
+    are found: the first :data:`MAX_ERRORS` are kept, the others counted."""
+
+    def __init__(self) -> None:
+        self.errors: list[ScenarioError] = []
+        self.more = 0  # errors found beyond MAX_ERRORS
+
+    def record(self, e: ScenarioError) -> None:
+        if isinstance(e, ScenarioErrors):
+            for x in e.errors:
+                self.record(x)
+            self.more += e.more
+            return
+        if len(self.errors) >= MAX_ERRORS:
+            self.more += 1
+        else:
+            self.errors.append(e)
+
+    def raise_if_any(self) -> None:
+        """Raises the errors, in file order: the one error, or all as one
+        :class:`ScenarioErrors`."""
+        if not self.errors:
+            return
+        self.errors.sort(key=lambda x: (x.line is not None, x.line or 0, x.column or 0))
+        if len(self.errors) == 1 and not self.more:
+            raise self.errors[0]
+        raise ScenarioErrors(self.errors, self.more)

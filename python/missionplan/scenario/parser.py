@@ -1,39 +1,28 @@
-"""The scenario language's parser (the syntax is in docs/scenarios.md).
+"""The scenario language's parser: a scenario file's lines (from the lexer)
+to a :class:`ScenarioTree` of its statements (the syntax is in
+docs/scenarios.md).
 
-Every error is a :class:`ScenarioError` at ``FILE:LINE:COLUMN``. The mission
-text is compiled by the core (there is no second formula parser here); its
-errors' columns are mapped back to the file's lines and columns.
+Each line is checked on its own here: its entry, its values, duplicates and
+the limits. The checks across lines (what is missing, the mission against
+the sites, the maps) are the compiler's (:mod:`.compiler`). Every error is a
+:class:`ScenarioError` at ``FILE:LINE:COLUMN``, recorded in an
+:class:`ErrorLog` so that a file is read to the end.
 """
 
 from __future__ import annotations
 
 import difflib
 import math
-import os
 import re
-from collections.abc import Callable
+from dataclasses import dataclass, field
 from typing import Any
 
 from .. import _core
-from ..errors import InputError
-from ..maps import MapError, OccupancyMap, load_map
-from .errors import Location, ScenarioError, ScenarioErrors
+from .errors import MAX_ERRORS, ErrorLog, Location, ScenarioError
 from .lexer import NAME_RE, Line, Token, split_lines, tokenize
-from .model import (
-    DEFAULT_FRAME,
-    DEFAULT_KEEPOUT_RADIUS,
-    Box,
-    PlannerSettings,
-    Polygon,
-    Scenario,
-    Site,
-    TaskLine,
-)
+from .model import Box, PlannerSettings, Polygon, Site, TaskLine
 
-__all__ = ["MAX_ERRORS", "load_scenario", "parse_scenario"]
-
-# A file is read to the end and every error found is reported, up to this many.
-MAX_ERRORS = 20
+__all__ = ["ENTRY_LINE_RE", "MAX_ERRORS", "ScenarioTree", "parse_tree"]
 
 ENTRIES = (
     "name",
@@ -63,6 +52,8 @@ _ONCE = (
     "keepout radius",
     "mission",
 )
+# Entries whose value is the rest of the line, as text.
+_TEXT_ENTRIES = ("name", "map", "keepout", "map name", "frame")
 # What may follow a site's point, in any order, each once.
 SITE_OPTIONS = ("heading", "dwell", "action")
 # A ROS frame id: no spaces, no leading '/' (tf2 rejects it).
@@ -106,53 +97,46 @@ _CONTINUES = (
     "iff",
     "[]",
 )
-_COLUMN_RE = re.compile(r"\bcolumn (\d+)")
 # The mission language has no ':', so a line "ENTRY ...:" is never a task.
-_ENTRY_LINE_RE = re.compile(
+ENTRY_LINE_RE = re.compile(
     r"(?i)(name|map|frame|keepout|bounds|box|polygon|robot|start|site|avoid|mission)\b[^:]*:"
 )
 
 
-def load_scenario(path: str | os.PathLike[str]) -> Scenario:
-    """Reads and checks a scenario file; the map path in it is relative to
-    the file. Raises :class:`ScenarioError` (also for a file that cannot be
-    read)."""
-    name = os.fspath(path)
-    if os.path.isdir(name):
-        raise ScenarioError.at(name, "is a directory, not a scenario file")
-    try:
-        with open(name, encoding="utf-8") as f:
-            text = f.read()
-    except FileNotFoundError:
-        raise ScenarioError.at(name, "scenario file not found") from None
-    except UnicodeDecodeError as e:
-        raise ScenarioError.at(name, f"not a UTF-8 text file (byte {e.start})") from None
-    except OSError as e:
-        raise ScenarioError.at(name, f"cannot read the file: {e.strerror or e}") from None
-    if text.lstrip().startswith("{"):
-        what = (
-            "a problem file (missionplan.problem/1)"
-            if "missionplan.problem/" in text[:4096]
-            else "a JSON file"
-        )
-        raise ScenarioError.at(
-            name,
-            f"this is {what}, not a scenario: solve it with 'missionplan solve {name}' "
-            "(plan reads scenario files: sites on a map and a mission, see docs/scenarios.md)",
-        )
-    return parse_scenario(text, name, base_dir=os.path.dirname(name))
+@dataclass
+class ScenarioTree:
+    """A scenario file's statements, each line checked on its own.
+
+    ``values`` holds the entries given once (by entry name; each of its own
+    type: a float for ``robot radius``, ``(point, heading)`` for ``start``,
+    ``(text, location)`` for the text entries, the mission line's location
+    for ``mission``). ``seen`` is where each of those entries (and the
+    ``[planner]`` section) was given, also when its value had an error.
+    The mission's lines are joined into ``mission_text``, and ``task_lines``
+    map its columns back to the file. ``bad_site`` says that a site line had
+    an error (so the mission is not checked against the sites).
+    """
+
+    path: str | None
+    values: dict[str, Any] = field(default_factory=dict)
+    seen: dict[str, Location] = field(default_factory=dict)
+    sites: list[Site] = field(default_factory=list)
+    site_lines: dict[str, Location] = field(default_factory=dict)
+    boxes: list[Box] = field(default_factory=list)
+    polygons: list[Polygon] = field(default_factory=list)
+    avoid: list[tuple[str, Location]] = field(default_factory=list)
+    planner: PlannerSettings = field(default_factory=PlannerSettings)
+    planner_seen: dict[str, Location] = field(default_factory=dict)
+    mission_text: str = ""
+    task_lines: list[TaskLine] = field(default_factory=list)
+    bad_site: bool = False
 
 
-def parse_scenario(
-    text: str,
-    path: str | None = None,
-    *,
-    base_dir: str | None = None,
-) -> Scenario:
-    """Parses scenario text and loads the maps it names. ``path`` names it in
-    errors; map paths are relative to ``base_dir`` (default: the current
-    directory)."""
-    return _Parser(text, path, base_dir or "").parse()
+def parse_tree(text: str, path: str | None, errors: ErrorLog) -> ScenarioTree:
+    """The statements of scenario text (``path`` names it in errors). Every
+    line is read: its errors are recorded in ``errors`` and the line (with
+    the lines indented under it) is left out of the tree."""
+    return _Parser(text, path, errors).parse()
 
 
 class _Values:
@@ -258,28 +242,14 @@ class _Values:
 
 
 class _Parser:
-    def __init__(self, text: str, path: str | None, base_dir: str) -> None:
-        self.path = path
-        self.base_dir = base_dir
+    def __init__(self, text: str, path: str | None, errors: ErrorLog) -> None:
         self.lines = split_lines(text, path)
-        self.seen: dict[str, Location] = {}
-        self.sites: list[Site] = []
-        self.site_lines: dict[str, Location] = {}
-        self.boxes: list[Box] = []
-        self.polygons: list[Polygon] = []
-        self.avoid: list[tuple[str, Location]] = []
-        self.values: dict[str, Any] = {}  # entry -> its value (of the entry's own type)
-        self.planner = PlannerSettings()
-        self.planner_seen: dict[str, Location] = {}
-        self.task_lines: list[TaskLine] = []
-        self.mission_text = ""
-        self.errors: list[ScenarioError] = []
-        self.more = 0  # errors found beyond MAX_ERRORS
-        self.bad_site = False  # a site line had an error (so the mission is not checked)
+        self.errors = errors
+        self.tree = ScenarioTree(path)
 
     # -- the file ---------------------------------------------------------------
 
-    def parse(self) -> Scenario:
+    def parse(self) -> ScenarioTree:
         i = 0
         in_planner = False
         skipping = False  # the lines of a section whose header is wrong
@@ -306,40 +276,13 @@ class _Parser:
                     continue
                 self._value(entry, line, rest_col)
             except ScenarioError as e:
-                self._record(e)
+                self.errors.record(e)
                 if self.lines[i].text.lower().startswith("site"):
-                    self.bad_site = True
+                    self.tree.bad_site = True
                 i = self._skip_indented(i)
                 continue
             i += 1
-        scenario = None
-        try:
-            scenario = self._finish()
-        except ScenarioError as e:
-            self._record(e)
-        except _Incomplete:
-            pass
-        if self.errors:
-            self.errors.sort(key=lambda x: (x.line is not None, x.line or 0, x.column or 0))
-            if len(self.errors) == 1 and not self.more:
-                raise self.errors[0]
-            raise ScenarioErrors(self.errors, self.more)
-        assert scenario is not None
-        return scenario
-
-    def _full(self) -> bool:
-        return len(self.errors) >= MAX_ERRORS
-
-    def _record(self, e: ScenarioError) -> None:
-        if isinstance(e, ScenarioErrors):
-            for x in e.errors:
-                self._record(x)
-            self.more += e.more
-            return
-        if self._full():
-            self.more += 1
-        else:
-            self.errors.append(e)
+        return self.tree
 
     def _skip_indented(self, i: int) -> int:
         """After an error on line i: the next line that is not indented under it."""
@@ -360,10 +303,11 @@ class _Parser:
                 line.indent + 1 + m.start(1),
                 f"unknown section [{m.group(1)}]; the only section is [planner]",
             )
-        if "[planner]" in self.seen:
-            first = self.seen["[planner]"]
+        seen = self.tree.seen
+        if "[planner]" in seen:
+            first = seen["[planner]"]
             raise line.error(None, f"duplicate [planner] section (first at line {first.line})")
-        self.seen["[planner]"] = line.location()
+        seen["[planner]"] = line.location()
         return True
 
     def _entry(self, line: Line) -> tuple[str, int]:
@@ -371,35 +315,15 @@ class _Parser:
         starts (after the optional ':')."""
         text = line.text
         col0 = line.indent + 1
-        m = NAME_RE.match(text)
-        if not m:
-            raise line.error(None, f"expected an entry such as 'site NAME: X Y', found '{text}'")
-        word = m.group(0).lower()
-        end = m.end()
-        second = NAME_RE.match(text[end:].lstrip())
-        second_word = second.group(0).lower() if second else ""
-        second_end = len(text) - len(text[end:].lstrip()) + (second.end() if second else 0)
-        if word in ("robot", "keepout") and second_word == "radius":
-            entry, end = f"{word} radius", second_end
-        elif word == "map" and second_word == "name" and _word_ends(text, second_end):
-            entry, end = "map name", second_end
-        elif word == "robot":
-            raise line.error(col0 + end, "expected 'robot radius: R'", "robot radius")
-        elif word == "site":
-            entry = "site"
-        elif word in ENTRIES:
-            entry = word
-        else:
-            guess = difflib.get_close_matches(word, ENTRIES, n=1, cutoff=0.6)
-            hint = f"; did you mean '{guess[0]}'?" if guess else f" (entries: {', '.join(ENTRIES)})"
-            raise line.error(col0, f"unknown entry '{m.group(0)}'{hint}")
+        entry, end = _entry_name(line)
+        seen = self.tree.seen
         if entry in _ONCE:
-            if entry in self.seen:
-                first = self.seen[entry]
+            if entry in seen:
+                first = seen[entry]
                 raise line.error(
                     col0, f"duplicate '{entry}' (first given at line {first.line})", entry
                 )
-            self.seen[entry] = line.location()
+            seen[entry] = line.location()
         rest = end
         while rest < len(text) and text[rest].isspace():
             rest += 1
@@ -407,62 +331,52 @@ class _Parser:
             rest += 1
         return entry, col0 + rest
 
+    # -- one line's value -------------------------------------------------------
+
     def _value(self, entry: str, line: Line, col: int) -> None:
         rest = line.text[col - line.indent - 1 :]
-        if entry in ("name", "map", "keepout", "map name", "frame"):
-            value = rest.strip()
-            if not value:
-                raise line.error(col, f"expected {_WHAT[entry]} after '{entry}:'", entry)
-            start = col + len(rest) - len(rest.lstrip())
-            if entry == "frame" and not _FRAME_RE.fullmatch(value):
-                raise line.error(
-                    start,
-                    f"frame must be one ROS frame id such as 'map' (letters, digits, '_', '.', "
-                    f"'-', '/'; no spaces, not starting with '/'), found '{value}'",
-                    entry,
-                )
-            self.values[entry] = (value, line.location(start))
+        tree = self.tree
+        if entry in _TEXT_ENTRIES:
+            tree.values[entry] = _text_value(entry, line, col, rest)
             return
         v = _Values(line, tokenize(rest, col), line.indent + len(line.text) + 1, entry)
-        first = v.column()
-        if entry == "robot radius":
-            self.values[entry] = v.positive("robot radius in metres")
-        elif entry == "keepout radius":
-            self.values[entry] = v.positive("keep-out radius in metres", allow_zero=True)
-        elif entry == "start":
-            self.values[entry] = (v.point("start"), v.heading())
-        elif entry == "bounds":
-            b = (v.number("xmin"), v.number("ymin"), v.number("xmax"), v.number("ymax"))
-            if not (b[0] < b[2] and b[1] < b[3]):
-                raise v.error(
-                    "bounds must be XMIN YMIN XMAX YMAX with XMIN < XMAX and YMIN < YMAX", first
-                )
-            self.values[entry] = b
-        elif entry == "box":
-            b = (v.number("xmin"), v.number("ymin"), v.number("xmax"), v.number("ymax"))
-            if not (b[0] < b[2] and b[1] < b[3]):
-                raise v.error(
-                    "a box is XMIN YMIN XMAX YMAX with XMIN < XMAX and YMIN < YMAX", first
-                )
-            self.boxes.append(Box(*b, location=line.location()))
-        elif entry == "polygon":
-            pts = [v.point("polygon vertex")]
-            while v.accept(","):
-                pts.append(v.point("polygon vertex"))
-            if len(pts) < 3:
-                raise v.error(
-                    f"a polygon needs at least 3 points 'X Y, X Y, X Y', found {len(pts)}", first
-                )
-            self.polygons.append(Polygon(tuple(pts), location=line.location()))
-        elif entry == "site":
+        if entry == "site":
             self._site(line, v)
             return
-        elif entry == "avoid":
+        if entry == "avoid":
             self._avoid(v)
             return
+        if entry == "robot radius":
+            tree.values[entry] = v.positive("robot radius in metres")
+        elif entry == "keepout radius":
+            tree.values[entry] = v.positive("keep-out radius in metres", allow_zero=True)
+        elif entry == "start":
+            tree.values[entry] = (v.point("start"), v.heading())
+        elif entry == "bounds":
+            tree.values[entry] = _rectangle(
+                v, "bounds must be XMIN YMIN XMAX YMAX with XMIN < XMAX and YMIN < YMAX"
+            )
+        elif entry == "box":
+            b = _rectangle(v, "a box is XMIN YMIN XMAX YMAX with XMIN < XMAX and YMIN < YMAX")
+            tree.boxes.append(Box(*b, location=line.location()))
+        elif entry == "polygon":
+            tree.polygons.append(Polygon(_polygon_points(v), location=line.location()))
         v.end()
 
     def _site(self, line: Line, v: _Values) -> None:
+        t = self._new_site_name(line, v)
+        v.entry = f"site {t.text}"
+        v.accept(":")
+        point = v.point(f"site {t.text}")
+        options = _site_options(v, t.text)
+        loc = line.location(t.column)
+        self.tree.site_lines[t.text] = loc
+        heading, action = options.get("heading"), options.get("action")
+        dwell = float(options.get("dwell", 0.0))
+        self.tree.sites.append(Site(t.text, point[0], point[1], heading, loc, dwell, action))
+
+    def _new_site_name(self, line: Line, v: _Values) -> Token:
+        """The site's name: a name, not given before, within the limit."""
         t = v.peek()
         if t is None or t.kind != "name":
             raise v.error(
@@ -470,59 +384,27 @@ class _Parser:
                 f"found {v.found()}"
             )
         v.i += 1
-        if len(self.sites) >= _core.limits["sites"]:
+        if len(self.tree.sites) >= _core.limits["sites"]:
             raise line.error(
                 t.column,
                 f"too many sites: a scenario may have at most {_core.limits['sites']} "
                 "(docs/limits.md)",
                 "site",
             )
-        if t.text in self.site_lines:
-            first = self.site_lines[t.text]
+        if t.text in self.tree.site_lines:
+            first = self.tree.site_lines[t.text]
             raise line.error(
                 t.column, f"duplicate site '{t.text}' (first defined at line {first.line})", "site"
             )
-        v.entry = f"site {t.text}"
-        v.accept(":")
-        point = v.point(f"site {t.text}")
-        options: dict[str, Any] = {}
-        while (opt := v.peek()) is not None:
-            word = opt.text.lower() if opt.kind == "name" else ""
-            if word not in SITE_OPTIONS:
-                raise v.error(
-                    f"unexpected '{opt.text}' after the point of site {t.text} (expected "
-                    f"'heading DEG', 'dwell SECONDS' or 'action NAME')"
-                )
-            if word in options:
-                raise v.error(f"duplicate '{word}' for site {t.text}")
-            if word == "heading":
-                options[word] = v.heading()
-                continue
-            v.i += 1
-            v.accept(":")
-            if word == "dwell":
-                options[word] = v.positive("dwell in seconds", allow_zero=True)
-            else:
-                name = v.peek()
-                if name is None or name.kind not in ("name", "word", "number"):
-                    raise v.error(
-                        f"expected an action name after 'action' (such as photograph), "
-                        f"found {v.found()}"
-                    )
-                v.i += 1
-                options[word] = name.text
-        loc = line.location(t.column)
-        self.site_lines[t.text] = loc
-        heading, action = options.get("heading"), options.get("action")
-        dwell = float(options.get("dwell", 0.0))
-        self.sites.append(Site(t.text, point[0], point[1], heading, loc, dwell, action))
+        return t
 
     def _avoid(self, v: _Values) -> None:
+        avoid = self.tree.avoid
         first = True
         while v.peek() is not None or first:
             t = v.name("a site name to avoid")
-            if t.text not in (n for n, _ in self.avoid):
-                self.avoid.append((t.text, v.line.location(t.column)))
+            if t.text not in (n for n, _ in avoid):
+                avoid.append((t.text, v.line.location(t.column)))
             first = False
             nxt = v.peek()
             if not v.accept(",") and nxt is not None and nxt.kind != "name":
@@ -534,50 +416,61 @@ class _Parser:
         """Reads the mission from its line (text after 'mission:') and the
         lines indented under it; returns the index of the next line."""
         head = self.lines[i]
-        self.values["mission"] = head.location()
-        pieces: list[list[tuple[str, Location]]] = []
-        current: list[tuple[str, Location]] = []
-        first = head.text[col - head.indent - 1 :]
-        body = [(first.strip(), head.location(col + len(first) - len(first.lstrip())))]
-        j = i + 1
-        while j < len(self.lines) and self.lines[j].indent > head.indent:
-            line = self.lines[j]
-            if line.text.startswith("[") or _ENTRY_LINE_RE.match(line.text):
-                break  # an indented entry ('  avoid: L'): the mission has ended
-            body.append((line.text, line.location()))
-            j += 1
-        for text, loc in body:
-            if not text:
-                continue
-            current.append((text, loc))
-            joined = " ".join(t for t, _ in current)
-            if joined.count("(") > joined.count(")") or _ends_open(joined):
-                continue
-            pieces.append(current)
-            current = []
-        if current:
-            pieces.append(current)
+        self.tree.values["mission"] = head.location()
+        body, j = self._mission_body(i, col)
+        pieces = _tasks_by_lines(body)
         if not pieces:
             raise head.error(
                 col,
                 "expected the mission after 'mission:' (on the same line or indented below it)",
                 "mission",
             )
-        text = ""
-        for k, piece in enumerate(pieces):
-            if k:
-                text += " ; "
-            for m, (chunk, loc) in enumerate(piece):
-                if m:
-                    text += " "
-                self.task_lines.append(TaskLine(chunk, len(text), loc))
-                text += chunk
-        self.mission_text = text
+        self.tree.mission_text, self.tree.task_lines = _join_tasks(pieces)
         return j
+
+    def _mission_body(self, i: int, col: int) -> tuple[list[tuple[str, Location]], int]:
+        """The mission's text on its line (possibly empty) and each line
+        indented under it, up to an indented entry; and the index of the
+        line after them."""
+        head = self.lines[i]
+        first = head.text[col - head.indent - 1 :]
+        body = [(first.strip(), head.location(col + len(first) - len(first.lstrip())))]
+        j = i + 1
+        while j < len(self.lines) and self.lines[j].indent > head.indent:
+            line = self.lines[j]
+            if line.text.startswith("[") or ENTRY_LINE_RE.match(line.text):
+                break  # an indented entry ('  avoid: L'): the mission has ended
+            body.append((line.text, line.location()))
+            j += 1
+        return body, j
 
     # -- [planner] --------------------------------------------------------------
 
     def _planner_entry(self, line: Line) -> None:
+        word, rest = self._planner_setting(line)
+        col = line.indent + 1 + rest
+        v = _Values(line, tokenize(line.text[rest:], col), line.indent + len(line.text) + 1, word)
+        p = self.tree.planner
+        lim = _core.limits
+        if word == "milestones":
+            p.milestones = v.integer("milestones", 1, lim["milestones"])
+        elif word == "neighbors":
+            p.neighbors = v.integer("neighbors (k)", 1, lim["k_neighbors"])
+        elif word == "seed":
+            p.seed = v.integer("seed", 0)
+        elif word == "expansion":
+            p.expansion = v.integer("expansion milestones", 0, lim["milestones"])
+        elif word == "attach":
+            p.attach = v.integer("attach (k)", 1, lim["k_neighbors"])
+        elif word == "shortcut":
+            p.shortcut = _yes_or_no(v)
+        elif word == "sampler":
+            self._sampler(v)
+        v.end()
+
+    def _planner_setting(self, line: Line) -> tuple[str, int]:
+        """The planner setting a line gives (known, not given before), and
+        where its value starts in ``line.text`` (after the optional ':')."""
         m = NAME_RE.match(line.text)
         col0 = line.indent + 1
         word = m.group(0).lower() if m else ""
@@ -594,40 +487,18 @@ class _Parser:
             if word in ENTRIES or word in ("robot", "keepout"):
                 hint = "; scenario entries go before the [planner] section"
             raise line.error(col0, f"unknown planner setting '{found}'{hint}")
-        if word in self.planner_seen:
-            first = self.planner_seen[word]
+        seen = self.tree.planner_seen
+        if word in seen:
+            first = seen[word]
             raise line.error(col0, f"duplicate '{word}' (first given at line {first.line})", word)
-        self.planner_seen[word] = line.location()
+        seen[word] = line.location()
         assert m is not None  # no name: an unknown setting, raised above
         rest = m.end()
         while rest < len(line.text) and line.text[rest].isspace():
             rest += 1
         if rest < len(line.text) and line.text[rest] == ":":
             rest += 1
-        col = col0 + rest
-        v = _Values(line, tokenize(line.text[rest:], col), line.indent + len(line.text) + 1, word)
-        p = self.planner
-        lim = _core.limits
-        if word == "milestones":
-            p.milestones = v.integer("milestones", 1, lim["milestones"])
-        elif word == "neighbors":
-            p.neighbors = v.integer("neighbors (k)", 1, lim["k_neighbors"])
-        elif word == "seed":
-            p.seed = v.integer("seed", 0)
-        elif word == "expansion":
-            p.expansion = v.integer("expansion milestones", 0, lim["milestones"])
-        elif word == "attach":
-            p.attach = v.integer("attach (k)", 1, lim["k_neighbors"])
-        elif word == "shortcut":
-            t = v.peek()
-            value = t.text.lower() if t else ""
-            if value not in _YES + _NO:
-                raise v.error(f"expected yes or no, found {v.found()}")
-            v.i += 1
-            p.shortcut = value in _YES
-        elif word == "sampler":
-            self._sampler(v)
-        v.end()
+        return word, rest
 
     def _sampler(self, v: _Values) -> None:
         weights = {}
@@ -648,122 +519,33 @@ class _Parser:
         if sum(weights.values()) <= 0:
             raise v.error("at least one sampler weight must be positive", v.tokens[0].column)
         for kind in _SAMPLERS:
-            setattr(self.planner, kind, weights.get(kind, 0.0))
+            setattr(self.tree.planner, kind, weights.get(kind, 0.0))
 
-    # -- checks across lines ----------------------------------------------------
 
-    def _finish(self) -> Scenario:
-        """The checks across lines. Every error it can find is recorded; it
-        raises (after recording) when the scenario cannot be built."""
-        where = self.path or "<scenario>"
-        missing = False
-        for entry, what in (
-            ("robot radius", "'robot radius: R' (metres)"),
-            ("start", "'start: X Y' (where the robot starts)"),
-            ("mission", "'mission:' and the tasks"),
-        ):
-            if entry not in self.values:
-                missing = True
-                if entry not in self.seen:  # else its line's error is reported
-                    self._record(ScenarioError.at(where, f"missing {what}", entry))
-        if "map" not in self.values and "bounds" not in self.values:
-            missing = True
-            if "map" not in self.seen and "bounds" not in self.seen:
-                self._record(
-                    ScenarioError.at(
-                        where, "missing 'map: FILE.yaml' or 'bounds: XMIN YMIN XMAX YMAX'", "map"
-                    )
-                )
-        if not self.sites and not self.bad_site:
-            self._record(ScenarioError.at(where, "no sites: add lines 'site NAME: X Y'", "site"))
-
-        for name, loc in self.avoid:
-            if name not in self.site_lines and not self.bad_site:
-                self._record(
-                    ScenarioError.at(
-                        loc,
-                        f"unknown site '{name}' in avoid{_suggest(name, self.site_lines)}",
-                        "avoid",
-                    )
-                )
-        mission = None
-        if self.mission_text and self.sites and not self.bad_site:
-            source = _MissionSource(
-                self.mission_text,
-                [s.name for s in self.sites],
-                [n for n, _ in self.avoid if n in self.site_lines],
-                self.task_lines,
-                {"mission": self.values["mission"]},
-            )
-            try:
-                mission = compile_checked(source)
-            except ScenarioError as e:
-                self._record(e)
-        if self.errors or missing or mission is None:
-            raise _Incomplete  # the errors are recorded
-
-        occ_map, map_path = self._load("map")
-        keepout, keepout_path = self._load("keepout")
-        if "bounds" in self.values:
-            bounds = self.values["bounds"]
-        else:
-            assert occ_map is not None  # a map or bounds is given (checked above)
-            bounds = occ_map.bounds
-        xmin, ymin, xmax, ymax = (float(b) for b in bounds)
-
-        (start, start_heading) = self.values["start"]
-        warnings, avoid = mission
-        scenario = Scenario(
-            path=self.path,
-            robot_radius=self.values["robot radius"],
-            start=start,
-            start_heading=start_heading,
-            sites=self.sites,
-            mission=self.mission_text,
-            bounds=(xmin, ymin, xmax, ymax),
-            name=self.values["name"][0] if "name" in self.values else None,
-            map_path=map_path,
-            map=occ_map,
-            keepout_path=keepout_path,
-            keepout=keepout,
-            boxes=self.boxes,
-            polygons=self.polygons,
-            avoid=avoid,
-            keepout_radius=self.values.get("keepout radius", DEFAULT_KEEPOUT_RADIUS),
-            planner=self.planner,
-            task_lines=self.task_lines,
-            locations=dict(self.seen),
-            frame_id=self.values["frame"][0] if "frame" in self.values else DEFAULT_FRAME,
-            map_name=self.values["map name"][0] if "map name" in self.values else None,
-        )
-        scenario.locations["mission"] = self.values["mission"]
-        for name, loc in self.site_lines.items():
-            scenario.locations[f"site {name}"] = loc
-        for name, loc in self.avoid:
-            scenario.locations[f"avoid {name}"] = loc
-        for word, loc in self.planner_seen.items():
-            scenario.locations[f"[planner] {word}"] = loc
-        scenario.warnings = warnings
-        return scenario
-
-    def _load(self, entry: str) -> tuple[OccupancyMap | None, str | None]:
-        if entry not in self.values:
-            return None, None
-        value, loc = self.values[entry]
-        full = os.path.join(self.base_dir, value)
-        if not os.path.exists(full):
-            what = "map" if entry == "map" else "keepout mask"
-            raise ScenarioError.at(
-                loc, f"{what} file not found: {value} (looked for {full})", entry
-            )
-        if os.path.isdir(full):
-            raise ScenarioError.at(loc, f"{value} is a directory, not a map YAML file", entry)
-        try:
-            return load_map(full), full
-        except MapError as e:
-            raise ScenarioError(
-                f"{e} (the {entry} named at {loc})", entry, e.reason, e.path, e.line, e.column
-            ) from None
+def _entry_name(line: Line) -> tuple[str, int]:
+    """The entry a line starts with (one word or two: 'robot radius'), and
+    where the entry's name ends in ``line.text``."""
+    text = line.text
+    col0 = line.indent + 1
+    m = NAME_RE.match(text)
+    if not m:
+        raise line.error(None, f"expected an entry such as 'site NAME: X Y', found '{text}'")
+    word = m.group(0).lower()
+    end = m.end()
+    second = NAME_RE.match(text[end:].lstrip())
+    second_word = second.group(0).lower() if second else ""
+    second_end = len(text) - len(text[end:].lstrip()) + (second.end() if second else 0)
+    if word in ("robot", "keepout") and second_word == "radius":
+        return f"{word} radius", second_end
+    if word == "map" and second_word == "name" and _word_ends(text, second_end):
+        return "map name", second_end
+    if word == "robot":
+        raise line.error(col0 + end, "expected 'robot radius: R'", "robot radius")
+    if word in ENTRIES:
+        return word, end
+    guess = difflib.get_close_matches(word, ENTRIES, n=1, cutoff=0.6)
+    hint = f"; did you mean '{guess[0]}'?" if guess else f" (entries: {', '.join(ENTRIES)})"
+    raise line.error(col0, f"unknown entry '{m.group(0)}'{hint}")
 
 
 _WHAT = {
@@ -775,6 +557,122 @@ _WHAT = {
 }
 
 
+def _text_value(entry: str, line: Line, col: int, rest: str) -> tuple[str, Location]:
+    """A text entry's value (the rest of the line, ``rest``, from column
+    ``col``) and where it starts."""
+    value = rest.strip()
+    if not value:
+        raise line.error(col, f"expected {_WHAT[entry]} after '{entry}:'", entry)
+    start = col + len(rest) - len(rest.lstrip())
+    if entry == "frame" and not _FRAME_RE.fullmatch(value):
+        raise line.error(
+            start,
+            f"frame must be one ROS frame id such as 'map' (letters, digits, '_', '.', "
+            f"'-', '/'; no spaces, not starting with '/'), found '{value}'",
+            entry,
+        )
+    return value, line.location(start)
+
+
+def _rectangle(v: _Values, wrong_order: str) -> tuple[float, float, float, float]:
+    """``XMIN YMIN XMAX YMAX``, with the minima below the maxima (else the
+    error ``wrong_order`` at the first number)."""
+    first = v.column()
+    b = (v.number("xmin"), v.number("ymin"), v.number("xmax"), v.number("ymax"))
+    if not (b[0] < b[2] and b[1] < b[3]):
+        raise v.error(wrong_order, first)
+    return b
+
+
+def _polygon_points(v: _Values) -> tuple[tuple[float, float], ...]:
+    """At least three points separated by ','."""
+    first = v.column()
+    pts = [v.point("polygon vertex")]
+    while v.accept(","):
+        pts.append(v.point("polygon vertex"))
+    if len(pts) < 3:
+        raise v.error(f"a polygon needs at least 3 points 'X Y, X Y, X Y', found {len(pts)}", first)
+    return tuple(pts)
+
+
+def _site_options(v: _Values, site: str) -> dict[str, Any]:
+    """What follows a site's point: 'heading DEG', 'dwell SECONDS' and
+    'action NAME', in any order, each at most once."""
+    options: dict[str, Any] = {}
+    while (opt := v.peek()) is not None:
+        word = opt.text.lower() if opt.kind == "name" else ""
+        if word not in SITE_OPTIONS:
+            raise v.error(
+                f"unexpected '{opt.text}' after the point of site {site} (expected "
+                f"'heading DEG', 'dwell SECONDS' or 'action NAME')"
+            )
+        if word in options:
+            raise v.error(f"duplicate '{word}' for site {site}")
+        if word == "heading":
+            options[word] = v.heading()
+            continue
+        v.i += 1
+        v.accept(":")
+        if word == "dwell":
+            options[word] = v.positive("dwell in seconds", allow_zero=True)
+        else:
+            name = v.peek()
+            if name is None or name.kind not in ("name", "word", "number"):
+                raise v.error(
+                    f"expected an action name after 'action' (such as photograph), "
+                    f"found {v.found()}"
+                )
+            v.i += 1
+            options[word] = name.text
+    return options
+
+
+def _yes_or_no(v: _Values) -> bool:
+    t = v.peek()
+    value = t.text.lower() if t else ""
+    if value not in _YES + _NO:
+        raise v.error(f"expected yes or no, found {v.found()}")
+    v.i += 1
+    return value in _YES
+
+
+def _tasks_by_lines(body: list[tuple[str, Location]]) -> list[list[tuple[str, Location]]]:
+    """The mission's lines grouped into pieces, each a task (or tasks)
+    complete on its lines: a line with an open '(' or ending in an
+    operator goes on to the next."""
+    pieces: list[list[tuple[str, Location]]] = []
+    current: list[tuple[str, Location]] = []
+    for text, loc in body:
+        if not text:
+            continue
+        current.append((text, loc))
+        joined = " ".join(t for t, _ in current)
+        if joined.count("(") > joined.count(")") or _ends_open(joined):
+            continue
+        pieces.append(current)
+        current = []
+    if current:
+        pieces.append(current)
+    return pieces
+
+
+def _join_tasks(pieces: list[list[tuple[str, Location]]]) -> tuple[str, list[TaskLine]]:
+    """The mission text as the core compiles it (pieces joined with
+    ``" ; "``, a piece's lines with a space) and where each line's text is
+    in it."""
+    text = ""
+    task_lines: list[TaskLine] = []
+    for k, piece in enumerate(pieces):
+        if k:
+            text += " ; "
+        for m, (chunk, loc) in enumerate(piece):
+            if m:
+                text += " "
+            task_lines.append(TaskLine(chunk, len(text), loc))
+            text += chunk
+    return text, task_lines
+
+
 def _word_ends(text: str, end: int) -> bool:
     """The word ending at ``end`` is whole: the line ends, or a space or ':'
     follows (so ``map: name.yaml`` stays a map file)."""
@@ -784,126 +682,3 @@ def _word_ends(text: str, end: int) -> bool:
 def _ends_open(text: str) -> bool:
     last = text.split()[-1] if text.split() else ""
     return last in _CONTINUES or last.endswith(("&", "|", ",", "(", ";", "->", "=>"))
-
-
-def _suggest(name: str, names) -> str:
-    """The mission compiler's "did you mean" (case, transpositions, edit distance)."""
-    from .._core import closest_name
-
-    guess = closest_name(name, list(names))
-    return f"; did you mean '{guess}'?" if guess else ""
-
-
-class _Incomplete(Exception):
-    """The scenario cannot be built; the reasons are in the parser's errors."""
-
-
-class _MissionSource:
-    """What checking the mission needs of a scenario (also before the whole
-    scenario can be built, so its errors are reported with the others)."""
-
-    mission_location = Scenario.mission_location
-
-    def __init__(self, mission, site_names, avoid, task_lines, locations) -> None:
-        self.mission = mission
-        self.site_names = site_names
-        self.avoid = avoid
-        self.task_lines = task_lines
-        self.locations = locations
-
-
-def compile_checked(scenario) -> tuple[list[str], list[str]]:
-    """Compiles the scenario's mission with the core and returns its
-    warnings (located) and the avoided sites (the ``avoid`` lines', then the
-    mission's ``G !a``); raises ScenarioError at the mission's line and
-    column for an error, or for a task that can never be true (at the
-    avoided site it names, if any)."""
-    from ..errors import MissionSyntaxError
-    from ..mission import compile_mission
-
-    try:
-        mission = compile_mission(scenario.mission, scenario.site_names, scenario.avoid)
-    except MissionSyntaxError as e:
-        first = _located(scenario, e.reason, e.column)
-        others = _errors_in_other_pieces(scenario, e.column)
-        if others:
-            raise ScenarioErrors([first, *others]) from None
-        raise first from None
-    except InputError as e:
-        raise ScenarioError.at(scenario.locations.get("mission"), e.reason, "mission") from None
-    avoid = list(mission.avoid)
-    bad = mission.first_unsatisfiable_task
-    if bad is not None:
-        task = mission.tasks[bad]
-        needs = [a for a in task.atoms if a in avoid]
-        why = (
-            f"it needs the avoided site{'s' if len(needs) > 1 else ''} {', '.join(needs)}"
-            if needs
-            else "no choice of visits makes it true"
-        )
-        column = task.atom_columns[task.atoms.index(needs[0])] if needs else task.column
-        loc = scenario.mission_location(column) if column else scenario.locations.get("mission")
-        raise ScenarioError.at(
-            loc, f"task {bad + 1} ({task.text}) can never be done: {why}", "mission"
-        )
-    return [str(_located(scenario, w, None)) for w in mission.warnings], avoid
-
-
-def _errors_in_other_pieces(scenario, column: int | None) -> list[ScenarioError]:
-    """The compiler stops at its first error; to report more, each of the
-    mission's other pieces (a task, or tasks, complete on its lines) is
-    compiled alone, and its syntax and name errors are kept."""
-    from ..errors import MissionSyntaxError
-    from ..mission import compile_mission
-
-    text = scenario.mission
-    starts = [
-        p.offset
-        for p in scenario.task_lines
-        if p.offset == 0 or text[p.offset - 3 : p.offset] == " ; "
-    ]
-    if len(starts) < 2 or column is None:
-        return []
-    ends = [s - 3 for s in starts[1:]] + [len(text)]
-    out = []
-    for begin, end in zip(starts, ends):
-        if begin <= column - 1 < end + 3:  # the first error's piece (or its ';')
-            continue
-        try:
-            compile_mission(text[begin:end], scenario.site_names, scenario.avoid)
-        except MissionSyntaxError as e:
-            if "the mission has no task" in e.reason:
-                continue  # a piece of only 'G !a' is fine in the whole mission
-            reason = _COLUMN_RE.sub(_shift_columns(begin), e.reason)
-            out.append(_located(scenario, reason, None))
-        except InputError:
-            continue
-    return out
-
-
-def _shift_columns(by: int) -> Callable[[re.Match[str]], str]:
-    """A re.sub replacement: 'column N' of a piece of the mission becomes
-    the column in the whole mission (the piece starts at ``by``)."""
-
-    def shift(m: re.Match[str]) -> str:
-        return f"column {int(m.group(1)) + by}"
-
-    return shift
-
-
-def _located(scenario: Scenario, reason: str, column: int | None) -> ScenarioError:
-    m = re.match(r"column (\d+): ", reason)
-    if m:
-        column = int(m.group(1)) if column is None else column
-        reason = reason[m.end() :]
-    loc = scenario.mission_location(column) if column else scenario.locations.get("mission")
-
-    def relocate(mm: re.Match) -> str:
-        other = scenario.mission_location(int(mm.group(1)))
-        if other is None:
-            return mm.group(0)
-        if loc is not None and other.line == loc.line:
-            return f"column {other.column}"
-        return f"line {other.line} column {other.column}"
-
-    return ScenarioError.at(loc, _COLUMN_RE.sub(relocate, reason), "mission")

@@ -345,9 +345,9 @@ def mission_block(text: str) -> MissionBlock | None:
             continue
         if ln.indent <= head.indent or ln.text.startswith("["):
             break
-        from ..scenario.parser import _ENTRY_LINE_RE
+        from ..scenario.parser import ENTRY_LINE_RE
 
-        if _ENTRY_LINE_RE.match(ln.text):
+        if ENTRY_LINE_RE.match(ln.text):
             break
         body.append(ln)
     if inline_text and not body:
