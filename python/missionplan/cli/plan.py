@@ -15,19 +15,15 @@ from ..planning import PlannedMission, RoadmapCache, ScenarioPlanner
 from ..scenario import load_scenario
 from .common import (
     EXIT_INTERRUPTED,
-    EXIT_OK,
-    SOLVER_FLAGS,
     add_config_flags,
     add_solver_flags,
     integer,
     read_config,
-    resolve_solver,
-    solver_input_error,
     warn,
 )
 from .interrupt import InterruptGuard
 from .outputs import Output, check_outputs, replace_atomically, write_stdout
-from .progress import ProgressLine
+from .run import exit_status, run_search, solver_kwargs, warn_if_interrupted
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -139,24 +135,15 @@ def run(args: argparse.Namespace) -> int:
             if args.plot:
                 text += f"Picture: {args.plot}\n"
             write_stdout(text)
-        return EXIT_INTERRUPTED if planned.result.interrupted and guard.fired else EXIT_OK
+        return exit_status(planned.result, guard)
 
 
 def solve_planner(planner: ScenarioPlanner, args: argparse.Namespace) -> PlannedMission:
     """Solves with the solver flags (see :func:`add_solver_flags`), showing
     progress on a terminal; warns when interrupted."""
-    kwargs = resolve_solver(args, args.settings, {k: k for k in SOLVER_FLAGS})
-    display = ProgressLine(args.solver)
-    try:
-        planned = planner.plan(**kwargs, progress=display if display.enabled else None)
-    except InputError as e:
-        if e.field in SOLVER_FLAGS:
-            raise solver_input_error(e, args, SOLVER_FLAGS) from None
-        raise
-    finally:
-        display.clear()
-    if planned.result.interrupted:
-        warn("interrupted: this is the best plan found so far")
+    kwargs = solver_kwargs(args, args.settings)
+    planned = run_search(args, planner.plan, kwargs)
+    warn_if_interrupted(planned.result)
     return planned
 
 
