@@ -276,7 +276,7 @@ def map_yaml(n: int) -> None:
 def scenario_text(n: int) -> None:
     from missionplan.scenario import load_scenario
 
-    base = (ROOT / "tests" / "python" / "test_planning.py").read_text()
+    base = (ROOT / "tests" / "python" / "planning_worlds.py").read_text()
     two_rooms = base.split('TWO_ROOMS = """\\\n', 1)[1].split('"""', 1)[0]
     lines = two_rooms.splitlines()
     junk = st.sampled_from(

@@ -10,9 +10,9 @@ import subprocess
 import sys
 import time
 import warnings
-from pathlib import Path
 
 import pytest
+from prop_support import EXAMPLES
 
 pytest.importorskip(
     "starlette", reason="the web extra is not installed: pip install 'missionplan[web]'"
@@ -26,8 +26,6 @@ with warnings.catch_warnings():
 
 from missionplan.planning import plan_scenario
 from missionplan.web.app import MAX_BODY_BYTES, create_app
-
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 ROOM = """\
 # a room with a wall in the middle and a door

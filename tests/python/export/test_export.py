@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 import yaml
 from export_support import ROOMS, rooms_planned, schemas_dir
+from prop_support import EXAMPLES
 
 from missionplan.errors import InputError
 from missionplan.export import export_text
@@ -411,7 +412,7 @@ def test_export_python_errors(planned):
 def _example():
     import importlib.util
 
-    path = Path(__file__).resolve().parents[2] / "examples" / "nav2_follow_plan.py"
+    path = EXAMPLES / "nav2_follow_plan.py"
     spec = importlib.util.spec_from_file_location("nav2_follow_plan", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
@@ -447,9 +448,8 @@ def depot(tmp_path_factory):
     from missionplan.planning import RoadmapCache, ScenarioPlanner
     from missionplan.scenario import load_scenario
 
-    root = Path(__file__).resolve().parents[2]
     cache = RoadmapCache(tmp_path_factory.mktemp("cache"))
-    return ScenarioPlanner(load_scenario(root / "examples" / "depot.mission"), cache=cache).plan()
+    return ScenarioPlanner(load_scenario(EXAMPLES / "depot.mission"), cache=cache).plan()
 
 
 def test_depot_graph_keeps_out_of_the_keepout_mask(depot, tmp_path):

@@ -7,10 +7,10 @@ the keep-outs and the recoveries."""
 from __future__ import annotations
 
 import itertools
-from pathlib import Path
 
 import numpy as np
 import pytest
+from prop_support import ROOT
 
 pytest.importorskip("matplotlib")
 
@@ -32,7 +32,6 @@ from missionplan.sim.animate import (
     site_counter,
 )
 
-ROOT = Path(__file__).resolve().parents[2]
 SANDBOX = ROOT / "examples" / "maps" / "tb3_sandbox.yaml"
 # A keep-out region (the mask's black cells) in the sandbox's south-east.
 REGION = (1.3, -1.8, 1.7, -1.45)

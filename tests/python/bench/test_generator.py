@@ -7,6 +7,7 @@ import json
 import random
 
 import pytest
+from prop_support import EXAMPLES
 
 import missionplan as mp
 from missionplan.bench import SHAPES, generate, random_problem, witness_plan
@@ -108,11 +109,9 @@ def test_cli_generate_bad_input(capsys):
 def test_map_scenario_is_plannable(tmp_path):
     """A generated scenario on the office map parses, and every site is
     reachable: the planner finds a valid plan."""
-    from pathlib import Path
-
     from missionplan.cli.main import main
 
-    office = Path(__file__).resolve().parents[2] / "examples" / "maps" / "office.yaml"
+    office = EXAMPLES / "maps" / "office.yaml"
     if not office.is_file():
         pytest.skip("examples/maps/office.yaml not found")
     planning = pytest.importorskip("missionplan.planning")

@@ -4,15 +4,13 @@ keep comments, and give text that the scenario parser reads as meant."""
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import pytest
+from prop_support import EXAMPLES
 
 from missionplan.errors import InputError
 from missionplan.scenario import parse_scenario
 from missionplan.web import edit
-
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 TEXT = """\
 # a small room

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 from conftest import SPEC_EXAMPLE
+from planning_worlds import write
 from prop_support import CLIS, EXAMPLES, command, write_problem
-from test_planning import write
 
 from missionplan.cli.outputs import (
     Output,

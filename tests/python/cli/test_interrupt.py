@@ -64,7 +64,7 @@ def test_sigint_prints_the_best_plan_and_exits_130(tmp_path, name, signals):
 
 
 def test_plan_sigint_prints_the_best_plan_and_exits_130(tmp_path):
-    from test_planning import write
+    from planning_worlds import write
 
     path = write(tmp_path)
     proc = start(

@@ -10,53 +10,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from planning_worlds import TWO_ROOMS, scenario, write
+from prop_support import ROOT
 
 import missionplan as mp
 from missionplan.planning import RoadmapCache, ScenarioPlanner, build_workspace
-from missionplan.scenario import ScenarioError, parse_scenario
-
-ROOT = Path(__file__).resolve().parents[2]
-
-# Two rooms joined by a 1 m gap at the top of a wall; C sits behind a second
-# wall in the east room, so the west-to-east legs cannot go straight.
-TWO_ROOMS = """\
-name: two rooms
-bounds: 0 0 12 8
-box: 5.8 0 6.2 6.8          # the wall between the rooms (gap above y = 6.8)
-box: 8 2 8.3 8              # a wall in the east room
-robot radius: 0.25
-start: 1 1
-site A: 3 6
-site B: 10 1
-site C: 10.5 6.5
-site D: 2 2
-site L: 3 3
-avoid: L
-keepout radius: 0.8
-mission:
-    A | D
-    B & C
-    !L & D
-
-[planner]
-milestones: 400
-seed: 2
-"""
+from missionplan.scenario import ScenarioError
 
 
 @pytest.fixture(autouse=True)
 def _cache_dir(tmp_path, monkeypatch):
     monkeypatch.setenv("MISSIONPLAN_CACHE_DIR", str(tmp_path / "cache"))
-
-
-def scenario(text: str = TWO_ROOMS, tmp_path: Path | None = None):
-    return parse_scenario(text, "two.mission", base_dir=str(tmp_path) if tmp_path else None)
-
-
-def write(tmp_path: Path, text: str = TWO_ROOMS, name: str = "two.mission") -> str:
-    p = tmp_path / name
-    p.write_text(text)
-    return str(p)
 
 
 def test_end_to_end(tmp_path):

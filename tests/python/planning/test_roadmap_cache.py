@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_planning import TWO_ROOMS, scenario, write
+from planning_worlds import TWO_ROOMS, scenario, write
 
 from missionplan import _core
 from missionplan.planning import RoadmapCache, ScenarioPlanner

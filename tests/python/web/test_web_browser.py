@@ -13,9 +13,9 @@ import re
 import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
+from prop_support import EXAMPLES
 
 pytest.importorskip(
     "starlette", reason="the web extra is not installed: pip install 'missionplan[web]'"
@@ -33,7 +33,6 @@ from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
 from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 CHROMEDRIVER = "/usr/bin/chromedriver"
 CHROMIUM = next(
     (p for p in ("/usr/lib/chromium/chromium", "/usr/bin/chromium") if os.path.exists(p)), None

@@ -10,11 +10,10 @@ import subprocess
 import sys
 import urllib.error
 import urllib.request
-from pathlib import Path
 
 import pytest
+from prop_support import EXAMPLES
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 SCENARIO = EXAMPLES / "office_mission9.mission"
 
 needs_web = pytest.mark.skipif(

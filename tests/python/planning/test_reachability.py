@@ -9,8 +9,8 @@ import itertools
 
 import numpy as np
 import pytest
+from planning_worlds import TWO_ROOMS, scenario, write
 from prop_support import EXAMPLES
-from test_planning import TWO_ROOMS, scenario, write
 
 from missionplan import _core
 from missionplan.planning import ScenarioPlanner, grid_cell, required_points, roadmap_params

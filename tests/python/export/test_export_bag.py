@@ -6,11 +6,11 @@ from __future__ import annotations
 
 import math
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 from export_support import ROOMS, rooms_planned
+from prop_support import EXAMPLES
 
 from missionplan.errors import InputError
 
@@ -87,8 +87,7 @@ def test_keepout_mask_gets_its_own_topic(tmp_path, monkeypatch):
     from missionplan.scenario import load_scenario
 
     monkeypatch.setenv("MISSIONPLAN_CACHE_DIR", str(tmp_path / "cache"))
-    root = Path(__file__).resolve().parents[2]
-    sc = load_scenario(root / "examples" / "depot.mission")
+    sc = load_scenario(EXAMPLES / "depot.mission")
     planned = ScenarioPlanner(sc).plan(seed=1)
     path = tmp_path / "depot.mcap"
     planned.write_bag(path)

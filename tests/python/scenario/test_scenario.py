@@ -3,15 +3,12 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import pytest
+from prop_support import EXAMPLES
 
 import missionplan as mp
 from missionplan.scenario import ScenarioError, load_scenario, parse_scenario
-
-ROOT = Path(__file__).resolve().parents[2]
-EXAMPLES = ROOT / "examples"
 
 FULL = """\
 # A full scenario
