@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from prop_support import EXAMPLES
 from sim_worlds import corridor_world, distance_to_polyline, door_world, straight_legs
 
 from missionplan.errors import InputError
@@ -227,12 +228,11 @@ def test_the_runs_that_used_to_get_stuck_now_succeed(people, robots):
     """Office mission 7: with 10 people and seed 5 the robot used to stand at
     L2's door jamb until the time limit, and with 10 people and one other
     robot (seed 1) in the corner of L1's room for 500 s."""
-    from pathlib import Path
 
     from missionplan.sim import simulate
 
     seed = 5 if robots == 0 else 1
-    mission = Path(__file__).resolve().parents[2] / "examples" / "office_mission7.mission"
+    mission = EXAMPLES / "office_mission7.mission"
     m = simulate(
         mission, SimConfig(people=people, robots=robots, seed=seed), baseline=False
     ).metrics
@@ -261,11 +261,10 @@ def test_a_dense_crowd_in_the_pillar_sandbox_seed_10_now_succeeds():
     seed 10: with people predicted 1 s ahead their predicted discs shut the
     robot's cone and it ran out of time (147 s) on the way to NORTH; with
     0.5 s it gets round, touching nobody while driving at them."""
-    from pathlib import Path
 
     from missionplan.sim import simulate
 
-    mission = Path(__file__).resolve().parents[2] / "examples" / "tb3_sandbox.mission"
+    mission = EXAMPLES / "tb3_sandbox.mission"
     m = simulate(mission, SimConfig(people=40, seed=10), baseline=False).metrics
     assert m.success, m.summary()
     assert m.collisions_by_robot == [] and m.collisions_robot_moving_towards == []
