@@ -271,11 +271,11 @@ class Config:
         return value
 
     def _read_robot(self, value: Any) -> None:
-        from .sim.config import _check
+        from .sim.config import check_number
 
         for k, v in self._table("robot", value).items():
             try:
-                _check(k, v, positive=True)
+                check_number(k, v, positive=True)
             except InputError as e:
                 raise self._error("robot", k, e.reason) from None
             self.robot[k] = float(v)
@@ -333,7 +333,7 @@ class Config:
         return {kind: weights.get(kind, 0.0) for kind in SAMPLERS}
 
     def _read_solver(self, value: Any) -> None:
-        from .solve import _options
+        from .solve import solve_options
 
         for k, v in self._table("solver", value).items():
             option = _SOLVER_TABLE[k]
@@ -351,7 +351,7 @@ class Config:
             elif option.kind == "integer" and (isinstance(v, bool) or not isinstance(v, int)):
                 raise self._error("solver", k, f"expected a whole number (got {_show(v)})")
             try:
-                _options(**{**SOLVER_DEFAULTS, k: v})
+                solve_options(**{**SOLVER_DEFAULTS, k: v})
             except InputError as e:
                 reason = e.reason if "(got" in e.reason else f"{e.reason} (got {_show(v)})"
                 raise self._error("solver", k, reason) from None

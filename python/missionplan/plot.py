@@ -147,7 +147,7 @@ def plot_scenario(
         negated = scenario_negated_sites(sc)
     negated = set(negated) - set(sc.avoid)
 
-    _draw_map(ax, sc)
+    draw_map(ax, sc)
     if roadmap is not None:
         _draw_roadmap(ax, roadmap)
     if sc.keepout_radius > 0 and sc.avoid:
@@ -442,7 +442,7 @@ def tight_layout(fig: Any, pad: float = 1.08) -> None:
 # -- drawing -------------------------------------------------------------------
 
 
-def _draw_map(ax: Any, sc: Any, keepout: bool = True) -> None:
+def draw_map(ax: Any, sc: Any, keepout: bool = True) -> None:
     """The occupancy map (or the bounds), boxes and polygons; with
     ``keepout``, the scenario's keep-out mask over them."""
     from matplotlib.patches import Polygon as PolygonPatch

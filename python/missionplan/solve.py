@@ -61,7 +61,7 @@ def _number(option: _core.SolverOption, value: Any) -> float:
     return v
 
 
-def _options(**values: Any) -> _core.SolveOptions:
+def solve_options(**values: Any) -> _core.SolveOptions:
     """The core's SolveOptions from solve()'s keyword arguments (missing or
     None: the option's default; an option without one is then not set)."""
     o = _core.SolveOptions()
@@ -154,7 +154,7 @@ def solve(
             problem = Problem._from_core(problem)
         else:
             raise InputError.of("problem", f"expected a Problem, got {type(problem).__name__}")
-    options = _options(
+    options = solve_options(
         solver=solver,
         seed=seed,
         time_limit=time_limit,

@@ -24,8 +24,8 @@ from ..labels import marker_box, place_labels
 from ..plot import (
     START,
     START_LABEL,
-    _draw_map,
     draw_keepouts,
+    draw_map,
     draw_site_marker,
     label_props,
     legend,
@@ -84,7 +84,7 @@ def _draw_static(ax: Any, result: Any) -> list[str]:
     if sc is not None:
         # The keep-out regions the run was bound by, when the result has
         # them; the scenario's mask otherwise.
-        _draw_map(ax, sc, keepout=rects is None)
+        draw_map(ax, sc, keepout=rects is None)
     else:
         from matplotlib.collections import PatchCollection
         from matplotlib.patches import Rectangle

@@ -78,18 +78,18 @@ class Route:
             raise InputError.of("route.waits", "expected one wait per point")
         if any(not math.isfinite(w) or w < 0 for w in self.waits):
             raise InputError.of("route.waits", "waits must be >= 0 seconds")
-        _check("route.start_time", self.start_time, minimum=0.0)
+        check_number("route.start_time", self.start_time, minimum=0.0)
         if self.loop not in ("none", "repeat", "pingpong"):
             raise InputError.of(
                 "route.loop", f"expected 'none', 'repeat' or 'pingpong' (got {self.loop!r})"
             )
         if self.speed is not None:
-            _check("route.speed", self.speed, positive=True)
+            check_number("route.speed", self.speed, positive=True)
         if self.kind not in ("person", "robot"):
             raise InputError.of("route.kind", f"expected 'person' or 'robot' (got {self.kind!r})")
 
 
-def _check(
+def check_number(
     name: str,
     value: Any,
     *,
@@ -97,6 +97,8 @@ def _check(
     positive: bool = False,
     maximum: float | None = None,
 ) -> None:
+    """Raises InputError naming ``name`` unless ``value`` is a finite number
+    within the bounds (also used for the [sim] keys of missionplan.toml)."""
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise InputError.of(name, f"expected a finite number (got {value!r})")
     if positive and value <= 0:
@@ -255,7 +257,7 @@ class SimConfig:
 
     def __post_init__(self) -> None:
         if self.robot_radius is not None:
-            _check("robot_radius", self.robot_radius, positive=True)
+            check_number("robot_radius", self.robot_radius, positive=True)
         for name in (
             "max_speed",
             "max_angular_speed",
@@ -277,7 +279,7 @@ class SimConfig:
             "react_distance",
             "react_wait",
         ):
-            _check(name, getattr(self, name), positive=True)
+            check_number(name, getattr(self, name), positive=True)
         for name in (
             "safety_margin",
             "stop_distance",
@@ -288,10 +290,10 @@ class SimConfig:
             "destination_clearance",
             "heading_commitment",
         ):
-            _check(name, getattr(self, name), minimum=0.0)
-        _check("heading_commitment", self.heading_commitment, maximum=1.0)
-        _check("dt", self.dt, maximum=1.0)
-        _check("cone_angle", self.cone_angle, positive=True, maximum=2 * math.pi)
+            check_number(name, getattr(self, name), minimum=0.0)
+        check_number("heading_commitment", self.heading_commitment, maximum=1.0)
+        check_number("dt", self.dt, maximum=1.0)
+        check_number("cone_angle", self.cone_angle, positive=True, maximum=2 * math.pi)
         for name in ("replan", "people_react", "robots_react"):
             v = getattr(self, name)
             if not isinstance(v, bool | np.bool_):
@@ -311,7 +313,7 @@ class SimConfig:
             "social_distance",
             "social_speed",
         ):
-            _check(name, getattr(self, name), positive=True)
+            check_number(name, getattr(self, name), positive=True)
         for name in (
             "sf_strength",
             "sf_robot_strength",
@@ -321,9 +323,9 @@ class SimConfig:
             "personal_space",
             "keepout_margin",
         ):
-            _check(name, getattr(self, name), minimum=0.0)
-        _check("sf_max_speed", self.sf_max_speed, minimum=1.0, maximum=10.0)
-        _check("inattentive", self.inattentive, minimum=0.0, maximum=1.0)
+            check_number(name, getattr(self, name), minimum=0.0)
+        check_number("sf_max_speed", self.sf_max_speed, minimum=1.0, maximum=10.0)
+        check_number("inattentive", self.inattentive, minimum=0.0, maximum=1.0)
         if self.people_model not in PEOPLE_MODELS:
             raise InputError.of(
                 "people_model",
@@ -339,7 +341,7 @@ class SimConfig:
                 raise InputError.of(
                     "recoveries", f"unknown recovery {r!r} (known: {', '.join(RECOVERIES)})"
                 )
-        _check("dwell_time", self.dwell_time, maximum=LIMITS["dwell_time"])
+        check_number("dwell_time", self.dwell_time, maximum=LIMITS["dwell_time"])
         for name in ("num_rays", "people", "robots", "record_every", "seed"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int):
@@ -366,13 +368,13 @@ class SimConfig:
             lo, hi = (float(v) for v in self.person_speed)
         except (TypeError, ValueError):
             raise InputError.of("person_speed", "expected (min, max) in m/s") from None
-        _check("person_speed", lo, positive=True)
-        _check("person_speed", hi, positive=True)
+        check_number("person_speed", lo, positive=True)
+        check_number("person_speed", hi, positive=True)
         if lo > hi:
             raise InputError.of("person_speed", f"min {lo:g} > max {hi:g}")
         self.person_speed = (lo, hi)
         if self.max_time is not None:
-            _check("max_time", self.max_time, positive=True, maximum=LIMITS["max_time"])
+            check_number("max_time", self.max_time, positive=True, maximum=LIMITS["max_time"])
             if self.max_time / self.dt > LIMITS["steps"]:
                 raise InputError.of(
                     "max_time",
@@ -384,7 +386,7 @@ class SimConfig:
         for site, t in self.unavailable.items():
             if not isinstance(site, str):
                 raise InputError.of("unavailable", f"expected site names (got {site!r})")
-            _check(f"unavailable[{site}]", t, minimum=0.0)
+            check_number(f"unavailable[{site}]", t, minimum=0.0)
         if not isinstance(self.routes, list | tuple):
             raise InputError.of("routes", f"expected a list of routes (got {self.routes!r})")
         if len(self.routes) > LIMITS["routes"]:
