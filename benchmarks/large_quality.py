@@ -2,8 +2,10 @@
 limit on the large TSPLIB instances (575 to 2,392 cities) and the GTSPLIB
 instances of 152 to 1,084 nodes, by seed; with ``--lkh``, LKH (through
 elkai, one run of LKH per instance, no time limit: elkai has none) on the
-same TSPLIB instances in the same sitting, for the side-by-side table. (OR-Tools
-is run by ``missionplan bench public --peers ortools``.)
+same TSPLIB instances in the same sitting, for the side-by-side table; with
+``--ortools``, OR-Tools' routing solver (guided local search, the same time
+limit, one run per instance: it has no seed) on every instance, TSPLIB and
+GTSPLIB, from the same start node.
 
 Each run is one ``missionplan.solve(problem, time_limit=L, seed=s,
 threads=1)`` in this process (the default solver, as on the command line);
@@ -17,6 +19,7 @@ upper bound on the best over all starts. Prints a table and writes
     python benchmarks/large_quality.py --family gtsp --limit 10 --seeds 1
     python benchmarks/large_quality.py --instances pr1002,217vm1084 --limit 60
     python benchmarks/large_quality.py --family tsp --seeds 1 --lkh --tag _lkh
+    python benchmarks/large_quality.py --family all --seeds 1 --ortools --tag _ortools
 """
 
 from __future__ import annotations
@@ -59,6 +62,12 @@ def main() -> int:
     ap.add_argument("--seeds", default="1", help="comma-separated seeds")
     ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
     ap.add_argument("--tag", default="", help="suffix of the output files")
+    ap.add_argument(
+        "--ortools",
+        action="store_true",
+        help="also run OR-Tools (guided local search, the same time limit, one run per instance); "
+        "its rows go to <stem>_ortools.{csv,md}",
+    )
     ap.add_argument(
         "--lkh",
         action="store_true",
@@ -126,6 +135,10 @@ def main() -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     write(rows, args.out / f"{stem}.csv")
     summarise(rows, names, seeds, args.limit, args, stem)
+    if args.ortools:
+        ort = run_ortools(root, optima, names, args.limit)
+        write(ort, args.out / f"{stem}_ortools.csv")
+        summarise(ort, names, [0], args.limit, args, f"{stem}_ortools", peer="OR-Tools")
     if args.lkh:
         lkh = run_lkh(root, optima, [n for n in names if optima[n]["family"] == "tsp"])
         write(lkh, args.out / f"{stem}_lkh.csv")
@@ -138,6 +151,45 @@ def write(rows: list[dict], path: Path) -> None:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
+
+
+def run_ortools(root: Path, optima: dict, names: list[str], limit: float) -> list[dict]:
+    """One OR-Tools run per instance under the time limit (missionplan's
+    peer runner: the same tour, and for GTSPLIB the same start node and one
+    node of every other cluster)."""
+    from missionplan.bench import peers
+
+    ok, why = peers.available("ortools")
+    if not ok:
+        sys.exit(f"--ortools: {why}")
+    rows = []
+    print(f"OR-Tools, guided local search, {limit:g} s per instance")
+    for name in names:
+        row = optima[name]
+        path = str(root / row["file"])
+        spec = {"kind": row["family"], "file": path}
+        if row["family"] == "gtsp":
+            spec["start"] = tsplib.gtsp_problems(tsplib.read(path))[0][0]
+        t0 = time.perf_counter()
+        out = peers.run_peer("ortools", None, spec, time_limit=limit)
+        wall = time.perf_counter() - t0
+        opt = float(row["value"])
+        gap = 100.0 * (out["cost"] / opt - 1.0) if out.get("valid") else math.inf
+        rows.append(
+            {
+                "instance": name,
+                "family": row["family"],
+                "sites": tsplib.read_cached(path).dimension,
+                "seed": 0,
+                "limit_s": limit,
+                "wall_s": round(wall, 3),
+                "cost": out.get("cost"),
+                "optimum": opt,
+                "gap_pct": round(gap, 3),
+            }
+        )
+        print(f"{name:12s} ortools {rows[-1]['sites']:5d}    - {wall:7.2f} {gap:7.2f}", flush=True)
+    return rows
 
 
 def run_lkh(root: Path, optima: dict, names: list[str]) -> list[dict]:
@@ -177,7 +229,13 @@ def run_lkh(root: Path, optima: dict, names: list[str]) -> list[dict]:
 
 
 def summarise(
-    rows: list[dict], names: list[str], seeds: list[int], limit: float, args, stem: str
+    rows: list[dict],
+    names: list[str],
+    seeds: list[int],
+    limit: float,
+    args,
+    stem: str,
+    peer: str = "",
 ) -> None:
     # A mission may pass through sites the equality-GTSP tour may not (other
     # clusters' nodes, on costs without the triangle inequality), so its
@@ -189,7 +247,10 @@ def summarise(
     families = sorted({r["family"] for r in rows})
     family = families[0] if len(families) == 1 else "all"
     head = (
-        f"Time limit {limit:g} s, seeds {','.join(map(str, seeds))}, one thread "
+        f"{peer}, one run per instance, time limit {limit:g} s "
+        f"(`python benchmarks/large_quality.py --family {family} --limit {limit:g} --ortools`)."
+        if peer
+        else f"Time limit {limit:g} s, seeds {','.join(map(str, seeds))}, one thread "
         f"(`python benchmarks/large_quality.py --family {family} --limit {limit:g} "
         f"--seeds {','.join(map(str, seeds))}`)."
         if limit > 0
