@@ -1,6 +1,7 @@
 #include "solve/ExactSolver.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -8,12 +9,12 @@
 
 #include "common/Error.h"
 #include "mission/Verifier.h"
+#include "solve/BestFirstSearch.h"
 #include "solve/DetourTable.h"
 #include "solve/KeyTable.h"
 #include "solve/LowerBound.h"
 #include "solve/ResidualModel.h"
 #include "solve/SearchLimits.h"
-#include "solve/SearchQueue.h"
 
 namespace missionplan {
 
@@ -28,11 +29,10 @@ void ExactParams::validate() const {
 namespace {
 
 using detail::DetourTable;
-using detail::Entry;
+using detail::Expansion;
+using detail::GraphSearch;
 using detail::KeyTable;
 using detail::kNoParent;
-using detail::Later;
-using detail::Node;
 using detail::ResidualModel;
 using detail::SearchLimits;
 
@@ -42,6 +42,154 @@ std::uint64_t stateKey(std::uint32_t residual, int position) noexcept {
 }
 std::uint32_t residualOf(std::uint64_t key) noexcept { return static_cast<std::uint32_t>(key >> 32); }
 int positionOf(std::uint64_t key) noexcept { return static_cast<int>(static_cast<std::uint32_t>(key)) - 1; }
+
+// Product states (residual, position), A* with the lower bound or Dijkstra
+// without it; with an incumbent, only states that may lead to a cheaper plan.
+class ResidualStates {
+public:
+    ResidualStates(const Problem& problem, ResidualModel& model, const DetourTable& detours, detail::LowerBound* bound,
+                   const Result* incumbent, std::uint64_t maxStates)
+        : model_(model),
+          detours_(detours),
+          costs_(problem.costs()),
+          bound_(bound),
+          ceiling_(incumbent ? incumbent->cost : std::numeric_limits<double>::infinity()),
+          pruning_(incumbent != nullptr),
+          maxStates_(maxStates),
+          states_(1),
+          stamp_(static_cast<std::size_t>(problem.numSites()), 0),
+          first_(model.initial()),
+          // Tasks true on the empty segment count as completed even when the
+          // first task that is not can never hold.
+          bestTask_(first_ == ResidualModel::kDead ? model.completedAfter(-1) : model.task(first_)),
+          boundWork_(bound ? bound->work() : 0) {}
+
+    // A* when there is a bound: the queue is ordered by f = g + h, where h is
+    // admissible but not always consistent (LowerBound.h), so a settled state
+    // reached again more cheaply is re-opened; the goal is still settled at
+    // the optimum. Without a bound h = 0, f = g, nothing is ever re-opened
+    // and this is the plain Dijkstra. With an incumbent, a state whose f is
+    // not below its cost cannot lead to a cheaper plan and is not stored.
+    void start(GraphSearch& search) {
+        const double h0 = first_ == ResidualModel::kDead || !bound_ ? 0.0 : (*bound_)(first_, -1);
+        if (first_ != ResidualModel::kDead && h0 < ceiling_) {
+            const std::uint64_t key = stateKey(first_, -1);
+            states_.insert(&key);
+            search.open({0.0, kNoParent, 0}, h0);
+            if (bound_) lower_.push_back(h0);
+        }
+    }
+
+    double lowerBound(std::uint32_t id) const { return bound_ ? lower_[id] : 0.0; }
+    bool isGoal(std::uint32_t id) const { return residualOf(*states_.key(id)) == ResidualModel::kGoal; }
+    int site(std::uint32_t id) const { return positionOf(*states_.key(id)); }
+
+    Expansion expand(std::uint32_t id, double g, GraphSearch& search) {
+        const std::uint64_t key = *states_.key(id);
+        const std::uint32_t residual = residualOf(key);
+        const int last = positionOf(key);
+        ++round_;
+        kids_.clear();
+        // The visits that change the residual...
+        auto [b, end] = model_.steps(residual);
+        for (const auto* s = b; s != end; ++s) {
+            stamp_[static_cast<std::size_t>(s->site)] = round_;
+            if (s->target == ResidualModel::kDead) continue;
+            if (s->target == ResidualModel::kDeadNext) {
+                // A plan whose next task is dead still completed the tasks before it.
+                bestTask_ = std::max(bestTask_, model_.completedAfter(model_.task(residual)));
+                continue;
+            }
+            bestTask_ = std::max(bestTask_, model_.task(s->target));
+            kids_.push_back({stateKey(s->target, s->site), 0, g + costs_.leg(last, s->site)});
+        }
+        // ...and the detours that only move the robot but may pay off.
+        for (const int* q = detours_.begin(last); q != detours_.end(last); ++q)
+            if (stamp_[static_cast<std::size_t>(*q)] != round_)
+                kids_.push_back({stateKey(residual, *q), 0, g + costs_.leg(last, *q)});
+
+        // Two passes so the children's cache misses overlap: hash them and
+        // prefetch their table slots; then look them up for real.
+        for (Kid& kid : kids_) {
+            kid.hash = states_.hash(&kid.key);
+            states_.prefetchSlot(kid.hash);
+        }
+        const double ceiling = ceiling_;
+        detail::LowerBound* const bound = bound_;
+        for (const Kid& kid : kids_) {
+            if (kid.cost >= ceiling) continue;
+            std::uint32_t found;
+            double hk = -1.0;  // the new state's bound, once computed
+            if (!pruning_ && states_.size() < maxStates_) {
+                auto [at, inserted] = states_.insert(&kid.key, kid.hash);
+                found = at;
+                if (inserted) hk = bound ? (*bound)(residualOf(kid.key), positionOf(kid.key)) : 0.0;
+            } else {
+                found = states_.find(&kid.key, kid.hash);
+                if (found == KeyTable::npos) {
+                    // A new state: its bound first, as it may not be worth storing.
+                    hk = bound ? (*bound)(residualOf(kid.key), positionOf(kid.key)) : 0.0;
+                    if (kid.cost + hk >= ceiling) continue;
+                    if (states_.size() >= maxStates_) return {SearchLimits::Stop::States, 0};
+                    found = states_.insert(&kid.key, kid.hash).first;
+                }
+            }
+            if (hk >= 0.0) {
+                [[maybe_unused]] const std::uint32_t opened = search.open({kid.cost, id, 0}, kid.cost + hk);
+                assert(opened == found);  // the table's ids are the driver's
+                if (bound) lower_.push_back(hk);
+                continue;
+            }
+            if (kid.cost < search.node(found).dist) {
+                // Only with a bound can a settled state be reached more cheaply.
+                const double hf = bound ? lower_[found] : 0.0;
+                if (kid.cost + hf >= ceiling) continue;
+                search.reopen(found, kid.cost, id, kid.cost + hf);
+            }
+        }
+        // The bound's work counts as moves too (16 units about one move), so
+        // the clock is read often enough when bounds are costly.
+        std::uint64_t work = 0;
+        if (bound) {
+            work = (bound->work() - boundWork_) / 16;
+            boundWork_ = bound->work();
+        }
+        return {SearchLimits::Stop::None, kids_.size() + work};
+    }
+
+    int tasksCompleted() const { return bestTask_; }
+    int numTasks() const { return model_.numTasks(); }
+    std::size_t bytes() const {
+        return states_.bytes() + model_.bytes() + detours_.bytes() + kids_.capacity() * sizeof(Kid) +
+               lower_.capacity() * sizeof(double) + (bound_ ? bound_->bytes() : 0);
+    }
+
+private:
+    struct Kid {
+        std::uint64_t key;
+        std::uint64_t hash;
+        double cost;
+    };
+
+    ResidualModel& model_;
+    const DetourTable& detours_;
+    const CostMatrix& costs_;
+    detail::LowerBound* const bound_;
+    // Plans must beat the incumbent's cost to be worth a state.
+    const double ceiling_;
+    const bool pruning_;
+    const std::uint64_t maxStates_;
+    KeyTable states_;
+    std::vector<double> lower_;  // per state, the bound (empty without one)
+    std::vector<Kid> kids_;
+    // stamp_[s] == round_ marks the sites whose visit changes the residual
+    // being expanded, so a detour there is not taken as a mere move.
+    std::vector<std::uint32_t> stamp_;
+    std::uint32_t round_ = 0;
+    const std::uint32_t first_;
+    int bestTask_;
+    std::uint64_t boundWork_;
+};
 
 }  // namespace
 
@@ -162,188 +310,10 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress, const Result
         prepared = bound_->complete();
     }
     detail::LowerBound* bound = params_.heuristic ? bound_.get() : nullptr;
-    // Plans must beat the incumbent's cost to be worth a state.
-    const double ceiling = incumbent ? incumbent->cost : std::numeric_limits<double>::infinity();
-    const bool pruning = incumbent != nullptr;
-    ResidualModel& model = *model_;
-    const DetourTable& detours = *detours_;
-    const CostMatrix& costs = problem_->costs();
-    const std::uint64_t maxStates = limits.maxStates();
-
-    KeyTable states(1);
-    std::vector<Node> nodes;
-    std::vector<double> lower;  // per state, the bound (empty without one)
-    std::vector<Entry> heap;
-    struct Kid {
-        std::uint64_t key;
-        std::uint64_t hash;
-        double cost;
-    };
-    std::vector<Kid> kids;
-    // stamp[s] == round marks the sites whose visit changes the residual
-    // being expanded, so a detour there is not taken as a mere move.
-    std::vector<std::uint32_t> stamp(static_cast<std::size_t>(problem_->numSites()), 0);
-    std::uint32_t round = 0;
-    std::uint64_t seq = 0, expanded = 0;
-
-    Result r;
-    r.solver = "exact";
-    auto bytes = [&] {
-        return states.bytes() + model.bytes() + detours.bytes() + nodes.capacity() * sizeof(Node) +
-               heap.capacity() * sizeof(Entry) + kids.capacity() * sizeof(Kid) + lower.capacity() * sizeof(double) +
-               (bound ? bound->bytes() : 0);
-    };
-    auto finish = [&](Result& res) -> Result& {
-        res.evaluations = expanded;
-        res.states = states.size();
-        res.timeS = limits.elapsed();
-        return res;
-    };
-    const std::uint32_t first = model.initial();
-    // Tasks true on the empty segment count as completed even when the
-    // first task that is not can never hold.
-    int bestTask = first == ResidualModel::kDead ? model.completedAfter(-1) : model.task(first);
-    auto giveUp = [&](SearchLimits::Stop stop) -> Result {
-        r.valid = false;
-        r.optimal = false;
-        r.interrupted = stop == SearchLimits::Stop::Interrupted;
-        r.tasksCompleted = bestTask;
-        r.stopReason = limits.reason(stop, states.size());
-        return finish(r);
-    };
-    if (!prepared) return giveUp(SearchLimits::Stop::Time);
-
-    // A* when there is a bound: the queue is ordered by f = g + h, where h is
-    // admissible but not always consistent (LowerBound.h), so a settled state
-    // reached again more cheaply is re-opened; the goal is still settled at
-    // the optimum. Without a bound h = 0, f = g, nothing is ever re-opened
-    // and this is the plain Dijkstra. With an incumbent, a state whose f is
-    // not below its cost cannot lead to a cheaper plan and is not stored.
-    const double h0 = first == ResidualModel::kDead || !bound ? 0.0 : (*bound)(first, -1);
-    if (first != ResidualModel::kDead && h0 < ceiling) {
-        const std::uint64_t key = stateKey(first, -1);
-        states.insert(&key);
-        nodes.push_back({0.0, kNoParent, 0});
-        if (bound) lower.push_back(h0);
-        heap.push_back({h0, seq++, 0});
-    }
-    // The largest f settled so far: a lower bound on the optimum (every f
-    // settled is at most the optimum), reported as progress.
-    double frontier = 0.0;
-    std::uint64_t boundWork = bound ? bound->work() : 0;
-
-    while (!heap.empty()) {
-        std::pop_heap(heap.begin(), heap.end(), Later{});
-        const Entry e = heap.back();
-        heap.pop_back();
-        const double h = bound ? lower[e.id] : 0.0;
-        if (nodes[e.id].closed || e.cost > nodes[e.id].dist + h) continue;  // stale entry
-        nodes[e.id].closed = 1;
-        const double g = nodes[e.id].dist;
-        frontier = std::max(frontier, e.cost);
-        const std::uint64_t key = *states.key(e.id);
-        const std::uint32_t residual = residualOf(key);
-        const int last = positionOf(key);
-
-        if (residual == ResidualModel::kGoal) {
-            for (std::uint32_t id = e.id; nodes[id].parent != kNoParent; id = nodes[id].parent)
-                r.plan.push_back(positionOf(*states.key(id)));
-            std::reverse(r.plan.begin(), r.plan.end());
-            r.valid = true;
-            r.optimal = true;
-            r.cost = g;
-            r.tasksCompleted = model.numTasks();
-            r.stopReason = "optimal plan found";
-            return finish(r);
-        }
-
-        ++expanded;
-        ++round;
-        kids.clear();
-        // The visits that change the residual...
-        auto [b, end] = model.steps(residual);
-        for (const auto* s = b; s != end; ++s) {
-            stamp[static_cast<std::size_t>(s->site)] = round;
-            if (s->target == ResidualModel::kDead) continue;
-            if (s->target == ResidualModel::kDeadNext) {
-                // A plan whose next task is dead still completed the tasks before it.
-                bestTask = std::max(bestTask, model.completedAfter(model.task(residual)));
-                continue;
-            }
-            bestTask = std::max(bestTask, model.task(s->target));
-            kids.push_back({stateKey(s->target, s->site), 0, g + costs.leg(last, s->site)});
-        }
-        // ...and the detours that only move the robot but may pay off.
-        for (const int* q = detours.begin(last); q != detours.end(last); ++q)
-            if (stamp[static_cast<std::size_t>(*q)] != round)
-                kids.push_back({stateKey(residual, *q), 0, g + costs.leg(last, *q)});
-
-        // Two passes so the children's cache misses overlap: hash them and
-        // prefetch their table slots; then look them up for real.
-        for (Kid& kid : kids) {
-            kid.hash = states.hash(&kid.key);
-            states.prefetchSlot(kid.hash);
-        }
-        for (const Kid& kid : kids) {
-            if (kid.cost >= ceiling) continue;
-            std::uint32_t id;
-            double hk = -1.0;  // the new state's bound, once computed
-            if (!pruning && states.size() < maxStates) {
-                auto [found, inserted] = states.insert(&kid.key, kid.hash);
-                id = found;
-                if (inserted) hk = bound ? (*bound)(residualOf(kid.key), positionOf(kid.key)) : 0.0;
-            } else {
-                id = states.find(&kid.key, kid.hash);
-                if (id == KeyTable::npos) {
-                    // A new state: its bound first, as it may not be worth storing.
-                    hk = bound ? (*bound)(residualOf(kid.key), positionOf(kid.key)) : 0.0;
-                    if (kid.cost + hk >= ceiling) continue;
-                    if (states.size() >= maxStates) return giveUp(SearchLimits::Stop::States);
-                    id = states.insert(&kid.key, kid.hash).first;
-                }
-            }
-            if (hk >= 0.0) {
-                nodes.push_back({kid.cost, e.id, 0});
-                if (bound) lower.push_back(hk);
-                heap.push_back({kid.cost + hk, seq++, id});
-                std::push_heap(heap.begin(), heap.end(), Later{});
-                continue;
-            }
-            Node& node = nodes[id];
-            if (kid.cost < node.dist) {
-                // Only with a bound can a settled state be reached more cheaply.
-                const double hk = bound ? lower[id] : 0.0;
-                if (kid.cost + hk >= ceiling) continue;
-                node.dist = kid.cost;
-                node.parent = e.id;
-                node.closed = 0;
-                heap.push_back({kid.cost + hk, seq++, id});
-                std::push_heap(heap.begin(), heap.end(), Later{});
-            }
-        }
-        // The bound's work counts as moves too (16 units about one move), so
-        // the clock is read often enough when bounds are costly.
-        std::uint64_t work = 0;
-        if (bound) {
-            work = (bound->work() - boundWork) / 16;
-            boundWork = bound->work();
-        }
-        const auto stop = limits.afterExpansion(expanded, frontier, bytes(), kids.size() + work);
-        if (stop != SearchLimits::Stop::None) return giveUp(stop);
-    }
-
-    if (incumbent) {
-        // Nothing cheaper than the incumbent: it is optimal.
-        r.valid = true;
-        r.optimal = true;
-        r.cost = incumbent->cost;
-        r.plan = incumbent->plan;
-        r.tasksCompleted = model.numTasks();
-        r.stopReason = "optimal plan found";
-        return finish(r);
-    }
-    detail::markProvedInfeasible(r, bestTask);
-    return finish(r);
+    GraphSearch search(limits, "exact");
+    ResidualStates space(*problem_, *model_, *detours_, bound, incumbent, limits.maxStates());
+    if (!prepared) return search.giveUp(SearchLimits::Stop::Time, space.tasksCompleted());
+    return search.run(space, incumbent);
 }
 
 }  // namespace missionplan
