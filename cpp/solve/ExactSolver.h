@@ -50,8 +50,9 @@ struct ExactEstimate {
 
 /// A* (or, with heuristic = false, Dijkstra) over product states (last
 /// position, task index, residual of the current task: see ResidualModel.h),
-/// guided by an admissible lower bound (LowerBound.h). Optimal for any
-/// non-negative matrix:
+/// guided by an admissible lower bound (LowerBound.h). Its two key forms and
+/// UniformCostSearch below run on one driver (BestFirstSearch.h). Optimal
+/// for any non-negative matrix:
 /// from each state it moves to every site that changes the residual, and to
 /// the sites a detour through which can be cheaper (DetourTable.h), so a
 /// non-metric matrix whose shortcuts run through unnamed sites is handled
@@ -104,12 +105,6 @@ class UniformCostSearch {
 public:
     explicit UniformCostSearch(const Problem& problem, ExactParams params = {});
     Result solve(const ProgressCallback& progress = {}) const;
-    /// The same, given a valid plan (another solver's `incumbent`): states
-    /// that cannot lead to a plan cheaper than it are neither stored nor
-    /// expanded, and when the search proves that nothing is cheaper, the
-    /// incumbent's plan is returned with `optimal` true. An invalid incumbent
-    /// is ignored; so is any with residualKeys = false.
-    Result solve(const Result& incumbent, const ProgressCallback& progress = {}) const;
 
 private:
     const Problem* problem_;
