@@ -33,17 +33,57 @@ Problem onLine(const std::vector<std::string>& sites, const std::vector<double>&
 
 std::vector<std::string> names(const Problem& p, const std::vector<int>& plan) { return p.names(plan); }
 
+// "A1 & A2 & ... & An" for prefix "A".
+std::string allOf(const std::string& prefix, int n) {
+    std::string mission;
+    for (int i = 1; i <= n; ++i) mission += (i > 1 ? " & " : "") + prefix + std::to_string(i);
+    return mission;
+}
+
+// Sites A1..An on a line, out of order, all to be visited: a small TSP.
+Problem staggeredLine(int n) {
+    std::vector<std::string> sites;
+    std::vector<double> x;
+    for (int i = 1; i <= n; ++i) {
+        sites.push_back("A" + std::to_string(i));
+        x.push_back(i * 1.5 - (i % 3));
+    }
+    return onLine(sites, x, allOf("A", n));
+}
+
+ExactParams withoutBound() {
+    ExactParams p;
+    p.heuristic = false;
+    return p;
+}
+
+// The plan checks out with the verifier: valid, trimmed at v_k, at the
+// reported cost.
+void expectVerified(const Problem& p, const Result& r) {
+    const Verification check = Verifier(p.mission(), p.costs()).verify(r.plan);
+    EXPECT_TRUE(check.valid);
+    EXPECT_EQ(check.length, r.plan.size()) << "the plan is trimmed at v_k";
+    EXPECT_DOUBLE_EQ(check.cost, r.cost);
+}
+
+// Two searches of one problem reach the same outcome: the same optimum, or
+// infeasibility proved after the same tasks.
+void expectSameOutcome(const Result& a, const Result& b) {
+    EXPECT_EQ(a.valid, b.valid);
+    EXPECT_EQ(a.provedInfeasible, b.provedInfeasible);
+    EXPECT_EQ(a.tasksCompleted, b.tasksCompleted);
+    if (a.valid && b.valid) {
+        EXPECT_NEAR(a.cost, b.cost, 1e-9 * (1.0 + b.cost));
+    }
+}
+
 // Both solvers, checking what every result must satisfy.
 Result solveWith(const std::string& solver, const Problem& p, ExactParams params = {}) {
     Result r = solver == "exact" ? ExactSolver(p, params).solve() : UniformCostSearch(p, params).solve();
     EXPECT_EQ(r.solver, solver);
     if (r.valid) {
         EXPECT_TRUE(r.optimal);
-        Verifier v(p.mission(), p.costs());
-        Verification check = v.verify(r.plan);
-        EXPECT_TRUE(check.valid);
-        EXPECT_EQ(check.length, r.plan.size()) << "the plan is trimmed at v_k";
-        EXPECT_DOUBLE_EQ(check.cost, r.cost);
+        expectVerified(p, r);
         EXPECT_EQ(r.tasksCompleted, p.mission().numTasks());
     } else {
         EXPECT_FALSE(r.optimal);
@@ -219,18 +259,9 @@ TEST_P(BothSolvers, ProvesInfeasible) {
 }
 
 TEST_P(BothSolvers, StateLimitGivesUp) {
-    std::vector<std::string> sites;
-    std::vector<double> x;
-    std::string mission;
-    for (int i = 1; i <= 12; ++i) {
-        sites.push_back("A" + std::to_string(i));
-        x.push_back(i * 1.5 - (i % 3));
-        mission += (i > 1 ? " & A" : "A") + std::to_string(i);
-    }
-    Problem p = onLine(sites, x, mission);
-    ExactParams params;
+    Problem p = staggeredLine(12);
+    ExactParams params = withoutBound();  // on a line the bound is exact and needs 13 states
     params.maxStates = 1000;
-    params.heuristic = false;  // on a line the bound is exact and needs 13 states
     Result r = solveWith(GetParam(), p, params);
     EXPECT_FALSE(r.valid);
     EXPECT_FALSE(r.optimal);
@@ -241,26 +272,16 @@ TEST_P(BothSolvers, StateLimitGivesUp) {
 }
 
 TEST_P(BothSolvers, MemoryAndTimeLimitsGiveUp) {
-    std::vector<std::string> sites;
-    std::vector<double> x;
-    std::string mission;
-    for (int i = 1; i <= 14; ++i) {
-        sites.push_back("A" + std::to_string(i));
-        x.push_back(i * 1.5 - (i % 3));
-        mission += (i > 1 ? " & A" : "A") + std::to_string(i);
-    }
-    Problem p = onLine(sites, x, mission);
-    ExactParams mem;
+    Problem p = staggeredLine(14);
+    ExactParams mem = withoutBound();  // on a line the bound is exact: nothing to give up on
     mem.memoryLimitMb = 0.01;
-    mem.heuristic = false;  // on a line the bound is exact: nothing to give up on
     Result r = solveWith(GetParam(), p, mem);
     EXPECT_FALSE(r.valid);
     EXPECT_EQ(r.stopReason.rfind("gave up after ", 0), 0u) << r.stopReason;
     EXPECT_NE(r.stopReason.find("memory_limit_mb"), std::string::npos) << r.stopReason;
 
-    ExactParams time;
+    ExactParams time = withoutBound();
     time.timeLimit = 1e-9;
-    time.heuristic = false;
     r = solveWith(GetParam(), p, time);
     EXPECT_FALSE(r.valid);
     EXPECT_EQ(r.stopReason.rfind("gave up after ", 0), 0u) << r.stopReason;
@@ -271,23 +292,20 @@ TEST_P(BothSolvers, ProgressCallbackCanInterrupt) {
     // 16 sites on a circle: far more than 3 * 2^14 expansions before the optimum.
     std::vector<std::string> sites;
     std::vector<std::array<double, 2>> xy;
-    std::string mission;
     for (int i = 1; i <= 16; ++i) {
         sites.push_back("A" + std::to_string(i));
         const double a = 2.0 * 3.14159265358979 * i / 16.0;
         xy.push_back({10.0 * std::cos(a), 10.0 * std::sin(a) + 10.0});
-        mission += (i > 1 ? " & A" : "A") + std::to_string(i);
     }
-    Problem p = Problem::fromCoordinates(sites, {0.0, 0.0}, xy, mission);
+    Problem p = Problem::fromCoordinates(sites, {0.0, 0.0}, xy, allOf("A", 16));
     std::vector<Progress> seen;
     auto stopAtThird = [&](const Progress& pr) {
         seen.push_back(pr);
         return seen.size() < 3;
     };
-    ExactParams dijkstra;
-    dijkstra.heuristic = false;  // the bound makes the circle easy
-    Result r =
-        GetParam() == "exact" ? ExactSolver(p, dijkstra).solve(stopAtThird) : UniformCostSearch(p).solve(stopAtThird);
+    // Without the bound: it makes the circle easy.
+    Result r = GetParam() == "exact" ? ExactSolver(p, withoutBound()).solve(stopAtThird)
+                                     : UniformCostSearch(p).solve(stopAtThird);
     ASSERT_EQ(seen.size(), 3u);
     EXPECT_EQ(seen[0].generation, 1);
     EXPECT_EQ(seen[2].generation, 3);
@@ -388,6 +406,47 @@ Brute bruteForce(const Problem& p, int L) {
     return best;
 }
 
+// Sites "A", "B", ...
+std::vector<std::string> letters(int n) {
+    std::vector<std::string> sites;
+    for (int i = 0; i < n; ++i) sites.push_back(std::string(1, static_cast<char>('A' + i)));
+    return sites;
+}
+
+// One to three random tasks over the atoms.
+std::string randomMission(std::mt19937& rng, const std::vector<std::string>& atoms) {
+    const int tasks = 1 + static_cast<int>(rng() % 3);
+    std::string mission;
+    for (int t = 0; t < tasks; ++t) mission += (t ? " ; " : "") + randomFormula(rng, atoms, 3);
+    return mission;
+}
+
+// One avoided site, one time in five.
+std::vector<std::string> randomAvoid(std::mt19937& rng, const std::vector<std::string>& sites) {
+    std::vector<std::string> avoid;
+    if (rng() % 5 == 0) avoid.push_back(sites[rng() % static_cast<unsigned>(sites.size())]);
+    return avoid;
+}
+
+// A random (non-metric, asymmetric) matrix of integer costs below `below`,
+// and start costs; legs into and out of `hub` (if any) cost below 3.
+struct Matrix {
+    std::vector<double> start;
+    std::vector<std::vector<double>> costs;
+};
+Matrix randomMatrix(std::mt19937& rng, int n, unsigned below, int hub = -1) {
+    const auto N = static_cast<std::size_t>(n);
+    Matrix m{std::vector<double>(N), std::vector<std::vector<double>>(N, std::vector<double>(N))};
+    for (std::size_t a = 0; a < N; ++a) {
+        m.start[a] = static_cast<double>(rng() % below);
+        for (std::size_t b = 0; b < N; ++b) {
+            const bool viaHub = static_cast<int>(a) == hub || static_cast<int>(b) == hub;
+            m.costs[a][b] = a == b ? 0.0 : static_cast<double>(rng() % (viaHub ? 3u : below));
+        }
+    }
+    return m;
+}
+
 }  // namespace
 
 TEST(ExactSolverRandom, AgreesWithBruteForceAndUcs) {
@@ -395,28 +454,16 @@ TEST(ExactSolverRandom, AgreesWithBruteForceAndUcs) {
     int built = 0, feasible = 0, ucsCompared = 0, exactLonger = 0;
     for (int round = 0; round < 400; ++round) {
         const int n = 3 + static_cast<int>(rng() % 3);
-        std::vector<std::string> sites;
-        for (int i = 0; i < n; ++i) sites.push_back(std::string(1, static_cast<char>('A' + i)));
+        const std::vector<std::string> sites = letters(n);
         // The last site is usually named by no task: a possible shortcut.
         std::vector<std::string> atoms(sites.begin(), sites.end() - (rng() % 4 == 0 ? 0 : 1));
-        const int tasks = 1 + static_cast<int>(rng() % 3);
-        std::string mission;
-        for (int t = 0; t < tasks; ++t) mission += (t ? " ; " : "") + randomFormula(rng, atoms, 3);
-        std::vector<double> start(static_cast<std::size_t>(n));
-        std::vector<std::vector<double>> c(static_cast<std::size_t>(n),
-                                           std::vector<double>(static_cast<std::size_t>(n)));
-        for (int a = 0; a < n; ++a) {
-            start[static_cast<std::size_t>(a)] = static_cast<double>(rng() % 10);
-            for (int b = 0; b < n; ++b)
-                c[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
-                    a == b ? 0.0 : static_cast<double>(rng() % 10);
-        }
-        std::vector<std::string> avoid;
-        if (rng() % 5 == 0) avoid.push_back(sites[rng() % static_cast<unsigned>(n)]);
+        const std::string mission = randomMission(rng, atoms);
+        const Matrix m = randomMatrix(rng, n, 10);
+        const std::vector<std::string> avoid = randomAvoid(rng, sites);
 
         std::optional<Problem> p;
         try {
-            p.emplace(sites, start, c, mission, avoid);
+            p.emplace(sites, m.start, m.costs, mission, avoid);
         } catch (const InputError&) {
             continue;  // e.g. a task the compiler rejects up front
         }
@@ -442,15 +489,7 @@ TEST(ExactSolverRandom, AgreesWithBruteForceAndUcs) {
                 EXPECT_TRUE(brute.valid);
             }
         }
-        ExactParams dijkstra;
-        dijkstra.heuristic = false;
-        Result plain = solveWith("exact", *p, dijkstra);
-        EXPECT_EQ(plain.valid, exact.valid);
-        EXPECT_EQ(plain.provedInfeasible, exact.provedInfeasible);
-        EXPECT_EQ(plain.tasksCompleted, exact.tasksCompleted);
-        if (plain.valid) {
-            EXPECT_NEAR(plain.cost, exact.cost, 1e-9 * (1.0 + plain.cost));
-        }
+        expectSameOutcome(solveWith("exact", *p, withoutBound()), exact);
         ExactParams small;
         small.maxStates = 200'000;
         Result ucs = solveWith("ucs", *p, small);
@@ -515,14 +554,10 @@ TEST(ExactSolverRandom, ResidualKeysAgreeWithSeenSetKeys) {
     int compared = 0, feasible = 0, metric = 0;
     for (int round = 0; round < 300; ++round) {
         const int n = 4 + static_cast<int>(rng() % 5);
-        std::vector<std::string> sites;
-        for (int i = 0; i < n; ++i) sites.push_back(std::string(1, static_cast<char>('A' + i)));
+        const std::vector<std::string> sites = letters(n);
         std::vector<std::string> atoms(sites.begin(), sites.end() - (rng() % 3 == 0 ? 0 : 1));
-        const int tasks = 1 + static_cast<int>(rng() % 3);
-        std::string mission;
-        for (int t = 0; t < tasks; ++t) mission += (t ? " ; " : "") + randomFormula(rng, atoms, 3);
-        std::vector<std::string> avoid;
-        if (rng() % 5 == 0) avoid.push_back(sites[rng() % static_cast<unsigned>(n)]);
+        const std::string mission = randomMission(rng, atoms);
+        const std::vector<std::string> avoid = randomAvoid(rng, sites);
         std::optional<Problem> p;
         try {
             if (rng() % 3 == 0) {
@@ -533,16 +568,8 @@ TEST(ExactSolverRandom, ResidualKeysAgreeWithSeenSetKeys) {
                 p.emplace(Problem::fromCoordinates(sites, {10.0, 10.0}, xy, mission, avoid));
                 ++metric;
             } else {
-                std::vector<double> start(static_cast<std::size_t>(n));
-                std::vector<std::vector<double>> c(static_cast<std::size_t>(n),
-                                                   std::vector<double>(static_cast<std::size_t>(n)));
-                for (int a = 0; a < n; ++a) {
-                    start[static_cast<std::size_t>(a)] = static_cast<double>(rng() % 10);
-                    for (int b = 0; b < n; ++b)
-                        c[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
-                            a == b ? 0.0 : static_cast<double>(rng() % 10);
-                }
-                p.emplace(sites, start, c, mission, avoid);
+                const Matrix m = randomMatrix(rng, n, 10);
+                p.emplace(sites, m.start, m.costs, mission, avoid);
             }
         } catch (const InputError&) {
             continue;
@@ -553,17 +580,15 @@ TEST(ExactSolverRandom, ResidualKeysAgreeWithSeenSetKeys) {
         Result residual = solveWith("exact", *p);
         ASSERT_TRUE(residual.valid || residual.provedInfeasible) << residual.stopReason;
         ++compared;
-        EXPECT_EQ(residual.valid, seen.valid);
-        EXPECT_EQ(residual.provedInfeasible, seen.provedInfeasible);
-        EXPECT_EQ(residual.tasksCompleted, seen.tasksCompleted);
-        if (seen.valid) {
-            ++feasible;
-            EXPECT_NEAR(residual.cost, seen.cost, 1e-9 * (1.0 + seen.cost));
-        }
+        feasible += seen.valid;
+        expectSameOutcome(residual, seen);
     }
     EXPECT_GE(compared, 250);
     EXPECT_GE(feasible, 150);
     EXPECT_GE(metric, 50);
+    RecordProperty("compared", compared);
+    RecordProperty("feasible", feasible);
+    RecordProperty("metric", metric);
 }
 
 TEST(ExactSolver, ResidualKeysShrinkTheStateSpace) {
@@ -686,12 +711,6 @@ TEST(SolveAuto, FallsBackToTheGaWhenExactGivesUp) {
 
 namespace {
 
-ExactParams withoutBound() {
-    ExactParams p;
-    p.heuristic = false;
-    return p;
-}
-
 // A random problem of n sites: a tour (every site, then back to the site on
 // the start) or random formulas; Euclidean, or a random (non-metric,
 // asymmetric) matrix, sometimes with a cheap unnamed hub.
@@ -701,13 +720,11 @@ std::optional<Problem> randomShapedProblem(std::mt19937& rng, int n, bool tour) 
     std::string mission;
     std::vector<std::string> avoid;
     if (tour) {
-        for (int i = 1; i < n; ++i) mission += (i > 1 ? " & s" : "s") + std::to_string(i);
-        mission += " ; s0";
+        mission = allOf("s", n - 1) + " ; s0";
     } else {
         std::vector<std::string> atoms(sites.begin(), sites.end() - (rng() % 3 == 0 ? 0 : 1));
-        const int tasks = 1 + static_cast<int>(rng() % 3);
-        for (int t = 0; t < tasks; ++t) mission += (t ? " ; " : "") + randomFormula(rng, atoms, 3);
-        if (rng() % 5 == 0) avoid.push_back(sites[rng() % static_cast<unsigned>(n)]);
+        mission = randomMission(rng, atoms);
+        avoid = randomAvoid(rng, sites);
     }
     try {
         const int kind = static_cast<int>(rng() % 3);
@@ -718,19 +735,8 @@ std::optional<Problem> randomShapedProblem(std::mt19937& rng, int n, bool tour) 
             if (tour) xy[0] = {10.0, 10.0};
             return Problem::fromCoordinates(sites, {10.0, 10.0}, xy, mission, avoid);
         }
-        std::vector<double> start(static_cast<std::size_t>(n));
-        std::vector<std::vector<double>> c(static_cast<std::size_t>(n),
-                                           std::vector<double>(static_cast<std::size_t>(n)));
-        const int hub = kind == 2 ? n - 1 : -1;
-        for (int a = 0; a < n; ++a) {
-            start[static_cast<std::size_t>(a)] = static_cast<double>(rng() % 20);
-            for (int b = 0; b < n; ++b)
-                c[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = a == b ? 0.0
-                                                                              : (a == hub || b == hub)
-                                                                                  ? static_cast<double>(rng() % 3)
-                                                                                  : static_cast<double>(rng() % 20);
-        }
-        return Problem(sites, start, c, mission, avoid);
+        const Matrix m = randomMatrix(rng, n, 20, kind == 2 ? n - 1 : -1);
+        return Problem(sites, m.start, m.costs, mission, avoid);
     } catch (const InputError&) {
         return std::nullopt;
     }
@@ -753,12 +759,9 @@ TEST(ExactSolverBound, AgreesWithDijkstraOnRandomProblems) {
         ASSERT_TRUE(astar.valid || astar.provedInfeasible) << astar.stopReason;
         ++compared;
         tours += tour;
-        EXPECT_EQ(astar.valid, plain.valid);
-        EXPECT_EQ(astar.provedInfeasible, plain.provedInfeasible);
-        EXPECT_EQ(astar.tasksCompleted, plain.tasksCompleted);
+        expectSameOutcome(astar, plain);
         if (!plain.valid) continue;
         ++feasible;
-        EXPECT_NEAR(astar.cost, plain.cost, 1e-9 * (1.0 + plain.cost));
         fewer += astar.evaluations < plain.evaluations;
         // An incumbent: the optimum itself, or a worse valid plan (a site
         // visited first). Either way the optimum comes back, proven.
@@ -778,10 +781,7 @@ TEST(ExactSolverBound, AgreesWithDijkstraOnRandomProblems) {
                 ASSERT_TRUE(r.valid) << r.stopReason;
                 EXPECT_TRUE(r.optimal);
                 EXPECT_NEAR(r.cost, plain.cost, 1e-9 * (1.0 + plain.cost));
-                Verification check = Verifier(p->mission(), p->costs()).verify(r.plan);
-                EXPECT_TRUE(check.valid);
-                EXPECT_EQ(check.length, r.plan.size());
-                EXPECT_DOUBLE_EQ(check.cost, r.cost);
+                expectVerified(*p, r);
                 ++withIncumbent;
             }
         }
@@ -791,6 +791,10 @@ TEST(ExactSolverBound, AgreesWithDijkstraOnRandomProblems) {
     EXPECT_GE(tours, 100);
     EXPECT_GE(withIncumbent, 600);
     EXPECT_GE(fewer, feasible / 2) << "the bound should usually save expansions";
+    RecordProperty("compared", compared);
+    RecordProperty("feasible", feasible);
+    RecordProperty("fewer", fewer);
+    RecordProperty("with_incumbent", withIncumbent);
 }
 
 TEST(ExactSolverBound, ExpandsFarFewerStatesOnATour) {
@@ -798,15 +802,13 @@ TEST(ExactSolverBound, ExpandsFarFewerStatesOnATour) {
     // start: Dijkstra settles most of the 14 * 2^13 states, A* a few hundred.
     std::vector<std::string> sites = {"home"};
     std::vector<std::array<double, 2>> xy = {{0.0, 0.0}};
-    std::string mission;
     for (int i = 1; i <= 14; ++i) {
         sites.push_back("r" + std::to_string(i));
         const double a = 2.0 * 3.14159265358979 * i / 14.0;
         const double radius = 10.0 + 4.0 * ((i * 5) % 7);
         xy.push_back({radius * std::cos(a), radius * std::sin(a)});
-        mission += (i > 1 ? " & r" : "r") + std::to_string(i);
     }
-    Problem p = Problem::fromCoordinates(sites, {0.0, 0.0}, xy, mission + " ; home");
+    Problem p = Problem::fromCoordinates(sites, {0.0, 0.0}, xy, allOf("r", 14) + " ; home");
     Result plain = solveWith("exact", p, withoutBound());
     Result astar = solveWith("exact", p);
     ASSERT_TRUE(plain.valid);
@@ -836,13 +838,11 @@ TEST(SolveAuto, SeedsTheExactSearchWithTheGaPlanOnLargerProblems) {
     // a short GA and then the exact search below the GA's cost.
     std::vector<std::string> sites = {"home"};
     std::vector<std::array<double, 2>> xy = {{0.0, 0.0}};
-    std::string mission;
     for (int i = 1; i <= 15; ++i) {
         sites.push_back("r" + std::to_string(i));
         xy.push_back({static_cast<double>((i * 37) % 23), static_cast<double>((i * 53) % 29)});
-        mission += (i > 1 ? " & r" : "r") + std::to_string(i);
     }
-    Problem p = Problem::fromCoordinates(sites, {0.0, 0.0}, xy, mission + " ; home");
+    Problem p = Problem::fromCoordinates(sites, {0.0, 0.0}, xy, allOf("r", 15) + " ; home");
     ASSERT_GT(ExactSolver(p).estimate(1u << 30).moves, kAutoIncumbentMoves);
     Result r = solve(p, SolveOptions{});
     EXPECT_EQ(r.solver, "exact");
@@ -854,8 +854,6 @@ TEST(SolveAuto, SeedsTheExactSearchWithTheGaPlanOnLargerProblems) {
     Result direct = solve(p, exact);
     EXPECT_NEAR(r.cost, direct.cost, 1e-9 * direct.cost);
     EXPECT_LT(r.states, direct.states) << "the incumbent keeps states that cannot beat it out";
-    Verification check = Verifier(p.mission(), p.costs()).verify(r.plan);
-    EXPECT_TRUE(check.valid);
-    EXPECT_DOUBLE_EQ(check.cost, r.cost);
+    expectVerified(p, r);
     EXPECT_EQ(solve(p, SolveOptions{}).plan, r.plan) << "same options, same plan";
 }
