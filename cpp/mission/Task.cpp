@@ -194,44 +194,7 @@ bool Task::evaluate(const std::vector<std::uint8_t>& seen) const {
 }
 
 int Task::evaluate3(const std::uint8_t* value, std::uint8_t* stack) const noexcept {
-    // Kleene logic: 0 false, 1 true, 2 unknown.
-    std::size_t sp = 0;
-    for (const Instr& in : program_) {
-        switch (in.op) {
-            case Op::Atom:
-                stack[sp++] = value[in.a];
-                break;
-            case Op::Const:
-                stack[sp++] = in.a ? 1 : 0;
-                break;
-            case Op::Not: {
-                std::uint8_t& v = stack[sp - 1];
-                v = v == 2 ? 2 : static_cast<std::uint8_t>(1 - v);
-                break;
-            }
-            case Op::And: {
-                std::uint8_t r = stack[--sp], &l = stack[sp - 1];
-                l = (l == 0 || r == 0) ? 0 : (l == 1 && r == 1) ? 1 : 2;
-                break;
-            }
-            case Op::Or: {
-                std::uint8_t r = stack[--sp], &l = stack[sp - 1];
-                l = (l == 1 || r == 1) ? 1 : (l == 0 && r == 0) ? 0 : 2;
-                break;
-            }
-            case Op::AtLeast: {
-                int yes = 0, unknown = 0;
-                for (int i = 0; i < in.b; ++i) {
-                    std::uint8_t v = stack[--sp];
-                    yes += v == 1;
-                    unknown += v == 2;
-                }
-                stack[sp++] = yes >= in.a ? 1 : (yes + unknown < in.a ? 0 : 2);
-                break;
-            }
-        }
-    }
-    return stack[0];
+    return interpret<KleeneLogic>([value](int a) noexcept { return value[a]; }, stack);
 }
 
 namespace {

@@ -21,6 +21,42 @@ struct Instr {
     bool operator==(const Instr& o) const { return op == o.op && a == o.a && b == o.b; }
 };
 
+/// The postfix interpreter's two logics (Task::interpret). Values are bytes.
+/// Boolean: 0 false, 1 true.
+struct BooleanLogic {
+    static std::uint8_t negate(std::uint8_t v) noexcept { return !v; }
+    static std::uint8_t both(std::uint8_t l, std::uint8_t r) noexcept { return l & r; }
+    static std::uint8_t either(std::uint8_t l, std::uint8_t r) noexcept { return l | r; }
+    /// atleast(k, ...): the operands counted one by one, then whether at
+    /// least k are true.
+    struct Count {
+        int yes = 0;
+        void add(std::uint8_t v) noexcept { yes += v; }
+        std::uint8_t atLeast(int k) const noexcept { return yes >= k ? 1 : 0; }
+    };
+};
+
+/// Kleene's three-valued logic: 0 false, 1 true, 2 unknown.
+struct KleeneLogic {
+    static std::uint8_t negate(std::uint8_t v) noexcept { return v == 2 ? 2 : static_cast<std::uint8_t>(1 - v); }
+    static std::uint8_t both(std::uint8_t l, std::uint8_t r) noexcept {
+        return (l == 0 || r == 0) ? 0 : (l == 1 && r == 1) ? 1 : 2;
+    }
+    static std::uint8_t either(std::uint8_t l, std::uint8_t r) noexcept {
+        return (l == 1 || r == 1) ? 1 : (l == 0 && r == 0) ? 0 : 2;
+    }
+    /// atleast(k, ...): true when at least k operands are true, false when
+    /// fewer than k can be, else unknown.
+    struct Count {
+        int yes = 0, unknown = 0;
+        void add(std::uint8_t v) noexcept {
+            yes += v == 1;
+            unknown += v == 2;
+        }
+        std::uint8_t atLeast(int k) const noexcept { return yes >= k ? 1 : (yes + unknown < k ? 0 : 2); }
+    };
+};
+
 /// One gate of a task's circuit: true iff (count of true inputs >= threshold),
 /// or the opposite when `negate`. And over n inputs has threshold n, Or 1,
 /// atleast(k, ...) k, Not is a negated gate of threshold 1 over one input.
@@ -62,19 +98,27 @@ public:
     bool evaluate(const std::uint8_t* seen, std::uint8_t* stack) const noexcept {
         return evaluateWith([seen](int a) noexcept { return seen[a] != 0; }, stack);
     }
-    /// The postfix interpreter (the only one: evaluate() and the exact
-    /// solvers' product states read their atoms through it): truth of the
-    /// task on a segment in which local atom a occurs iff seen(a). `stack`
-    /// must hold at least program().size() bytes. A template so that the
-    /// caller's way of storing the seen atoms (bytes, a bitset) is inlined.
+    /// Truth of the task on a segment in which local atom a occurs iff
+    /// seen(a) (interpret() in BooleanLogic; evaluate() and the exact solvers'
+    /// product states read their atoms through it). `stack` must hold at
+    /// least program().size() bytes. A template so that the caller's way of
+    /// storing the seen atoms (bytes, a bitset) is inlined.
     template <class Seen>
     bool evaluateWith(const Seen& seen, std::uint8_t* stack) const noexcept;
     /// Convenience overload that allocates its own stack.
     bool evaluate(const std::vector<std::uint8_t>& seen) const;
 
-    /// Three-valued evaluation: value[i] is 0 (false), 1 (true) or 2 (unknown).
-    /// Returns 0, 1 or 2. Used by the satisfiability check and search pruning.
+    /// Three-valued evaluation (interpret() in KleeneLogic): value[i] is 0
+    /// (false), 1 (true) or 2 (unknown). Returns 0, 1 or 2. Used by the
+    /// satisfiability check and search pruning.
     int evaluate3(const std::uint8_t* value, std::uint8_t* stack) const noexcept;
+
+    /// The postfix interpreter, the only one: runs the program in `Logic`
+    /// (BooleanLogic, KleeneLogic), atom a's value being value(a), and
+    /// returns the task's value. `stack` must hold at least program().size()
+    /// bytes.
+    template <class Logic, class Value>
+    std::uint8_t interpret(const Value& value, std::uint8_t* stack) const noexcept;
 
     /// Whether some assignment of the atoms makes the task true, given that
     /// atoms with forcedFalse[i] != 0 must stay false (globally avoided sites).
@@ -121,37 +165,42 @@ private:
 
 // Always inlined: the exact solvers call it for every product state, and an
 // out-of-line call measured 3-5% slower there (issue 13's "keeps its speed").
-template <class Seen>
-[[gnu::always_inline]] inline bool Task::evaluateWith(const Seen& seen, std::uint8_t* stack) const noexcept {
+template <class Logic, class Value>
+[[gnu::always_inline]] inline std::uint8_t Task::interpret(const Value& value, std::uint8_t* stack) const noexcept {
     std::size_t sp = 0;
     for (const Instr& in : program_) {
         switch (in.op) {
             case Op::Atom:
-                stack[sp++] = seen(in.a) ? 1 : 0;
+                stack[sp++] = value(in.a);
                 break;
             case Op::Const:
                 stack[sp++] = in.a ? 1 : 0;
                 break;
             case Op::Not:
-                stack[sp - 1] = !stack[sp - 1];
+                stack[sp - 1] = Logic::negate(stack[sp - 1]);
                 break;
             case Op::And:
                 --sp;
-                stack[sp - 1] = stack[sp - 1] & stack[sp];
+                stack[sp - 1] = Logic::both(stack[sp - 1], stack[sp]);
                 break;
             case Op::Or:
                 --sp;
-                stack[sp - 1] = stack[sp - 1] | stack[sp];
+                stack[sp - 1] = Logic::either(stack[sp - 1], stack[sp]);
                 break;
             case Op::AtLeast: {
-                int count = 0;
-                for (int i = 0; i < in.b; ++i) count += stack[--sp];
-                stack[sp++] = count >= in.a ? 1 : 0;
+                typename Logic::Count count;
+                for (int i = 0; i < in.b; ++i) count.add(stack[--sp]);
+                stack[sp++] = count.atLeast(in.a);
                 break;
             }
         }
     }
-    return stack[0] != 0;
+    return stack[0];
+}
+
+template <class Seen>
+[[gnu::always_inline]] inline bool Task::evaluateWith(const Seen& seen, std::uint8_t* stack) const noexcept {
+    return interpret<BooleanLogic>([&seen](int a) noexcept -> std::uint8_t { return seen(a) ? 1 : 0; }, stack) != 0;
 }
 
 }  // namespace missionplan
