@@ -47,6 +47,8 @@ public:
     explicit ResidualModel(const Mission& mission);
 
     int numTasks() const noexcept { return static_cast<int>(tasks_.size()); }
+    /// The mission the residuals are of.
+    const Mission& mission() const noexcept { return *mission_; }
 
     /// The residual before any visit, or kGoal (every task holds on the empty
     /// segment) or kDead (the first task that does not can never hold).
