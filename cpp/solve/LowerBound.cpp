@@ -89,25 +89,15 @@ LowerBound::LowerBound(const CostMatrix& costs, const std::vector<int>& moves, b
     // The degree bound's part of each task, from its first residual: the
     // predecessors of its first hit are the relevant sites of the tasks back
     // to the last one with hits (a clause kept).
-    std::vector<int> pred;
-    int prev = -1;  // the previous task with hits
-    for (int t = model.completedAfter(-1); t < k && useDegree_; t = model.completedAfter(t)) {
+    int prev = -1;  // the previous nontrivial task
+    for (int t = model.completedAfter(-1); t < k && useDegree_; prev = t, t = model.completedAfter(t)) {
         TaskPart& part = tasks_[static_cast<std::size_t>(t)];
         if (part.end - part.begin > kTaskTreeClauses) {
             useDegree_ = false;  // too large to be worth it; the tree bound alone
             break;
         }
         keepDisjoint(part.begin, part.end);
-        bool hits = false;
-        for (std::uint32_t c = part.begin; c < part.end; ++c) hits |= keep_[c] != 0;
-        pred.clear();
-        for (int u = prev < 0 ? model.completedAfter(-1) : prev; u < t; u = model.completedAfter(u))
-            pred.insert(pred.end(), completing[static_cast<std::size_t>(u)].begin(),
-                        completing[static_cast<std::size_t>(u)].end());
-        if (hits) {
-            part.degree = degreeOf(part.begin, part.end, pred);
-            prev = t;
-        }
+        if (prev >= 0) part.degree = degreeOf(part.begin, part.end, completing[static_cast<std::size_t>(prev)]);
     }
     // Each task's part: the larger of the tree's (its tree and the link into
     // it) and the degree bound's; summed over the tasks after the next one.
@@ -120,7 +110,6 @@ LowerBound::LowerBound(const CostMatrix& costs, const std::vector<int>& moves, b
         const TaskPart& a = tasks_[static_cast<std::size_t>(after)];
         const double tree = a.tree + link(completing[static_cast<std::size_t>(next)], a.begin, a.end);
         tasks_[static_cast<std::size_t>(t)].later = n.later + std::max(tree, a.degree);
-        tasks_[static_cast<std::size_t>(t)].laterTree = n.laterTree + tree;
     }
     // Whole tasks after the first solved exactly, last first (each one's
     // completions then lead into exact costs where the next one was solved
@@ -708,11 +697,8 @@ double LowerBound::operator()(std::uint32_t r, int last) {
         double tail = 0.0;
         if (next < model_->numTasks()) {
             const TaskPart& n = tasks_[static_cast<std::size_t>(next)];
-            // The degree parts assume the hit before the next task's first
-            // is in this task or later (a predecessor): so when r has a clause.
-            const TaskPart& part = tasks_[static_cast<std::size_t>(t)];
-            const double tree = link(nec.changing, n.begin, n.end) + n.tree;
-            tail = nec.sites.empty() ? tree + part.laterTree : std::max(tree, n.degree) + part.later;
+            tail = std::max(link(nec.changing, n.begin, n.end) + n.tree, n.degree) +
+                   tasks_[static_cast<std::size_t>(t)].later;
             // The task is completed by a visit that changes r; after it, the
             // next task's bound from there.
             double least = kInf;
@@ -804,13 +790,22 @@ void LowerBound::degreeSites(Cached& slot) {
     slot.degree = true;
 }
 
+std::size_t LowerBound::patternBytes() const noexcept {
+    std::size_t b = 0;
+    for (const Pattern& p : patterns_)
+        b += p.value.capacity() * sizeof(float) + (p.sites.capacity() + p.groupOf.capacity()) * sizeof(int) +
+             p.bySite.capacity() * sizeof(std::pair<int, int>);
+    for (const std::vector<double>& e : exit_) b += e.capacity() * sizeof(double);
+    return b;
+}
+
 std::size_t LowerBound::bytes() const noexcept {
     return dist_.capacity() * sizeof(double) + tasks_.capacity() * sizeof(TaskPart) + pi_.capacity() * sizeof(double) +
            sites_.capacity() * sizeof(int) + clause_.capacity() * sizeof(std::uint32_t) +
            cache_.capacity() * sizeof(Cached) + exact_.capacity() * sizeof(std::pair<std::uint32_t, std::uint32_t>) +
            exactSite_.capacity() * sizeof(int) + exactCost_.capacity() * sizeof(double) +
            group_.capacity() * sizeof(std::uint32_t) + keep_.capacity() + m1Site_.capacity() * sizeof(float) +
-           (bothOf_.capacity() + finalOf_.capacity()) * sizeof(double);
+           (bothOf_.capacity() + finalOf_.capacity()) * sizeof(double) + patternBytes();
 }
 
 }  // namespace missionplan::detail

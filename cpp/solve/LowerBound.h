@@ -44,13 +44,12 @@
 //
 // 2. Degree (per task, the larger of it and the tree part): every hit has
 // a leg in and, but for the task's last, a leg out, to other hits of the
-// task (the first hit's in from `last`, or for a later task from a
-// predecessor: a relevant site of the tasks back to the previous one with
-// hits; used for later tasks only when the current residual has a clause,
-// so that its hit comes first). Halving each leg between its two hits, a
-// task's legs cost at least half the sum over its disjoint clauses
-// (keepDisjoint) of the cheapest way
-// in and out of each through one site: m1 + m2, the two least w from that
+// task (the first hit's in from `last`, or for a later task from where the
+// task before it was completed: a site whose visit changes that one's first
+// residual; its own part ends at its last hit, no later). Halving each leg
+// between its two hits, a task's legs cost at least half the sum over its
+// disjoint clauses (keepDisjoint) of the cheapest way in and out of each
+// through one site: m1 + m2, the two least w from that
 // site to other clauses (for a clause's copies, the r-th copy the r-th least
 // over its sites), with the first hit's leg in counted whole and the last
 // hit's leg out dropped (pathLegs: the best first and distinct last clause).
@@ -188,8 +187,8 @@ private:
     // Least w from q to any of `to` (infinity when empty).
     double nearest(int q, const std::vector<int>& to) const;
     // The degree bound's part of a task's kept clauses [begin, end) (0 when
-    // unknown): the legs from a predecessor (`pred`) to the first hit and
-    // between the hits.
+    // unknown): the legs from where the task before was completed (one of
+    // `pred`) to the first hit and between the hits.
     double degreeOf(std::uint32_t begin, std::uint32_t end, const std::vector<int>& pred);
     // Twice a path's legs from its clauses' parts: `both` (two legs to other
     // hits), `first` (the first hit's), `final` (the last hit's); `single`
@@ -213,6 +212,7 @@ private:
     // must still visit: those a clause of n lies in.
     std::uint32_t patternMask(int t, const ResidualModel::Necessary& n) const;
     double patternValue(int t, std::uint32_t mask, int last) const;
+    std::size_t patternBytes() const noexcept;  // patterns_ and exit_
     // Fills slot's degree parts and the per-site values of its kept clauses.
     void degreeSites(Cached& slot);
 
@@ -226,9 +226,8 @@ private:
     struct TaskPart {
         std::uint32_t begin = 0, end = 0;
         double tree = 0.0;
-        double later = 0.0;      // the part of every nontrivial task after the next one
-        double laterTree = 0.0;  // the same, trees and links only
-        double degree = 0.0;     // the degree bound's part of this task (legs into it and within)
+        double later = 0.0;   // the part of every nontrivial task after the next one
+        double degree = 0.0;  // the degree bound's part of this task (legs into it and within)
     };
     std::vector<TaskPart> tasks_;
     std::vector<int> sites_;             // clause sites
