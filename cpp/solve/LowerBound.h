@@ -272,9 +272,9 @@ private:
     std::vector<char> keep_;  // per clause
     std::vector<std::uint32_t> used_;
     std::uint32_t round_ = 0;
-    std::vector<double> m1_, m2_;                         // scratch for neighbours()
-    std::vector<float> m1Site_;                           // per clause site of a residual: m1
-    std::vector<double> bothOf_, finalOf_;                // per kept clause of a residual: a', aS
+    std::vector<double> m1_, m2_;           // scratch for neighbours()
+    std::vector<float> m1Site_;             // per clause site of a residual: m1
+    std::vector<double> bothOf_, finalOf_;  // per kept clause of a residual: m1 + m2 (inner hit), m1 (last)
     std::vector<double> first_, both_, final_, members_;  // scratch
     std::uint64_t work_ = 0;
 };
