@@ -26,6 +26,13 @@ void ExactParams::validate() const {
         throw InputError("time_limit", "must be positive (infinity = no limit), got " + std::to_string(timeLimit));
 }
 
+StoppingCriterionPtr ExactParams::stoppingCriterion() const {
+    std::vector<StoppingCriterionPtr> c{std::make_shared<MaxStates>(maxStates)};
+    if (memoryLimitMb > 0 && std::isfinite(memoryLimitMb)) c.push_back(std::make_shared<MaxMemory>(memoryLimitMb));
+    if (std::isfinite(timeLimit)) c.push_back(std::make_shared<MaxRuntime>(timeLimit));
+    return std::make_shared<AnyOf>(std::move(c));
+}
+
 namespace {
 
 using detail::DetourTable;
@@ -301,8 +308,8 @@ ExactEstimate ExactSolver::estimate(std::uint64_t moveBudget, const std::functio
 }
 
 Result ExactSolver::solveResidual(const ProgressCallback& progress, const Result* incumbent) const {
-    SearchLimits limits(params_, progress);
-    const auto expired = [&] { return limits.elapsed() > params_.timeLimit; };
+    SearchLimits limits(params_.stoppingCriterion(), progress);
+    const auto expired = [&] { return limits.elapsed() > limits.timeLimit(); };
     bool prepared = prepareDetours(expired);
     if (prepared && params_.heuristic && (!bound_ || !bound_->complete())) {
         bound_ =
@@ -312,7 +319,7 @@ Result ExactSolver::solveResidual(const ProgressCallback& progress, const Result
     detail::LowerBound* bound = params_.heuristic ? bound_.get() : nullptr;
     GraphSearch search(limits, "exact");
     ResidualStates space(*problem_, *model_, *detours_, bound, incumbent, limits.maxStates());
-    if (!prepared) return search.giveUp(SearchLimits::Stop::Time, space.tasksCompleted());
+    if (!prepared) return search.giveUp(limits.checkClock(), space.tasksCompleted());
     return search.run(space, incumbent);
 }
 

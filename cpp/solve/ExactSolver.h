@@ -10,6 +10,7 @@
 
 #include "problem/Problem.h"
 #include "solve/Result.h"
+#include "solve/StoppingCriterion.h"
 
 namespace missionplan {
 
@@ -31,6 +32,9 @@ struct ExactParams {
     /// differ between the two.
     bool heuristic = true;
     void validate() const;
+    /// The limits above as the solvers' one termination concept
+    /// (StoppingCriterion.h): MaxStates, then MaxMemory and MaxRuntime when set.
+    StoppingCriterionPtr stoppingCriterion() const;
 };
 
 namespace detail {

@@ -124,7 +124,7 @@ private:
 }  // namespace
 
 Result ExactSolver::solveSeenSet(const ProgressCallback& progress) const {
-    SearchLimits limits(params_, progress);
+    SearchLimits limits(params_.stoppingCriterion(), progress);
     GraphSearch search(limits, "exact");
     SeenSets space(*problem_, limits.maxStates());
     return search.run(space);

@@ -26,6 +26,32 @@ std::string MaxRuntime::describe() const {
     return os.str();
 }
 
+std::string MaxRuntime::setting() const {
+    std::ostringstream os;
+    os << "time_limit = " << seconds_ << " s";
+    return os.str();
+}
+
+MaxStates::MaxStates(std::uint64_t n) : n_(n) {
+    if (n < 1) throw InputError("max_states", "must be at least 1, got 0");
+}
+std::string MaxStates::describe() const { return std::to_string(n_) + " states"; }
+std::string MaxStates::setting() const { return "max_states = " + std::to_string(n_); }
+
+MaxMemory::MaxMemory(double mb) : mb_(mb) {
+    if (!(mb > 0) || !std::isfinite(mb)) throw InputError("memory_limit_mb", "must be a finite number of MiB > 0");
+}
+std::string MaxMemory::describe() const {
+    std::ostringstream os;
+    os << mb_ << " MiB of memory";
+    return os.str();
+}
+std::string MaxMemory::setting() const {
+    std::ostringstream os;
+    os << "memory_limit_mb = " << mb_ << " MiB";
+    return os.str();
+}
+
 NoImprovement::NoImprovement(int generations) : n_(generations) {
     if (generations < 1) throw InputError("no_improvement", "must be >= 1");
 }
@@ -61,10 +87,21 @@ double AnyOf::timeLimit() const {
     return t;
 }
 
-std::string AnyOf::reason(const SearchStatus& s) const {
+std::uint64_t AnyOf::stateLimit() const {
+    std::uint64_t n = std::numeric_limits<std::uint64_t>::max();
+    for (const auto& c : criteria_) n = std::min(n, c->stateLimit());
+    return n;
+}
+
+const StoppingCriterion* AnyOf::firing(const SearchStatus& s) const {
     for (const auto& c : criteria_)
-        if (c->shouldStop(s)) return c->describe();
-    return describe();
+        if (c->shouldStop(s)) return c.get();
+    return nullptr;
+}
+
+std::string AnyOf::reason(const SearchStatus& s) const {
+    const StoppingCriterion* c = firing(s);
+    return c ? c->describe() : describe();
 }
 
 }  // namespace missionplan

@@ -98,7 +98,7 @@ UniformCostSearch::UniformCostSearch(const Problem& problem, ExactParams params)
 }
 
 Result UniformCostSearch::solve(const ProgressCallback& progress) const {
-    SearchLimits limits(params_, progress);
+    SearchLimits limits(params_.stoppingCriterion(), progress);
     TreeSearch search(limits, "ucs");
     PartialPlans space(*problem_, limits.maxStates());
     return search.run(space);

@@ -18,6 +18,7 @@
 #include "problem/Problem.h"
 #include "solve/ExactSolver.h"
 #include "solve/Solve.h"
+#include "solve/StoppingCriterion.h"
 
 using namespace missionplan;
 
@@ -269,6 +270,46 @@ TEST_P(BothSolvers, StateLimitGivesUp) {
     EXPECT_TRUE(r.plan.empty());
     EXPECT_EQ(r.states, 1000u);
     EXPECT_EQ(r.stopReason, "gave up after 1000 states (limit: max_states = 1000)");
+}
+
+// The exact searches' limits are the GA's kind of stopping criteria: the
+// state limit they store up to, the time limit of the work before a search,
+// and the option named in "gave up after N states (limit: ...)".
+TEST(ExactParams, LimitsAreStoppingCriteria) {
+    ExactParams p;
+    p.maxStates = 50;
+    p.memoryLimitMb = 2;
+    p.timeLimit = 3;
+    const StoppingCriterionPtr stop = p.stoppingCriterion();
+    EXPECT_EQ(stop->stateLimit(), 50u);
+    EXPECT_DOUBLE_EQ(stop->timeLimit(), 3.0);
+    EXPECT_TRUE(stop->usesClock());
+    const auto* any = dynamic_cast<const AnyOf*>(stop.get());
+    ASSERT_NE(any, nullptr);
+    SearchStatus s;
+    s.states = 49;
+    s.bytes = 2 * 1048576;
+    s.elapsed = 2.9;
+    EXPECT_FALSE(stop->shouldStop(s));
+    s.bytes += 1;
+    ASSERT_TRUE(stop->shouldStop(s));
+    EXPECT_EQ(any->firing(s)->setting(), "memory_limit_mb = 2 MiB");
+    s.bytes = 0;
+    s.elapsed = 3;
+    EXPECT_EQ(any->firing(s)->setting(), "time_limit = 3 s");
+    s.states = 50;
+    EXPECT_EQ(any->firing(s)->setting(), "max_states = 50");
+
+    // No memory limit (0) and no time limit (infinity): only the states.
+    p.memoryLimitMb = 0;
+    p.timeLimit = std::numeric_limits<double>::infinity();
+    const StoppingCriterionPtr states = p.stoppingCriterion();
+    EXPECT_FALSE(states->usesClock());
+    EXPECT_EQ(states->timeLimit(), std::numeric_limits<double>::infinity());
+    SearchStatus big;
+    big.bytes = std::size_t{1} << 40;
+    big.elapsed = 1e9;
+    EXPECT_FALSE(states->shouldStop(big));
 }
 
 TEST_P(BothSolvers, MemoryAndTimeLimitsGiveUp) {
