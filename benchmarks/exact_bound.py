@@ -27,62 +27,22 @@ from __future__ import annotations
 import argparse
 import csv
 import io
-import shutil
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+from cpp_programs import build_programs, programs_dir
 
 from missionplan.bench import generator as g
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def tool(name: str) -> str:
-    venv = ROOT / ".venv" / "bin" / name
-    found = shutil.which(name)
-    if found:
-        return found
-    if venv.exists():
-        return str(venv)
-    sys.exit(f"error: {name} not found on PATH or in .venv/bin")
-
-
 def build(build_dir: Path, make: bool = True) -> tuple[Path, Path]:
-    cmake = tool("cmake")
-    configure = [
-        cmake,
-        "-S",
-        str(ROOT),
-        "-B",
-        str(build_dir),
-        "-DCMAKE_BUILD_TYPE=Release",
-        "-DMISSIONPLAN_BUILD_PYTHON=OFF",
-        "-DMISSIONPLAN_BUILD_TESTS=OFF",
-        "-DMISSIONPLAN_BUILD_BENCHMARKS=ON",
-    ]
-    programs = build_dir / "benchmarks" / "cpp"
-    if not make:
-        return programs / "bench_exact_bound", programs / "bench_first_bound"
-    if not (build_dir / "CMakeCache.txt").exists():
-        ninja = shutil.which("ninja") or str(ROOT / ".venv/bin/ninja")
-        if Path(ninja).exists():
-            configure[1:1] = ["-G", "Ninja", f"-DCMAKE_MAKE_PROGRAM={ninja}"]
-    subprocess.run(configure, check=True, stdout=subprocess.DEVNULL)
-    subprocess.run(
-        [
-            cmake,
-            "--build",
-            str(build_dir),
-            "-j",
-            "1",
-            "--target",
-            "bench_exact_bound",
-            "bench_first_bound",
-        ],
-        check=True,
-    )
-    return programs / "bench_exact_bound", programs / "bench_first_bound"
+    targets = ["bench_exact_bound", "bench_first_bound"]
+    programs = build_programs(build_dir, targets) if make else programs_dir(build_dir)
+    return programs / targets[0], programs / targets[1]
 
 
 def ints(text: str) -> list[int]:

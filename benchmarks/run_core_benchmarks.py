@@ -33,6 +33,8 @@ import sys
 import time
 from pathlib import Path
 
+from cpp_programs import build_programs
+
 ROOT = Path(__file__).resolve().parent.parent
 PROGRAMS = ("verifier", "ga", "exact")
 
@@ -92,40 +94,8 @@ GA_SITES = 100
 GA_MAX_S = 0.2
 
 
-def find_tool(name: str) -> str:
-    venv = ROOT / ".venv" / "bin" / name
-    found = shutil.which(name)
-    if found:
-        return found
-    if venv.exists():
-        return str(venv)
-    sys.exit(f"error: {name} not found on PATH or in .venv/bin")
-
-
 def build(build_dir: Path, jobs: int) -> Path:
-    cmake = find_tool("cmake")
-    configure = [
-        cmake,
-        "-S",
-        str(ROOT),
-        "-B",
-        str(build_dir),
-        "-DCMAKE_BUILD_TYPE=Release",
-        "-DMISSIONPLAN_BUILD_PYTHON=OFF",
-        "-DMISSIONPLAN_BUILD_TESTS=OFF",
-        "-DMISSIONPLAN_BUILD_BENCHMARKS=ON",
-    ]
-    if not (build_dir / "CMakeCache.txt").exists() and (
-        shutil.which("ninja") or (ROOT / ".venv/bin/ninja").exists()
-    ):
-        configure[1:1] = ["-G", "Ninja"]
-    print("+", " ".join(configure), flush=True)
-    subprocess.run(configure, check=True, stdout=subprocess.DEVNULL)
-    targets = [f"bench_{p}" for p in PROGRAMS]
-    cmd = [cmake, "--build", str(build_dir), "-j", str(jobs), "--target", *targets]
-    print("+", " ".join(cmd), flush=True)
-    subprocess.run(cmd, check=True)
-    return build_dir / "benchmarks" / "cpp"
+    return build_programs(build_dir, [f"bench_{p}" for p in PROGRAMS], jobs, echo=True)
 
 
 def one_core_prefix(enabled: bool) -> list[str]:

@@ -6,32 +6,11 @@
 #include <limits>
 
 #include "mission/Verifier.h"
+#include "mission_support.h"
 #include "solve/Rng.h"
 
 using namespace missionplan;
-
-namespace {
-
-Instr atom(int i) { return {Op::Atom, i, 0}; }
-const Instr AND{Op::And, 0, 0}, OR{Op::Or, 0, 0}, NOT{Op::Not, 0, 0};
-
-std::vector<std::string> names(int n) {
-    std::vector<std::string> s;
-    for (int i = 0; i < n; ++i) s.push_back("s" + std::to_string(i));
-    return s;
-}
-
-// Costs: c(S, a) = 1 + a, c(a, b) = |a - b| + 0.5 for a != b.
-CostMatrix lineCosts(int n) {
-    std::vector<double> start(static_cast<std::size_t>(n)), c(static_cast<std::size_t>(n * n));
-    for (int a = 0; a < n; ++a) {
-        start[static_cast<std::size_t>(a)] = 1.0 + a;
-        for (int b = 0; b < n; ++b) c[static_cast<std::size_t>(a * n + b)] = a == b ? 0.0 : std::abs(a - b) + 0.5;
-    }
-    return CostMatrix(start, c);
-}
-
-}  // namespace
+using namespace missionplan::test_support;
 
 TEST(Verifier, SequenceOfSingleSites) {
     // s0 ; s1 : the plan s0 s1 is valid, s1 s0 is not.
