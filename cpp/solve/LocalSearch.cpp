@@ -616,6 +616,56 @@ bool LocalSearch::replaceInGroup(std::size_t i, int group) {
         }
         if (accept(i, static_cast<long>(i))) return true;
     }
+    if (!sole) return false;
+    return relocateInGroup(i, group, out - (hasNext ? leg(prev, p[i + 1]) : 0.0));
+}
+
+bool LocalSearch::relocateInGroup(std::size_t i, int group, double removeGain) {
+    const std::vector<int>& p = *plan_;
+    const std::size_t L = p.size();
+    const std::size_t t = static_cast<std::size_t>(owner_[i]);
+    const std::size_t row = t * static_cast<std::size_t>(costs_->numSites());
+    const long I = static_cast<long>(i);
+    const int here = p[i];
+    for (int s : groupMembers_[static_cast<std::size_t>(group)]) {
+        if (s == here || inSegment_[row + static_cast<std::size_t>(s)]) continue;
+        const int* c = cand_->of(s);
+        for (int q = 0; q < cand_->count(s); ++q) {
+            const int u = c[q];
+            // A new edge to a near site: shorter than what taking i out saves.
+            if (!(near(s, u) < removeGain)) break;
+            if (u == here) continue;
+            for (int j = posHead_[static_cast<std::size_t>(u)]; j >= 0; j = posNext_[static_cast<std::size_t>(j)]) {
+                for (int side = 0; side < 2; ++side) {
+                    // The gap before or after u in the plan without i: between
+                    // positions a and b of the plan (a = -1: the start).
+                    long a = side == 0 ? j - 1 : j, b = side == 0 ? j : j + 1;
+                    if (a == I) --a;
+                    if (b == I) ++b;
+                    if (a == I - 1 && b == I + 1) continue;  // i's own gap: replaceInGroup's move
+                    const int ua = a < 0 ? -1 : p[static_cast<std::size_t>(a)];
+                    const bool hasB = b < static_cast<long>(L);
+                    const int ub = hasB ? p[static_cast<std::size_t>(b)] : -1;
+                    const double in = leg(ua, s) + (hasB ? leg(s, ub) - leg(ua, ub) : 0.0);
+                    if (!better(in - removeGain)) continue;
+                    buf_.clear();
+                    if (a < 0) buf_.push_back(s);
+                    for (std::size_t k = 0; k < L; ++k) {
+                        if (k == i) continue;
+                        buf_.push_back(p[k]);
+                        if (static_cast<long>(k) == a) buf_.push_back(s);
+                    }
+                    const std::size_t at = static_cast<std::size_t>(a < I ? a + 1 : a);  // s's position in buf_
+                    pend(i == 0 ? -1 : p[i - 1]);
+                    if (i + 1 < L) pend(p[i + 1]);
+                    pend(s);
+                    pend(ua);
+                    pend(ub);
+                    if (accept(std::min(i, at), static_cast<long>(std::max(i, at)))) return true;
+                }
+            }
+        }
+    }
     return false;
 }
 

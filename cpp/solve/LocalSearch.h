@@ -166,6 +166,11 @@ private:
         return li < 0 ? -1 : groupOf_[static_cast<std::size_t>(t)][static_cast<std::size_t>(li)];
     }
     bool replaceInGroup(std::size_t i, int group);
+    /// The group's only visit, at i, taken out and another site of the group
+    /// put in next to one of that site's candidates elsewhere (GLNS's removal
+    /// and reinsertion of a cluster with its best node, among the
+    /// candidates); `removeGain`: the cost saved by taking i out. Verified.
+    bool relocateInGroup(std::size_t i, int group, double removeGain);
     std::vector<double> fwd_, rev_;  // prefix sums of the legs, forwards and backwards
     std::vector<int> queue_;         // sites to look at (a ring of capacity n)
     std::size_t queueHead_ = 0, queueSize_ = 0;

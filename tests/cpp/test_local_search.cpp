@@ -598,3 +598,59 @@ TEST(GaParams, ThreadsAndPlanSearchFields) {
         EXPECT_EQ(e.field(), "threads");
     }
 }
+
+TEST(LargeLocalSearch, MovesAGroupsVisitToAnotherMemberElsewhere) {
+    // 298 sites on a circle of radius 100, visited in order, and a group of
+    // two: s298 inside the circle between s10 and s11 (visited there, a
+    // detour of about 40), s299 on the circle between s100 and s101. Neither
+    // putting s299 where s298 is, nor moving s298 next to s100, nor any
+    // reordering is cheaper; taking s298 out and putting s299 in between s100
+    // and s101 is (GLNS's reinsertion of a cluster with another node).
+    const int onCircle = 298, n = onCircle + 2;
+    const auto at = [&](double r, double k) {
+        const double a = 2.0 * M_PI * k / onCircle;
+        return std::array<double, 2>{r * std::cos(a), r * std::sin(a)};
+    };
+    std::vector<std::array<double, 2>> xy;
+    for (int k = 0; k < onCircle; ++k) xy.push_back(at(100.0, k));
+    xy.push_back(at(80.0, 10.5));
+    xy.push_back(at(100.0, 100.5));
+    const std::array<double, 2> home = at(100.0, -0.5);
+    const auto dist = [](const std::array<double, 2>& u, const std::array<double, 2>& v) {
+        return std::hypot(u[0] - v[0], u[1] - v[1]);
+    };
+    std::vector<std::string> names;
+    std::vector<double> start;
+    std::vector<std::vector<double>> costs(static_cast<std::size_t>(n));
+    std::string text;
+    for (int a = 0; a < n; ++a) {
+        names.push_back(site(a));
+        start.push_back(dist(home, xy[static_cast<std::size_t>(a)]));
+        for (int b = 0; b < n; ++b)
+            costs[static_cast<std::size_t>(a)].push_back(
+                dist(xy[static_cast<std::size_t>(a)], xy[static_cast<std::size_t>(b)]));
+        if (a < onCircle) text += site(a) + " & ";
+    }
+    text += "(s298 | s299)";
+    const Problem p(names, start, costs, text, {});
+    LocalSearch ls(p.mission(), p.costs());
+    ASSERT_TRUE(ls.large());
+    Verifier ref(p.mission(), p.costs());
+    std::vector<int> plan, best;
+    for (int k = 0; k < onCircle; ++k) {
+        plan.push_back(k);
+        best.push_back(k);
+        if (k == 10) plan.push_back(298);
+        if (k == 100) best.push_back(299);
+    }
+    Verification v = ref.verify(plan);
+    ASSERT_TRUE(v.valid);
+    double cost = v.cost;
+    const double optimum = ref.verify(best).cost;
+    ASSERT_GT(cost, optimum + 30.0);
+    EXPECT_TRUE(ls.improve(plan, cost));
+    v = ref.verify(plan);
+    ASSERT_TRUE(v.valid);
+    EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+    EXPECT_EQ(plan, best);
+}
