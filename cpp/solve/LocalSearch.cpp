@@ -648,14 +648,12 @@ bool LocalSearch::relocateInGroup(std::size_t i, int group, double removeGain) {
                     const int ub = hasB ? p[static_cast<std::size_t>(b)] : -1;
                     const double in = leg(ua, s) + (hasB ? leg(s, ub) - leg(ua, ub) : 0.0);
                     if (!better(in - removeGain)) continue;
-                    buf_.clear();
-                    if (a < 0) buf_.push_back(s);
-                    for (std::size_t k = 0; k < L; ++k) {
-                        if (k == i) continue;
-                        buf_.push_back(p[k]);
-                        if (static_cast<long>(k) == a) buf_.push_back(s);
-                    }
-                    const std::size_t at = static_cast<std::size_t>(a < I ? a + 1 : a);  // s's position in buf_
+                    // The visit at i moved to that gap (an or-opt of one),
+                    // then replaced by s.
+                    const std::size_t at =
+                        static_cast<std::size_t>(a < I ? a + 1 : a);  // the gap in the plan without i
+                    buildRunMove(i, 1, at, false);
+                    buf_[at] = s;
                     pend(i == 0 ? -1 : p[i - 1]);
                     if (i + 1 < L) pend(p[i + 1]);
                     pend(s);
