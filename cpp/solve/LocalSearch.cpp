@@ -926,6 +926,12 @@ bool LocalSearch::threeOptLarge(std::size_t i) {
                                 if (Z == X || Z == Y) continue;
                                 const std::size_t e5 = s5 == 0 ? 2 * Z + 1 : 2 * Z;
                                 if (close(e1, e2, e3, e4, e5, e5 ^ 1)) return true;
+                                // On past depth 3 (the cuts in one segment,
+                                // as for the reconnections above).
+                                if (owner_[std::min({X, Y, Z})] != owner_[std::max({X, Y, Z}) - 1]) continue;
+                                const std::size_t ends[6] = {e1, e2, e3, e4, e5, e5 ^ 1};
+                                std::copy(ends, ends + 6, deepEnd_);
+                                if (deepen(3, g1y - added(t4, t5) + removed(Z))) return true;
                             }
                     }
                 }
@@ -933,6 +939,113 @@ bool LocalSearch::threeOptLarge(std::size_t i) {
         }
     }
     return false;
+}
+
+bool LocalSearch::deepen(int level, double gain) {
+    const int t = endSite(deepEnd_[2 * level - 1]);
+    if (t == kNoSite) return false;
+    const std::size_t L = plan_->size();
+    std::size_t lo = L, hi = 0;
+    for (int q = 0; q < level; ++q) {
+        lo = std::min(lo, deepEnd_[2 * q] / 2);
+        hi = std::max(hi, deepEnd_[2 * q] / 2);
+    }
+    // The next edge removed: of the two plan edges at each candidate of t
+    // (nearest first, while the gain stays positive), the one that leaves
+    // the greatest gain, as Lin and Kernighan choose past the first levels.
+    double bestGain = 0.0;
+    std::size_t bestEnd = 0;
+    bool found = false;
+    const int* c = cand_->of(t);
+    for (int u = 0; u < cand_->count(t); ++u) {
+        const int s = c[u];
+        const double g = gain - addedLeg(t, s);
+        if (!(g > 0.0)) break;
+        for (int j = posHead_[static_cast<std::size_t>(s)]; j >= 0; j = posNext_[static_cast<std::size_t>(j)])
+            for (std::size_t side = 0; side < 2; ++side) {
+                const std::size_t Y = static_cast<std::size_t>(j) + side;
+                bool taken = false;
+                for (int q = 0; q < level && !taken; ++q) taken = deepEnd_[2 * q] / 2 == Y;
+                // All cuts in one segment (see tryThreeOpt).
+                if (taken || owner_[std::min(lo, Y)] != owner_[std::max(hi, Y) - 1]) continue;
+                const double next = g + cutLeg(Y);
+                if (!found || next > bestGain) {
+                    found = true;
+                    bestGain = next;
+                    bestEnd = side == 0 ? 2 * Y + 1 : 2 * Y;
+                }
+            }
+    }
+    if (!found) return false;
+    deepEnd_[2 * level] = bestEnd;
+    deepEnd_[2 * level + 1] = bestEnd ^ 1;
+    const int last = endSite(bestEnd ^ 1);
+    if (bestGain - (last == kNoSite ? 0.0 : addedLeg(last, endSite(deepEnd_[0]))) > 0.0 && closeDeep(level + 1))
+        return true;
+    return level + 1 < kDeepest && deepen(level + 1, bestGain);
+}
+
+bool LocalSearch::closeDeep(int k) {
+    // Segments S0 = [0, c0), S1 = [c0, c1), ..., Sk = [c(k-1), L) of the
+    // sorted cuts c; label 2m + 1 is the right end of Sm, 2m its left end
+    // (S0 has no left label: the start; Sk no right one: the open end).
+    // From S0's right end the added edges and the segments make a walk;
+    // the move gives a plan when it passes every inner segment before it
+    // reaches Sk.
+    const std::vector<int>& p = *plan_;
+    std::size_t cut[kDeepest];
+    for (int q = 0; q < k; ++q) {  // (sorted by insertion: k <= kDeepest)
+        int at = q;
+        for (; at > 0 && cut[at - 1] > deepEnd_[2 * q] / 2; --at) cut[at] = cut[at - 1];
+        cut[at] = deepEnd_[2 * q] / 2;
+    }
+    const auto label = [&](std::size_t e) {
+        const std::size_t q = e / 2;
+        const int j = static_cast<int>(std::find(cut, cut + k, q) - cut);
+        return e % 2 == 0 ? 2 * j + 1 : 2 * j + 2;
+    };
+    const auto siteOf = [&](int l) { return l % 2 == 1 ? endSite(2 * cut[l / 2]) : endSite(2 * cut[l / 2 - 1] + 1); };
+    int partner[2 * kDeepest + 2];
+    for (int q = 0; q < k; ++q) {
+        const int a = label(deepEnd_[2 * q + 1]), b = label(deepEnd_[(2 * q + 2) % (2 * k)]);
+        partner[a] = b;
+        partner[b] = a;
+    }
+    int seg[kDeepest];
+    bool rev[kDeepest];
+    int count = 0;
+    double now = 0.0, old = 0.0;
+    for (int cur = 1;;) {
+        const int next = partner[cur];
+        const int b = siteOf(next);
+        if (b != kNoSite) now += leg(siteOf(cur), b);
+        const int m = next / 2;
+        if (m == k) break;
+        if (m == 0 || count == k - 1) return false;  // (a cycle: never here)
+        const bool r = next % 2 == 1;
+        now += r ? backward(cut[m - 1], cut[m] - 1) : forward(cut[m - 1], cut[m] - 1);
+        seg[count] = m;
+        rev[count] = r;
+        ++count;
+        cur = r ? 2 * m : 2 * m + 1;
+    }
+    if (count != k - 1) return false;
+    for (int q = 0; q < k; ++q) old += cutLeg(cut[q]);
+    for (int m = 1; m < k; ++m) old += forward(cut[m - 1], cut[m] - 1);
+    if (!better(now - old)) return false;
+    buf_.assign(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(cut[0]));
+    for (int q = 0; q < count; ++q) {
+        const std::size_t l = cut[seg[q] - 1], r = cut[seg[q]];
+        if (rev[q])
+            for (std::size_t x = r; x-- > l;) buf_.push_back(p[x]);
+        else
+            buf_.insert(buf_.end(), p.begin() + static_cast<std::ptrdiff_t>(l),
+                        p.begin() + static_cast<std::ptrdiff_t>(r));
+    }
+    buf_.insert(buf_.end(), p.begin() + static_cast<std::ptrdiff_t>(cut[k - 1]), p.end());
+    for (int q = 0; q < 2 * k; ++q) pend(endSite(deepEnd_[q]));
+    // A reordering of positions [c0, c(k-1)), in one segment (deepen).
+    return accept(cut[0], static_cast<long>(cut[k - 1]) - 1, false, true);
 }
 
 }  // namespace missionplan

@@ -113,6 +113,36 @@ private:
     /// 2: A C B' D, 3: A B' C' D) of the cuts x < y < z (a cut q lies
     /// between positions q - 1 and q; B = [x, y), C = [y, z)).
     bool tryThreeOpt(std::size_t x, std::size_t y, std::size_t z, int type);
+    /// Lin-Kernighan's sequential search continued past depth 3, to
+    /// kDeepest removed edges (LKH's basic move is a sequential 5-opt one):
+    /// deepEnd_[0 .. 2 level) holds the endpoints t1 .. t(2 level) of the
+    /// edges removed so far (t(2q - 1), t(2q) the ends of the q-th; the
+    /// edges (t2, t3), (t4, t5), ... added), `gain` the removed less the
+    /// added cost. From t(2 level) the next edge is the one of greatest
+    /// gain (Lin and Kernighan's greedy choice past the first levels); the
+    /// move is closed with (t(2 level + 2), t1) and, failing that, searched on.
+    bool deepen(int level, double gain);
+    /// The move that removes the `k` edges of deepEnd_ and adds (t2, t3),
+    /// ..., (t(2k), t1), when that gives a plan (not a plan and a cycle) and
+    /// is cheaper and valid.
+    bool closeDeep(int k);
+    static constexpr int kDeepest = 5;
+    std::size_t deepEnd_[2 * kDeepest] = {};
+    /// The site at endpoint e of a cut (2 q: the left end of cut q, the
+    /// start when q = 0; 2 q + 1: its right end, kNoSite when q = L).
+    int endSite(std::size_t e) const noexcept {
+        const std::size_t q = e / 2;
+        const std::vector<int>& p = *plan_;
+        return e % 2 == 0 ? (q == 0 ? -1 : p[q - 1]) : (q < p.size() ? p[q] : kNoSite);
+    }
+    static constexpr int kNoSite = -4;
+    /// The cost of the leg a cut removes (none at the plan's open end).
+    double cutLeg(std::size_t q) const noexcept {
+        const std::vector<int>& p = *plan_;
+        return q < p.size() ? leg(q == 0 ? -1 : p[q - 1], p[q]) : 0.0;
+    }
+    /// The cheaper direction of an added edge (the start only leaves).
+    double addedLeg(int u, int v) const noexcept { return u < 0 ? leg(-1, v) : near(u, v); }
     /// Reverses positions [l, r] (l < r) when that is cheaper and valid.
     bool tryReverse(std::size_t l, std::size_t r);
     /// Moves the run [i, i + len) to gap g of the plan without it (between
@@ -127,7 +157,7 @@ private:
         if (site >= 0 && pending_ < kPending) pend_[pending_++] = site;
     }
     void push(int site);
-    static constexpr int kPending = 8;
+    static constexpr int kPending = 2 * kDeepest;
     /// The (up to kVias) best sites to visit between `from` and `to` where
     /// that is cheaper than the direct leg, -1 terminated (cached; only for
     /// costs without the triangle inequality).

@@ -408,6 +408,46 @@ TEST(LargeLocalSearch, FindsASegmentExchangeThatNoTwoOptOrOrOptMoveImproves) {
     EXPECT_EQ(plan, best);
 }
 
+TEST(LargeLocalSearch, FindsASequentialFiveOptMoveThatNoThreeOptMoveImproves) {
+    // On the directed circle, the runs B = 20..39, C = 40..59, D = 60..79
+    // and E = 80..99 in the order C E B D (one descent, E -> B) cannot be
+    // sorted by moving one run of visits (sorting needs all four apart: no
+    // two of them that follow each other here follow each other in the
+    // optimum), and a 2-opt move or a cut inside a run adds a descent: the
+    // plan is a local optimum of 2-opt, or-opt and 3-opt. The sequential
+    // 5-opt move (Lin-Kernighan's search past depth 3) that removes the five
+    // edges around the runs and adds A-B, B-C, C-D, D-E, E-F gives the
+    // optimum.
+    const int n = 300;
+    const Problem p = directedCircle(n);
+    LocalSearch ls(p.mission(), p.costs());
+    ASSERT_TRUE(ls.large());
+    Verifier ref(p.mission(), p.costs());
+    std::vector<int> best;
+    for (int i = 1; i < n; ++i) best.push_back(i);
+    best.push_back(0);
+    const double optimum = ref.verify(best).cost;
+    const auto run = [&](int first) {
+        return std::vector<int>(best.begin() + (first - 1), best.begin() + (first + 19));
+    };
+    std::vector<int> plan(best.begin(), best.begin() + 19);  // A: 1..19
+    for (int first : {40, 80, 20, 60}) {
+        const std::vector<int> r = run(first);
+        plan.insert(plan.end(), r.begin(), r.end());
+    }
+    plan.insert(plan.end(), best.begin() + 99, best.end());  // F: 100.. and home
+    ASSERT_EQ(plan.size(), best.size());
+    Verification v = ref.verify(plan);
+    ASSERT_TRUE(v.valid);
+    double cost = v.cost;
+    EXPECT_NEAR(cost, 2.0 * optimum, 1e-6);
+    EXPECT_TRUE(ls.improve(plan, cost));
+    v = ref.verify(plan);
+    ASSERT_TRUE(v.valid);
+    EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+    EXPECT_EQ(plan, best);
+}
+
 TEST(LargeLocalSearch, ThreeOptMovesOutsideAConjunctionAreVerified) {
     // The same damage in three places, on a mission whose first task also
     // names a site it must not visit (s(n-1): not a conjunction of groups,
