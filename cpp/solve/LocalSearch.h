@@ -12,12 +12,12 @@
 // a site to one of its k nearest, as in Johnson and McGeoch's neighbour-list
 // 2-opt and 3-opt; a sequential 3-opt move, Lin-Kernighan's search to depth
 // 3, two, and on to 5 removed edges past it, LKH's basic move), cost deltas
-// come from prefix sums of the plan's legs in O(1), and a queue of sites (don't-look bits: a site leaves the queue when no
-// move at it improves, and the ends of every kept move go back in) replaces
-// the full passes; after a perturbation only the sites whose neighbours
-// changed are queued. A pass then costs O(n k) instead of O(n^2), and a
-// perturbed plan's repair O(changes k). Small missions keep the full scans
-// (and so their results).
+// come from prefix sums of the plan's legs in O(1), and a queue of sites
+// (don't-look bits: a site leaves the queue when no move at it improves, and
+// the ends of every kept move go back in) replaces the full passes; after a
+// perturbation only the sites whose neighbours changed are queued. A pass
+// then costs O(n k) instead of O(n^2), and a perturbed plan's repair
+// O(changes k). Small missions keep the full scans (and so their results).
 
 #include <algorithm>
 #include <cstdint>
