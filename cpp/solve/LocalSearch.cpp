@@ -857,14 +857,7 @@ bool LocalSearch::threeOptLarge(std::size_t i) {
     const std::vector<int>& p = *plan_;
     const std::size_t L = p.size();
     if (L < 3) return false;
-    constexpr int kNone = -4;  // the right end of cut L: no site
-    const auto site = [&](std::size_t e) -> int {
-        const std::size_t q = e / 2;
-        return e % 2 == 0 ? (q == 0 ? -1 : p[q - 1]) : (q < L ? p[q] : kNone);
-    };
-    const auto removed = [&](std::size_t q) { return q < L ? leg(q == 0 ? -1 : p[q - 1], p[q]) : 0.0; };
-    // The cheaper direction of an added edge (the start only leaves).
-    const auto added = [&](int u, int v) { return u < 0 ? leg(-1, v) : near(u, v); };
+    // (Endpoint sites: endSite; removed legs: cutLeg; added ones: addedLeg.)
     // Endpoints e1 .. e6 with (e2, e3), (e4, e5), (e6, e1) added: which pure
     // reconnection of the sorted cuts that is, if any.
     const auto close = [&](std::size_t e1, std::size_t e2, std::size_t e3, std::size_t e4, std::size_t e5,
@@ -896,13 +889,13 @@ bool LocalSearch::threeOptLarge(std::size_t i) {
     for (std::size_t side = 0; side < 2; ++side) {
         const std::size_t X = i + side;  // t1 is the right end of cut i, the left end of cut i + 1
         const std::size_t e1 = side == 0 ? 2 * X + 1 : 2 * X, e2 = e1 ^ 1;
-        const int t2 = site(e2);
-        if (t2 == kNone) continue;
-        const double g0 = removed(X);
+        const int t2 = endSite(e2);
+        if (t2 == kNoSite) continue;
+        const double g0 = cutLeg(X);
         const int* c3 = cand_->of(t2);
         for (int u = 0; u < cand_->count(t2); ++u) {
             const int t3 = c3[u];
-            const double g1 = g0 - added(t2, t3);
+            const double g1 = g0 - addedLeg(t2, t3);
             if (!(g1 > 0.0)) break;  // nearest first: no later candidate gains
             for (int j = posHead_[static_cast<std::size_t>(t3)]; j >= 0; j = posNext_[static_cast<std::size_t>(j)]) {
                 for (std::size_t s3 = 0; s3 < 2; ++s3) {
@@ -912,13 +905,13 @@ bool LocalSearch::threeOptLarge(std::size_t i) {
                     // they must lie in one segment (see tryThreeOpt).
                     if (owner_[std::min(X, Y)] != owner_[std::max(X, Y) - 1]) continue;
                     const std::size_t e3 = s3 == 0 ? 2 * Y + 1 : 2 * Y, e4 = e3 ^ 1;
-                    const int t4 = site(e4);
-                    if (t4 == kNone) continue;
-                    const double g1y = g1 + removed(Y);
+                    const int t4 = endSite(e4);
+                    if (t4 == kNoSite) continue;
+                    const double g1y = g1 + cutLeg(Y);
                     const int* c5 = cand_->of(t4);
                     for (int w = 0; w < cand_->count(t4); ++w) {
                         const int t5 = c5[w];
-                        if (!(g1y - added(t4, t5) > 0.0)) break;
+                        if (!(g1y - addedLeg(t4, t5) > 0.0)) break;
                         for (int k = posHead_[static_cast<std::size_t>(t5)]; k >= 0;
                              k = posNext_[static_cast<std::size_t>(k)])
                             for (std::size_t s5 = 0; s5 < 2; ++s5) {
@@ -931,7 +924,7 @@ bool LocalSearch::threeOptLarge(std::size_t i) {
                                 if (owner_[std::min({X, Y, Z})] != owner_[std::max({X, Y, Z}) - 1]) continue;
                                 const std::size_t ends[6] = {e1, e2, e3, e4, e5, e5 ^ 1};
                                 std::copy(ends, ends + 6, deepEnd_);
-                                if (deepen(3, g1y - added(t4, t5) + removed(Z))) return true;
+                                if (deepen(3, g1y - addedLeg(t4, t5) + cutLeg(Z))) return true;
                             }
                     }
                 }
