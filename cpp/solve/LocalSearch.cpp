@@ -775,6 +775,14 @@ bool LocalSearch::twoOptLarge(std::size_t i) {
     return false;
 }
 
+void LocalSearch::appendRun(std::size_t l, std::size_t r, bool rev) {
+    const std::vector<int>& p = *plan_;
+    if (rev)
+        for (std::size_t q = r; q-- > l;) buf_.push_back(p[q]);
+    else
+        buf_.insert(buf_.end(), p.begin() + static_cast<std::ptrdiff_t>(l), p.begin() + static_cast<std::ptrdiff_t>(r));
+}
+
 bool LocalSearch::tryThreeOpt(std::size_t x, std::size_t y, std::size_t z, int type) {
     // Segments A = [0, x), B = [x, y), C = [y, z), D = [z, L): A's last
     // visit (or the start) a, B's ends b1 b2, C's c1 c2, D's first d (none
@@ -814,22 +822,15 @@ bool LocalSearch::tryThreeOpt(std::size_t x, std::size_t y, std::size_t z, int t
     // The new order: C then B (types 0 to 2) or B then C (type 3), each
     // reversed or not.
     const bool revB = type >= 2, revC = type == 1 || type == 3;
-    const auto put = [&](std::size_t l, std::size_t r, bool rev) {
-        if (rev)
-            for (std::size_t q = r; q-- > l;) buf_.push_back(p[q]);
-        else
-            buf_.insert(buf_.end(), p.begin() + static_cast<std::ptrdiff_t>(l),
-                        p.begin() + static_cast<std::ptrdiff_t>(r));
-    };
     buf_.assign(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(x));
     if (type == 3) {
-        put(x, y, revB);
-        put(y, z, revC);
+        appendRun(x, y, revB);
+        appendRun(y, z, revC);
     } else {
-        put(y, z, revC);
-        put(x, y, revB);
+        appendRun(y, z, revC);
+        appendRun(x, y, revB);
     }
-    put(z, L, false);
+    appendRun(z, L, false);
     pend(a);
     pend(b1);
     pend(b2);
@@ -1027,15 +1028,8 @@ bool LocalSearch::closeDeep(int k) {
     for (int m = 1; m < k; ++m) old += forward(cut[m - 1], cut[m] - 1);
     if (!better(now - old)) return false;
     buf_.assign(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(cut[0]));
-    for (int q = 0; q < count; ++q) {
-        const std::size_t l = cut[seg[q] - 1], r = cut[seg[q]];
-        if (rev[q])
-            for (std::size_t x = r; x-- > l;) buf_.push_back(p[x]);
-        else
-            buf_.insert(buf_.end(), p.begin() + static_cast<std::ptrdiff_t>(l),
-                        p.begin() + static_cast<std::ptrdiff_t>(r));
-    }
-    buf_.insert(buf_.end(), p.begin() + static_cast<std::ptrdiff_t>(cut[k - 1]), p.end());
+    for (int q = 0; q < count; ++q) appendRun(cut[seg[q] - 1], cut[seg[q]], rev[q]);
+    appendRun(cut[k - 1], p.size(), false);
     for (int q = 0; q < 2 * k; ++q) pend(endSite(deepEnd_[q]));
     // A reordering of positions [c0, c(k-1)), in one segment (deepen).
     return accept(cut[0], static_cast<long>(cut[k - 1]) - 1, false, true);

@@ -113,6 +113,8 @@ private:
     /// 2: A C B' D, 3: A B' C' D) of the cuts x < y < z (a cut q lies
     /// between positions q - 1 and q; B = [x, y), C = [y, z)).
     bool tryThreeOpt(std::size_t x, std::size_t y, std::size_t z, int type);
+    /// Appends the plan's positions [l, r) to buf_, reversed or not.
+    void appendRun(std::size_t l, std::size_t r, bool rev);
     /// Lin-Kernighan's sequential search continued past depth 3, to
     /// kDeepest removed edges (LKH's basic move is a sequential 5-opt one):
     /// deepEnd_[0 .. 2 level) holds the endpoints t1 .. t(2 level) of the

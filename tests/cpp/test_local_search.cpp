@@ -264,6 +264,15 @@ TEST(LargeLocalSearch, KeepsPlansValidAndAgreesWithTheVerifier) {
 
 namespace {
 
+// The sites 1 .. last in order, then home (site 0): the optimum of the
+// circle missions below.
+std::vector<int> inOrderThenHome(int last) {
+    std::vector<int> plan;
+    for (int i = 1; i <= last; ++i) plan.push_back(i);
+    plan.push_back(0);
+    return plan;
+}
+
 // A tour of n sites on a circle around the start, then home (site 0): the
 // optimum visits them in circular order.
 Problem circleTour(int n) {
@@ -292,9 +301,7 @@ TEST(LargeLocalSearch, RepairsLocalDamageToAnOptimalTour) {
     LocalSearch ls(p.mission(), p.costs());
     ASSERT_TRUE(ls.large());
     Verifier ref(p.mission(), p.costs());
-    std::vector<int> best;
-    for (int i = 1; i < n; ++i) best.push_back(i);
-    best.push_back(0);
+    const std::vector<int> best = inOrderThenHome(n - 1);
     const double optimum = ref.verify(best).cost;
     Rng rng(7);
     for (int trial = 0; trial < 10; ++trial) {
@@ -388,9 +395,7 @@ TEST(LargeLocalSearch, FindsASegmentExchangeThatNoTwoOptOrOrOptMoveImproves) {
     LocalSearch ls(p.mission(), p.costs());
     ASSERT_TRUE(ls.large());
     Verifier ref(p.mission(), p.costs());
-    std::vector<int> best;
-    for (int i = 1; i < n; ++i) best.push_back(i);
-    best.push_back(0);
+    const std::vector<int> best = inOrderThenHome(n - 1);
     const double optimum = ref.verify(best).cost;
     EXPECT_NEAR(optimum, 2.0 * M_PI * 100.0, 1e-6);
     std::vector<int> plan(best.begin(), best.begin() + 9);          // sites 1..9
@@ -423,9 +428,7 @@ TEST(LargeLocalSearch, FindsASequentialFiveOptMoveThatNoThreeOptMoveImproves) {
     LocalSearch ls(p.mission(), p.costs());
     ASSERT_TRUE(ls.large());
     Verifier ref(p.mission(), p.costs());
-    std::vector<int> best;
-    for (int i = 1; i < n; ++i) best.push_back(i);
-    best.push_back(0);
+    const std::vector<int> best = inOrderThenHome(n - 1);
     const double optimum = ref.verify(best).cost;
     const auto run = [&](int first) {
         return std::vector<int>(best.begin() + (first - 1), best.begin() + (first + 19));
@@ -467,9 +470,7 @@ TEST(LargeLocalSearch, ThreeOptMovesOutsideAConjunctionAreVerified) {
     LocalSearch ls(p.mission(), p.costs());
     ASSERT_TRUE(ls.large());
     Verifier ref(p.mission(), p.costs());
-    std::vector<int> best;
-    for (int i = 1; i < n - 1; ++i) best.push_back(i);
-    best.push_back(0);
+    const std::vector<int> best = inOrderThenHome(n - 2);
     const double optimum = ref.verify(best).cost;
     Rng rng(11);
     for (int trial = 0; trial < 6; ++trial) {
