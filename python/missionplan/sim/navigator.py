@@ -592,11 +592,12 @@ class Navigator:
     ) -> float:
         """The fastest the robot may drive towards the people about it so
         that it could still slow to CONTACT_CLOSING m/s towards each of
-        them (braking at ``max_decel``) before they meet, while they keep
-        coming at their closing speed, with CONTACT_MARGIN to spare; from
-        someone nearer than that it may drive at most CONTACT_CLOSING m/s
-        towards them. Someone who walks into the robot then meets one
-        standing or moving aside, not one driving at them."""
+        them (braking at ``max_decel``) before they meet, should they turn
+        towards it at their speed (at least CONTACT_START), with
+        CONTACT_MARGIN to spare; from someone nearer than that it may drive
+        at most CONTACT_CLOSING m/s towards them. Someone who walks into the
+        robot then meets one standing or moving aside, not one driving at
+        them."""
         if not len(centers):
             return math.inf
         r = self.robot
@@ -611,9 +612,12 @@ class Navigator:
         if not ahead.any():
             return math.inf
         cos, gap = cos[ahead], gap[ahead]
-        # At least CONTACT_START: someone standing may set off towards it.
+        # Whatever their heading, they may come at their walking speed (a
+        # walker turns at a point of its way at full speed: towards the robot
+        # from beside it or ahead of it), and at CONTACT_START if slower
+        # (someone standing may set off towards it).
         closing = (
-            np.maximum(-(velocities[ahead] * rel[ahead]).sum(axis=1) / dist[ahead], CONTACT_START)
+            np.maximum(np.hypot(velocities[ahead, 0], velocities[ahead, 1]), CONTACT_START)
             if velocities is not None
             else np.full(len(cos), CONTACT_START)
         )

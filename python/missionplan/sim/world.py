@@ -289,8 +289,11 @@ class Agents:
         away_from: tuple[float, float, float] | None = None,
     ) -> np.ndarray | None:
         """The core's roadmap path from where walker i stands to goal (from
-        the nearest vertex, outside ``away_from`` if given, when the robot's
-        disc would not fit here)."""
+        the nearest vertex when the robot's disc would not fit here). With
+        ``away_from`` the path keeps out of that disc (a keep-out of the
+        search; the nearest vertex is taken outside it), or there is none:
+        the shortest way to most destinations may lead through the robot
+        one turns back from."""
         v = self.vertices
         d = np.hypot(*(v - self.pos[i]).T)
         if away_from is not None:
@@ -304,6 +307,7 @@ class Agents:
                     start,
                     [("goal", goal)],
                     k_attach=4,
+                    keepout_discs=[away_from] if away_from is not None else [],
                     threads=1,
                 )
             except InputError:

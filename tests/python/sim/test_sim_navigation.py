@@ -268,3 +268,41 @@ def test_a_dense_crowd_in_the_pillar_sandbox_seed_10_now_succeeds():
     m = simulate(mission, SimConfig(people=40, seed=10), baseline=False).metrics
     assert m.success, m.summary()
     assert m.collisions_by_robot == [] and m.collisions_robot_moving_towards == []
+
+
+def test_someone_walking_past_close_ahead_slows_the_robot_more_than_someone_standing():
+    """A walker turns at a point of its way at full speed, so someone
+    walking past just ahead of the robot may come straight at it: the robot
+    drives towards them no faster than it could slow to a crawl should they
+    turn at their walking speed (it used to assume 0.5 m/s for everyone
+    walking past, and in the TurtleBot3 sandbox met one who turned at
+    1.2 m/s while it still drove at them)."""
+    sim = Simulation(
+        door_world(), straight_legs(), SimConfig(), start=(1.0, 3.0, 0.0), robot_radius=0.3
+    )
+    nav = sim.navigator
+    ahead = np.array([[1.0 + 0.3 + 0.25 + 0.4, 3.0]])  # 0.4 m in front
+    radii = np.array([0.25])
+    standing = nav._contact_cap(0.0, ahead, radii, np.array([[0.0, 0.0]]))
+    strolling = nav._contact_cap(0.0, ahead, radii, np.array([[0.0, 0.5]]))
+    walking = nav._contact_cap(0.0, ahead, radii, np.array([[0.0, 1.2]]))
+    assert 0.0 < walking < standing
+    assert strolling == pytest.approx(standing)  # slower than someone setting off
+    # Walking away from the robot as fast: the same cap (they may turn back).
+    away = nav._contact_cap(0.0, ahead, radii, np.array([[1.2, 0.0]]))
+    assert away == pytest.approx(walking)
+
+
+def test_a_walker_turning_at_the_robot_in_the_sandbox_meets_it_standing():
+    """The TurtleBot3 sandbox with 10 walkers, seed 14: at 114.5 s a walker
+    beside the robot turned at a point of its way and came at it at
+    1.2 m/s while it drove at 0.37 m/s towards them; it could not brake in
+    time and met them closing at 0.07 m/s."""
+
+    from missionplan.sim import simulate
+
+    mission = EXAMPLES / "tb3_sandbox.mission"
+    cfg = SimConfig(people=10, seed=14, people_model="walkers")
+    m = simulate(mission, cfg, baseline=False).metrics
+    assert m.success, m.summary()
+    assert m.collisions_robot_moving_towards == [], m.collisions

@@ -4,6 +4,8 @@ gets through a door, nobody enters a wall; bodies are solid."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from sim_worlds import DOOR_WALL, door_world, two_rooms
@@ -12,6 +14,7 @@ from missionplan.sim import Agents, Route, SimConfig, StaticMap
 from missionplan.sim.people import WallIndex
 from missionplan.sim.world import ROBOT_PATIENCE
 
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 FAR = (100.0, 100.0)  # the robot, out of everyone's way
 
 
@@ -152,6 +155,35 @@ def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back():
         longest = max(longest, pressed)
     assert longest > 0.5 and turns >= 3  # it did walk into the robot, more than once
     assert longest <= ROBOT_PATIENCE + 3 * cfg.dt  # the steps of detecting it
+
+
+def test_a_walker_turning_back_from_the_robot_takes_a_way_round_it():
+    """In the TurtleBot3 sandbox a walker wedged between a pillar and the
+    robot (which stands in the cell beyond the gap) turns back by a way
+    that does not go through the robot. Its shortest ways to nearly every
+    destination lead through the robot's cell, and it used to take one of
+    them after eight random tries: it walked into the robot again at once
+    and stood there for half a minute, turning back every ROBOT_PATIENCE."""
+    from missionplan.planning import RoadmapCache, ScenarioPlanner
+    from missionplan.scenario import load_scenario
+    from missionplan.sim.world import _clear_of
+
+    scenario = load_scenario(EXAMPLES / "tb3_sandbox.mission")
+    planner = ScenarioPlanner(scenario, cache=RoadmapCache(enabled=False))
+    static = StaticMap.from_workspace(planner.workspace)
+    cfg = SimConfig(people=1, seed=1, people_model="walkers")
+    agents = Agents(static, cfg, np.random.default_rng(1), planner.roadmap, (-1.65, -0.55))
+    robot = (-0.63, -0.45)
+    wedged = (-1.07, -0.40)  # touching the robot and the pillar at (-1.1, 0)
+    assert np.hypot(*np.subtract(wedged, robot)) == pytest.approx(0.45, abs=0.01)
+    assert static.clearance(*wedged) == pytest.approx(0.25, abs=0.03)
+    disc = (*robot, 0.2 + 0.25 - 0.02)  # what _unstick keeps the way out of
+    for _ in range(20):
+        agents.pos[0] = wedged
+        agents.at_dest[0] = agents.to_dest[0] = -1
+        agents._new_goal(0, away_from=disc)
+        assert len(agents.paths[0]) >= 2  # it walks off
+        assert _clear_of(agents.paths[0], disc)
 
 
 def test_random_walkers_stop_in_open_places():
