@@ -595,9 +595,10 @@ class Navigator:
         them (braking at ``max_decel``) before they meet, should they turn
         towards it at their speed (at least CONTACT_START), with
         CONTACT_MARGIN to spare; from someone nearer than that it may drive
-        at most CONTACT_CLOSING m/s towards them. Someone who walks into the
-        robot then meets one standing or moving aside, not one driving at
-        them."""
+        at most CONTACT_CLOSING m/s towards them. "Towards" is by their
+        bearing at the end of the step, where they may have walked round the
+        robot's edge and the robot turned. Someone who walks into the robot
+        then meets one standing or moving aside, not one driving at them."""
         if not len(centers):
             return math.inf
         r = self.robot
@@ -606,21 +607,32 @@ class Navigator:
         rel = centers - (r.x, r.y)
         dist = np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-9)
         gap = dist - radii - r.radius
-        th = r.theta + w * dt / 2 + (math.pi if reverse else 0.0)
-        cos = (rel[:, 0] * math.cos(th) + rel[:, 1] * math.sin(th)) / dist
-        ahead = cos > CONTACT_CLOSING / self.config.max_speed
-        if not ahead.any():
-            return math.inf
-        cos, gap = cos[ahead], gap[ahead]
         # Whatever their heading, they may come at their walking speed (a
         # walker turns at a point of its way at full speed: towards the robot
         # from beside it or ahead of it), and at CONTACT_START if slower
         # (someone standing may set off towards it).
         closing = (
-            np.maximum(np.hypot(velocities[ahead, 0], velocities[ahead, 1]), CONTACT_START)
+            np.maximum(np.hypot(velocities[:, 0], velocities[:, 1]), CONTACT_START)
             if velocities is not None
-            else np.full(len(cos), CONTACT_START)
+            else np.full(len(rel), CONTACT_START)
         )
+        # Their bearing off the heading, the nearer of mid-step and the
+        # step's end (the robot turning towards them), less the arc they can
+        # walk round the robot in the step: someone beside it who slides
+        # round its edge, or whom it turns to, comes into its way within the
+        # step, and a robot that drove by the bearing at the step's start met
+        # them at more than a crawl.
+        back = math.pi if reverse else 0.0
+        bearing = np.arctan2(rel[:, 1], rel[:, 0])
+        off = np.minimum(
+            np.abs(wrap_angle(bearing - (r.theta + w * dt / 2 + back))),
+            np.abs(wrap_angle(bearing - (r.theta + w * dt + back))),
+        )
+        cos = np.cos(np.clip(off - closing * dt / dist, 0.0, math.pi))
+        ahead = cos > CONTACT_CLOSING / self.config.max_speed
+        if not ahead.any():
+            return math.inf
+        cos, gap, closing = cos[ahead], gap[ahead], closing[ahead]
         # The robot at speed v closes v cos (dt + v / 2a) while braking, the
         # other closing (dt + v / a + dt): the largest v with both within
         # the gap less the margin (a quadratic in v).

@@ -3,6 +3,8 @@ corridor blocked for a while, the same seed, and bad parameters."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from prop_support import EXAMPLES
@@ -10,6 +12,7 @@ from sim_worlds import corridor_world, distance_to_polyline, door_world, straigh
 
 from missionplan.errors import InputError
 from missionplan.sim import Leg, Route, SimConfig, Simulation
+from missionplan.sim.navigator import CONTACT_CLOSING
 
 
 def run(world, legs, start=(1.0, 3.0, 0.0), **cfg):
@@ -291,6 +294,51 @@ def test_someone_walking_past_close_ahead_slows_the_robot_more_than_someone_stan
     # Walking away from the robot as fast: the same cap (they may turn back).
     away = nav._contact_cap(0.0, ahead, radii, np.array([[1.2, 0.0]]))
     assert away == pytest.approx(walking)
+
+
+@pytest.mark.parametrize("turn", [0.0, 1.5])
+def test_someone_beside_the_robot_coming_round_its_edge_meets_a_crawl(turn):
+    """Someone touching the robot's side who walks round its edge towards
+    its front (or whom the robot turns towards) is in its way by the end of
+    the step: driving at the cap for that step, the robot closes on them
+    where they are then at no more than the crawl the cap allows
+    (CONTACT_CLOSING). The cap used to take the bearing at the middle of the
+    step (80 degrees off the heading: 0.17 m/s for someone walking round);
+    in the sandbox the robot met such a walker closing at 0.058 m/s."""
+    sim = Simulation(
+        door_world(), straight_legs(), SimConfig(), start=(1.0, 3.0, 0.0), robot_radius=0.3
+    )
+    nav = sim.navigator
+    dt = nav.config.dt
+    bearing = math.radians(80.0)
+    reach = 0.3 + 0.25 + 0.01
+    person = np.array([[1.0 + reach * math.cos(bearing), 3.0 + reach * math.sin(bearing)]])
+    # Round the robot's edge towards its front at 1.2 m/s (or standing when
+    # the robot turns towards them).
+    tangent = np.array([[math.sin(bearing), -math.cos(bearing)]])
+    vel = tangent * (1.2 if turn == 0.0 else 0.0)
+    v = nav._contact_cap(turn, person, np.array([0.25]), vel)
+    assert v > 0.0
+    # Where they are at the end of the step, against the heading then.
+    there = person[0] + vel[0] * dt
+    rel = there - (1.0 + v * dt, 3.0)
+    heading = turn * dt
+    closing = v * (rel @ (math.cos(heading), math.sin(heading))) / np.hypot(*rel)
+    assert closing <= CONTACT_CLOSING + 0.002
+
+
+def test_a_walker_coming_round_the_robot_in_the_sandbox_meets_a_crawl():
+    """The TurtleBot3 sandbox with 20 walkers, seed 17: at 216 s a walker
+    touching the robot's side slid round it into its way while it drove at
+    0.3 m/s, and they met with the robot closing at 0.058 m/s."""
+
+    from missionplan.sim import simulate
+
+    mission = EXAMPLES / "tb3_sandbox.mission"
+    cfg = SimConfig(people=20, seed=17, people_model="walkers", max_time=220.0)
+    m = simulate(mission, cfg, baseline=False).metrics
+    assert m.time > 216.0
+    assert m.collisions_robot_moving_towards == [], m.collisions_robot_moving_towards
 
 
 def test_a_walker_turning_at_the_robot_in_the_sandbox_meets_it_standing():
