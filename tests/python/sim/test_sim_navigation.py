@@ -273,6 +273,14 @@ def test_a_dense_crowd_in_the_pillar_sandbox_seed_10_now_succeeds():
     assert m.collisions_by_robot == [] and m.collisions_robot_moving_towards == []
 
 
+def cap_navigator():
+    """The navigator of a robot of radius 0.3 m at (1, 3) heading east, for
+    the contact cap's tests."""
+    return Simulation(
+        door_world(), straight_legs(), SimConfig(), start=(1.0, 3.0, 0.0), robot_radius=0.3
+    ).navigator
+
+
 def test_someone_walking_past_close_ahead_slows_the_robot_more_than_someone_standing():
     """A walker turns at a point of its way at full speed, so someone
     walking past just ahead of the robot may come straight at it: the robot
@@ -280,10 +288,7 @@ def test_someone_walking_past_close_ahead_slows_the_robot_more_than_someone_stan
     turn at their walking speed (it used to assume 0.5 m/s for everyone
     walking past, and in the TurtleBot3 sandbox met one who turned at
     1.2 m/s while it still drove at them)."""
-    sim = Simulation(
-        door_world(), straight_legs(), SimConfig(), start=(1.0, 3.0, 0.0), robot_radius=0.3
-    )
-    nav = sim.navigator
+    nav = cap_navigator()
     ahead = np.array([[1.0 + 0.3 + 0.25 + 0.4, 3.0]])  # 0.4 m in front
     radii = np.array([0.25])
     standing = nav._contact_cap(0.0, ahead, radii, np.array([[0.0, 0.0]]))
@@ -305,10 +310,7 @@ def test_someone_beside_the_robot_coming_round_its_edge_meets_a_crawl(turn):
     (CONTACT_CLOSING). The cap used to take the bearing at the middle of the
     step (80 degrees off the heading: 0.17 m/s for someone walking round);
     in the sandbox the robot met such a walker closing at 0.058 m/s."""
-    sim = Simulation(
-        door_world(), straight_legs(), SimConfig(), start=(1.0, 3.0, 0.0), robot_radius=0.3
-    )
-    nav = sim.navigator
+    nav = cap_navigator()
     dt = nav.config.dt
     bearing = math.radians(80.0)
     reach = 0.3 + 0.25 + 0.01

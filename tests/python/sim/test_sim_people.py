@@ -4,17 +4,15 @@ gets through a door, nobody enters a wall; bodies are solid."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
+from prop_support import EXAMPLES
 from sim_worlds import DOOR_WALL, door_world, two_rooms
 
 from missionplan.sim import Agents, Route, SimConfig, StaticMap
 from missionplan.sim.people import WallIndex
 from missionplan.sim.world import ROBOT_PATIENCE
 
-EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 FAR = (100.0, 100.0)  # the robot, out of everyone's way
 
 
