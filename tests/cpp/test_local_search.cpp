@@ -273,6 +273,29 @@ std::vector<int> inOrderThenHome(int last) {
     return plan;
 }
 
+// A large mission's search and Verifier, and the plan that is its optimum:
+// the sites 1 .. last in order, then home.
+struct InOrder {
+    InOrder(const Problem& p, int last)
+        : ls(p.mission(), p.costs()),
+          ref(p.mission(), p.costs()),
+          best(inOrderThenHome(last)),
+          optimum(ref.verify(best).cost) {}
+    LocalSearch ls;
+    Verifier ref;
+    const std::vector<int> best;
+    const double optimum;
+};
+
+// The Verifier agrees with the search: the plan is valid, whole, and costs
+// what the search says.
+void expectVerified(Verifier& ref, const std::vector<int>& plan, double cost, const std::string& what = {}) {
+    const Verification v = ref.verify(plan);
+    ASSERT_TRUE(v.valid) << what;
+    EXPECT_EQ(v.length, plan.size()) << what;
+    EXPECT_NEAR(v.cost, cost, 1e-9 * (1.0 + cost)) << what;
+}
+
 // A tour of n sites on a circle around the start, then home (site 0): the
 // optimum visits them in circular order.
 Problem circleTour(int n) {
@@ -298,14 +321,11 @@ TEST(LargeLocalSearch, RepairsLocalDamageToAnOptimalTour) {
     // verification (a reordering inside the tour's conjunction).
     const int n = 400;
     const Problem p = circleTour(n);
-    LocalSearch ls(p.mission(), p.costs());
-    ASSERT_TRUE(ls.large());
-    Verifier ref(p.mission(), p.costs());
-    const std::vector<int> best = inOrderThenHome(n - 1);
-    const double optimum = ref.verify(best).cost;
+    InOrder c(p, n - 1);
+    ASSERT_TRUE(c.ls.large());
     Rng rng(7);
     for (int trial = 0; trial < 10; ++trial) {
-        std::vector<int> plan = best;
+        std::vector<int> plan = c.best;
         for (int d = 0; d < 15; ++d) {
             const std::size_t a = rng.below(plan.size() - 12), len = 2 + rng.below(8);
             if (d % 2)
@@ -316,15 +336,13 @@ TEST(LargeLocalSearch, RepairsLocalDamageToAnOptimalTour) {
                             plan.begin() + static_cast<std::ptrdiff_t>(a + 1),
                             plan.begin() + static_cast<std::ptrdiff_t>(a + len));
         }
-        Verification v = ref.verify(plan);
+        const Verification v = c.ref.verify(plan);
         ASSERT_TRUE(v.valid);
         double cost = v.cost;
-        ASSERT_GT(cost, optimum + 1.0);
-        ls.improve(plan, cost, nullptr, best);
-        v = ref.verify(plan);
-        ASSERT_TRUE(v.valid);
-        EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
-        EXPECT_NEAR(cost, optimum, 1e-6 * optimum) << "trial " << trial;
+        ASSERT_GT(cost, c.optimum + 1.0);
+        c.ls.improve(plan, cost, nullptr, c.best);
+        expectVerified(c.ref, plan, cost);
+        EXPECT_NEAR(cost, c.optimum, 1e-6 * c.optimum) << "trial " << trial;
     }
 }
 
@@ -341,9 +359,7 @@ TEST(LargeLocalSearch, ATourFromARandomOrderComesCloseToTheOptimum) {
     plan.push_back(0);
     double cost = ref.verify(plan).cost;
     ls.improve(plan, cost);
-    const Verification v = ref.verify(plan);
-    ASSERT_TRUE(v.valid);
-    EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+    expectVerified(ref, plan, cost);
     EXPECT_LT(cost, 1.1 * 2.0 * M_PI * 100.0);
 }
 
@@ -392,24 +408,20 @@ TEST(LargeLocalSearch, FindsASegmentExchangeThatNoTwoOptOrOrOptMoveImproves) {
     // conjunction's segment) and agreeing with the Verifier.
     const int n = 300;
     const Problem p = directedCircle(n);
-    LocalSearch ls(p.mission(), p.costs());
-    ASSERT_TRUE(ls.large());
-    Verifier ref(p.mission(), p.costs());
-    const std::vector<int> best = inOrderThenHome(n - 1);
-    const double optimum = ref.verify(best).cost;
-    EXPECT_NEAR(optimum, 2.0 * M_PI * 100.0, 1e-6);
+    InOrder c(p, n - 1);
+    ASSERT_TRUE(c.ls.large());
+    const std::vector<int>& best = c.best;
+    EXPECT_NEAR(c.optimum, 2.0 * M_PI * 100.0, 1e-6);
     std::vector<int> plan(best.begin(), best.begin() + 9);          // sites 1..9
     plan.insert(plan.end(), best.begin() + 29, best.begin() + 49);  // C: 30..49
     plan.insert(plan.end(), best.begin() + 9, best.begin() + 29);   // B: 10..29
     plan.insert(plan.end(), best.begin() + 49, best.end());         // D: 50.. and home
-    Verification v = ref.verify(plan);
+    const Verification v = c.ref.verify(plan);
     ASSERT_TRUE(v.valid);
     double cost = v.cost;
-    EXPECT_NEAR(cost, 2.0 * optimum, 1e-6);
-    EXPECT_TRUE(ls.improve(plan, cost));
-    v = ref.verify(plan);
-    ASSERT_TRUE(v.valid);
-    EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+    EXPECT_NEAR(cost, 2.0 * c.optimum, 1e-6);
+    EXPECT_TRUE(c.ls.improve(plan, cost));
+    expectVerified(c.ref, plan, cost);
     EXPECT_EQ(plan, best);
 }
 
@@ -425,11 +437,9 @@ TEST(LargeLocalSearch, FindsASequentialFiveOptMoveThatNoThreeOptMoveImproves) {
     // optimum.
     const int n = 300;
     const Problem p = directedCircle(n);
-    LocalSearch ls(p.mission(), p.costs());
-    ASSERT_TRUE(ls.large());
-    Verifier ref(p.mission(), p.costs());
-    const std::vector<int> best = inOrderThenHome(n - 1);
-    const double optimum = ref.verify(best).cost;
+    InOrder c(p, n - 1);
+    ASSERT_TRUE(c.ls.large());
+    const std::vector<int>& best = c.best;
     const auto run = [&](int first) {
         return std::vector<int>(best.begin() + (first - 1), best.begin() + (first + 19));
     };
@@ -440,14 +450,12 @@ TEST(LargeLocalSearch, FindsASequentialFiveOptMoveThatNoThreeOptMoveImproves) {
     }
     plan.insert(plan.end(), best.begin() + 99, best.end());  // F: 100.. and home
     ASSERT_EQ(plan.size(), best.size());
-    Verification v = ref.verify(plan);
+    const Verification v = c.ref.verify(plan);
     ASSERT_TRUE(v.valid);
     double cost = v.cost;
-    EXPECT_NEAR(cost, 2.0 * optimum, 1e-6);
-    EXPECT_TRUE(ls.improve(plan, cost));
-    v = ref.verify(plan);
-    ASSERT_TRUE(v.valid);
-    EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+    EXPECT_NEAR(cost, 2.0 * c.optimum, 1e-6);
+    EXPECT_TRUE(c.ls.improve(plan, cost));
+    expectVerified(c.ref, plan, cost);
     EXPECT_EQ(plan, best);
 }
 
@@ -467,14 +475,11 @@ TEST(LargeLocalSearch, ThreeOptMovesOutsideAConjunctionAreVerified) {
     for (int a = 0; a < n; ++a)
         for (int b = 0; b < n; ++b) costs[static_cast<std::size_t>(a)].push_back(circle.costs().at(a, b));
     const Problem p(names, circle.costs().startCosts(), costs, text);
-    LocalSearch ls(p.mission(), p.costs());
-    ASSERT_TRUE(ls.large());
-    Verifier ref(p.mission(), p.costs());
-    const std::vector<int> best = inOrderThenHome(n - 2);
-    const double optimum = ref.verify(best).cost;
+    InOrder c(p, n - 2);
+    ASSERT_TRUE(c.ls.large());
     Rng rng(11);
     for (int trial = 0; trial < 6; ++trial) {
-        std::vector<int> plan = best;
+        std::vector<int> plan = c.best;
         for (std::size_t w = 0; w < 3; ++w) {
             // Exchange two adjacent runs of 4 to 20 visits in window w of
             // 99 visits.
@@ -484,21 +489,18 @@ TEST(LargeLocalSearch, ThreeOptMovesOutsideAConjunctionAreVerified) {
                         plan.begin() + static_cast<std::ptrdiff_t>(x + lb),
                         plan.begin() + static_cast<std::ptrdiff_t>(x + lb + lc));
         }
-        Verification v = ref.verify(plan);
+        const Verification v = c.ref.verify(plan);
         ASSERT_TRUE(v.valid);
         double cost = v.cost;
-        EXPECT_NEAR(cost, 4.0 * optimum, 1e-6 * optimum);
-        const std::uint64_t before = ls.evaluations();
+        EXPECT_NEAR(cost, 4.0 * c.optimum, 1e-6 * c.optimum);
+        const std::uint64_t before = c.ls.evaluations();
         if (trial % 2)
-            ls.improve(plan, cost, nullptr, best);
+            c.ls.improve(plan, cost, nullptr, c.best);
         else
-            ls.improve(plan, cost);
-        EXPECT_GE(ls.evaluations(), before + 3);
-        v = ref.verify(plan);
-        ASSERT_TRUE(v.valid) << "trial " << trial;
-        EXPECT_EQ(v.length, plan.size());
-        EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
-        EXPECT_EQ(plan, best) << "trial " << trial;
+            c.ls.improve(plan, cost);
+        EXPECT_GE(c.ls.evaluations(), before + 3);
+        expectVerified(c.ref, plan, cost, "trial " + std::to_string(trial));
+        EXPECT_EQ(plan, c.best) << "trial " << trial;
     }
 }
 
@@ -690,8 +692,6 @@ TEST(LargeLocalSearch, MovesAGroupsVisitToAnotherMemberElsewhere) {
     const double optimum = ref.verify(best).cost;
     ASSERT_GT(cost, optimum + 30.0);
     EXPECT_TRUE(ls.improve(plan, cost));
-    v = ref.verify(plan);
-    ASSERT_TRUE(v.valid);
-    EXPECT_NEAR(v.cost, cost, 1e-9 * cost);
+    expectVerified(ref, plan, cost);
     EXPECT_EQ(plan, best);
 }
