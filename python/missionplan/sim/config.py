@@ -147,6 +147,8 @@ class SimConfig:
       ``people`` 0, ``robots`` 0 (counts of random walkers);
       ``person_radius`` 0.25 m; ``person_speed`` (0.6, 1.3) m/s (sampled
       per person); ``person_pause`` 4 s (the longest stop at a goal);
+      ``person_patience`` 3 s (a random walker who stays at the robot, within
+      5 cm of its body, this long on end turns back and picks another goal);
       ``people_react`` False (when True a person stops while the robot is
       within ``react_distance`` 1.2 m ahead, for at most ``react_wait`` 3 s,
       then walks on); ``other_robot_radius`` 0.3 m;
@@ -219,6 +221,7 @@ class SimConfig:
     person_radius: float = 0.25
     person_speed: tuple[float, float] = (0.6, 1.3)
     person_pause: float = 4.0
+    person_patience: float = 3.0
     people_react: bool = False
     react_distance: float = 1.2
     react_wait: float = 3.0
@@ -285,6 +288,7 @@ class SimConfig:
             "stop_distance",
             "dwell_time",
             "person_pause",
+            "person_patience",
             "min_start_distance",
             "predict_time",
             "destination_clearance",

@@ -25,9 +25,6 @@ from .people import WallIndex, social_forces
 
 __all__ = ["Agents", "StaticMap"]
 
-# Seconds on end that someone stays touching the robot before turning back.
-ROBOT_PATIENCE = 3.0
-
 
 def _point_box_distance(p: np.ndarray, boxes: np.ndarray) -> np.ndarray:
     """(P, B) distances from points to boxes (0 inside)."""
@@ -659,16 +656,16 @@ class Agents:
     ) -> None:
         """A random walker who has not come 0.3 m nearer its waypoint for
         8 s (pressed against others in a doorway, or pushed off its way), or
-        has touched the robot for ROBOT_PATIENCE s on end, picks a new goal
+        has touched the robot for ``person_patience`` s on end, picks a new goal
         from where it stands."""
         dist = np.hypot(*(self.target - self.pos).T)
         better = dist < self.best_dist - 0.3
         self.best_dist[better] = dist[better]
         self.progress_t[better | ~moving] = t
         self.best_dist[~moving] = dist[~moving]
-        # Someone touching the robot for 3 s on end (who bumped into it where
-        # it fills a door or a gap, and could not get round it) turns back,
-        # as people do.
+        # Someone touching the robot for person_patience (3 s) on end (who
+        # bumped into it where it fills a door or a gap, and could not get
+        # round it) turns back, as people do.
         # (Within 5 cm counts as still at the robot: someone wedged between it
         # and a wall is pushed off and back at every other step.)
         rel = self.pos - robot_xy
@@ -676,7 +673,7 @@ class Agents:
         touching = gap < 1e-3
         self.touch_since[gap > 0.05] = np.nan
         self.touch_since[touching & np.isnan(self.touch_since)] = t
-        pressed = ~np.isnan(self.touch_since) & (t - self.touch_since > ROBOT_PATIENCE)
+        pressed = ~np.isnan(self.touch_since) & (t - self.touch_since > self.config.person_patience)
         for i in np.flatnonzero(moving & ((t - self.progress_t > 8.0) | pressed)):
             self.progress_t[i] = t
             self.touch_since[i] = np.nan

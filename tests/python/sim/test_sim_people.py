@@ -11,7 +11,6 @@ from sim_worlds import DOOR_WALL, door_world, two_rooms
 
 from missionplan.sim import Agents, Route, SimConfig, StaticMap
 from missionplan.sim.people import WallIndex
-from missionplan.sim.world import ROBOT_PATIENCE
 
 FAR = (100.0, 100.0)  # the robot, out of everyone's way
 
@@ -127,15 +126,18 @@ def test_a_walker_who_bumps_into_the_robot_walks_round_it():
     assert arrived * cfg.dt < 16.0 + np.pi * 0.55
 
 
-def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back():
+@pytest.mark.parametrize("patience", [3.0, 1.0])
+def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back(patience):
     """In a corridor the robot fills, a random walker who walked into it
-    turns back after ROBOT_PATIENCE (3 s; not the 8 s a walker waits when pressed by
-    others)."""
+    turns back after person_patience (3 s by default; not the 8 s a walker
+    waits when pressed by others)."""
     from missionplan.planning import RoadmapCache, ScenarioPlanner
 
     planner = ScenarioPlanner(two_rooms(), cache=RoadmapCache(enabled=False))
     static = StaticMap.from_workspace(planner.workspace)
-    cfg = SimConfig(people=1, seed=4, people_model="walkers", person_pause=0.0)
+    cfg = SimConfig(
+        people=1, seed=4, people_model="walkers", person_pause=0.0, person_patience=patience
+    )
     agents = Agents(static, cfg, np.random.default_rng(4), planner.roadmap, (1.5, 4.0))
     robot = (7.0, 3.6)  # standing in the 1.2 m door: nobody gets past
     pressed = 0.0  # touching the robot on the way to the same waypoint
@@ -152,7 +154,7 @@ def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back():
         pressed = pressed + cfg.dt if gap < 1e-3 else 0.0
         longest = max(longest, pressed)
     assert longest > 0.5 and turns >= 3  # it did walk into the robot, more than once
-    assert longest <= ROBOT_PATIENCE + 3 * cfg.dt  # the steps of detecting it
+    assert longest <= patience + 3 * cfg.dt  # the steps of detecting it
 
 
 def test_a_walker_turning_back_from_the_robot_takes_a_way_round_it():
@@ -161,7 +163,7 @@ def test_a_walker_turning_back_from_the_robot_takes_a_way_round_it():
     that does not go through the robot. Its shortest ways to nearly every
     destination lead through the robot's cell, and it used to take one of
     them after eight random tries: it walked into the robot again at once
-    and stood there for half a minute, turning back every ROBOT_PATIENCE."""
+    and stood there for half a minute, turning back every 3 s."""
     from missionplan.planning import RoadmapCache, ScenarioPlanner
     from missionplan.scenario import load_scenario
     from missionplan.sim.world import _clear_of
@@ -263,4 +265,4 @@ def test_a_walker_passes_by_a_waypoint_the_robot_stands_on():
         if passed is None and agents.paths[0] is path and agents.index[0] >= 2:
             passed = k * cfg.dt
     assert passed is not None and passed < 5.0  # on to the next point of the same way
-    assert longest < ROBOT_PATIENCE  # it did not press on the robot until turning back
+    assert longest < cfg.person_patience  # it did not press on the robot until turning back
