@@ -70,6 +70,7 @@ MEANINGS: dict[str, dict[str, str]] = {
         "person_speed": "[min, max]: each person's speed, drawn uniformly (m/s)",
         "person_pause": "longest pause at a walker's goal (s)",
         "person_patience": "a walker who stays at the robot this long turns back (s)",
+        "person_give_up": "a walker who has not come 0.3 m nearer its waypoint for this long picks another goal (s)",
         "people_react": "people stop while the robot is within react_distance ahead",
         "react_distance": "(m)",
         "react_wait": "reacting people wait at most this long, then walk on (s)",

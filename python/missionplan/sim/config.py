@@ -149,6 +149,9 @@ class SimConfig:
       per person); ``person_pause`` 4 s (the longest stop at a goal);
       ``person_patience`` 3 s (a random walker who stays at the robot, within
       5 cm of its body, this long on end turns back and picks another goal);
+      ``person_give_up`` 8 s (a random walker who has not come 0.3 m nearer
+      its waypoint for this long, pressed in a doorway or pushed off its
+      way, picks another goal from where it stands);
       ``people_react`` False (when True a person stops while the robot is
       within ``react_distance`` 1.2 m ahead, for at most ``react_wait`` 3 s,
       then walks on); ``other_robot_radius`` 0.3 m;
@@ -222,6 +225,7 @@ class SimConfig:
     person_speed: tuple[float, float] = (0.6, 1.3)
     person_pause: float = 4.0
     person_patience: float = 3.0
+    person_give_up: float = 8.0
     people_react: bool = False
     react_distance: float = 1.2
     react_wait: float = 3.0
@@ -281,6 +285,7 @@ class SimConfig:
             "other_robot_speed",
             "react_distance",
             "react_wait",
+            "person_give_up",
         ):
             check_number(name, getattr(self, name), positive=True)
         for name in (

@@ -499,7 +499,7 @@ class Agents:
         into a body (touching it, the step going into it) walks around it:
         the step round the body's edge at the same speed, on the side of
         the way on (exactly head-on: to the right), instead of pressing on
-        until the 8 s unstick."""
+        until they give up (``person_give_up``)."""
         centers = np.vstack([robot_xy[None, :], self.pos])
         radii = np.concatenate([[robot_radius], self.radius])
         rel = centers[None, :, :] - self.pos[idx][:, None, :]  # walker -> body
@@ -655,7 +655,8 @@ class Agents:
         self, t: float, moving: np.ndarray, robot_xy: np.ndarray, robot_radius: float
     ) -> None:
         """A random walker who has not come 0.3 m nearer its waypoint for
-        8 s (pressed against others in a doorway, or pushed off its way), or
+        ``person_give_up`` s (pressed against others in a doorway, or pushed
+        off its way), or
         has touched the robot for ``person_patience`` s on end, picks a new goal
         from where it stands."""
         dist = np.hypot(*(self.target - self.pos).T)
@@ -674,7 +675,9 @@ class Agents:
         self.touch_since[gap > 0.05] = np.nan
         self.touch_since[touching & np.isnan(self.touch_since)] = t
         pressed = ~np.isnan(self.touch_since) & (t - self.touch_since > self.config.person_patience)
-        for i in np.flatnonzero(moving & ((t - self.progress_t > 8.0) | pressed)):
+        for i in np.flatnonzero(
+            moving & ((t - self.progress_t > self.config.person_give_up) | pressed)
+        ):
             self.progress_t[i] = t
             self.touch_since[i] = np.nan
             self.best_dist[i] = np.inf

@@ -100,6 +100,7 @@ def test_same_seed_same_trajectory():
         ("num_rays", 1),
         ("people", -1),
         ("person_patience", -0.5),
+        ("person_give_up", 0.0),
         ("site_tolerance", float("nan")),
         ("person_speed", (1.5, 1.0)),
         ("max_accel", "fast"),

@@ -126,17 +126,25 @@ def test_a_walker_who_bumps_into_the_robot_walks_round_it():
     assert arrived * cfg.dt < 16.0 + np.pi * 0.55
 
 
-@pytest.mark.parametrize("patience", [3.0, 1.0])
-def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back(patience):
+@pytest.mark.parametrize(
+    ("patience", "give_up", "bound"), [(3.0, 8.0, 3.0), (1.0, 8.0, 1.0), (100.0, 2.0, 2.0)]
+)
+def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back(patience, give_up, bound):
     """In a corridor the robot fills, a random walker who walked into it
-    turns back after person_patience (3 s by default; not the 8 s a walker
-    waits when pressed by others)."""
+    turns back after person_patience (3 s by default; not the 8 s,
+    person_give_up, a walker waits without progress when pressed by others),
+    or after person_give_up if that comes first."""
     from missionplan.planning import RoadmapCache, ScenarioPlanner
 
     planner = ScenarioPlanner(two_rooms(), cache=RoadmapCache(enabled=False))
     static = StaticMap.from_workspace(planner.workspace)
     cfg = SimConfig(
-        people=1, seed=4, people_model="walkers", person_pause=0.0, person_patience=patience
+        people=1,
+        seed=4,
+        people_model="walkers",
+        person_pause=0.0,
+        person_patience=patience,
+        person_give_up=give_up,
     )
     agents = Agents(static, cfg, np.random.default_rng(4), planner.roadmap, (1.5, 4.0))
     robot = (7.0, 3.6)  # standing in the 1.2 m door: nobody gets past
@@ -154,7 +162,7 @@ def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back(patience):
         pressed = pressed + cfg.dt if gap < 1e-3 else 0.0
         longest = max(longest, pressed)
     assert longest > 0.5 and turns >= 3  # it did walk into the robot, more than once
-    assert longest <= patience + 3 * cfg.dt  # the steps of detecting it
+    assert longest <= bound + 3 * cfg.dt  # the steps of detecting it
 
 
 def test_a_walker_turning_back_from_the_robot_takes_a_way_round_it():
