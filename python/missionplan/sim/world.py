@@ -656,9 +656,8 @@ class Agents:
     ) -> None:
         """A random walker who has not come 0.3 m nearer its waypoint for
         ``person_give_up`` s (pressed against others in a doorway, or pushed
-        off its way), or
-        has touched the robot for ``person_patience`` s on end, picks a new goal
-        from where it stands."""
+        off its way), or has touched the robot for ``person_patience`` s on
+        end, picks a new goal from where it stands."""
         dist = np.hypot(*(self.target - self.pos).T)
         better = dist < self.best_dist - 0.3
         self.best_dist[better] = dist[better]

@@ -126,10 +126,8 @@ def test_a_walker_who_bumps_into_the_robot_walks_round_it():
     assert arrived * cfg.dt < 16.0 + np.pi * 0.55
 
 
-@pytest.mark.parametrize(
-    ("patience", "give_up", "bound"), [(3.0, 8.0, 3.0), (1.0, 8.0, 1.0), (100.0, 2.0, 2.0)]
-)
-def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back(patience, give_up, bound):
+@pytest.mark.parametrize(("patience", "give_up"), [(3.0, 8.0), (1.0, 8.0), (100.0, 2.0)])
+def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back(patience, give_up):
     """In a corridor the robot fills, a random walker who walked into it
     turns back after person_patience (3 s by default; not the 8 s,
     person_give_up, a walker waits without progress when pressed by others),
@@ -162,7 +160,7 @@ def test_walkers_pressed_on_the_robot_in_a_corridor_turn_back(patience, give_up,
         pressed = pressed + cfg.dt if gap < 1e-3 else 0.0
         longest = max(longest, pressed)
     assert longest > 0.5 and turns >= 3  # it did walk into the robot, more than once
-    assert longest <= bound + 3 * cfg.dt  # the steps of detecting it
+    assert longest <= min(patience, give_up) + 3 * cfg.dt  # the steps of detecting it
 
 
 def test_a_walker_turning_back_from_the_robot_takes_a_way_round_it():
