@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from itertools import pairwise
 
 import numpy as np
@@ -400,6 +400,7 @@ class Navigator:
         if self.recovery.active is not None:
             cmd = self._recover(t, here, goal, centers, radii, velocities)
             if cmd is not None:
+                cmd.v, cmd.w = self._wall_safe(cmd.v, cmd.w)
                 cmd.events = events + cmd.events
                 return cmd
             self.stall.reset(t, self.remaining())
@@ -517,6 +518,7 @@ class Navigator:
         v = min(v, self._oncoming_cap(centers, radii, velocities))
         v = min(v, self._contact_cap(w, centers, radii, velocities))
         v = self._monitor(v, w, centers, radii, velocities)
+        v, w = self._wall_safe(v, w)
         state = "driving" if v > 1e-3 or abs(err) > 0.05 else "waiting"
         return Command(v, w, heading, (float(goal[0]), float(goal[1])), c_heading, scan, state)
 
@@ -536,8 +538,7 @@ class Navigator:
         r = self.robot
         dt = self.config.dt
         th = r.theta + w * dt / 2
-        v = self._wall_monitor(v, th)
-        if v <= 0 or not len(centers):
+        if not len(centers):
             return v
         nxt = np.array([r.x + v * dt * math.cos(th), r.y + v * dt * math.sin(th)])
         there = centers + (velocities * dt if velocities is not None else 0.0)
@@ -643,24 +644,49 @@ class Navigator:
         v = np.where(qc < 0, (-qb + np.sqrt(disc)) / (2 * qa), 0.0)
         return float(np.maximum(v, CONTACT_CLOSING / cos).min())
 
-    def _wall_monitor(self, v: float, th: float) -> float:
-        """The fastest of v, v/2, v/4 from which the robot could still brake
-        to a stop before touching a wall (the core's exact motion check along
-        the braking distance), else 0. The sensor's rays sample the walls;
-        this check does not."""
+    def _wall_safe(self, v: float, w: float) -> tuple[float, float]:
+        """The collision monitor for walls, as a filter on the command: the
+        first of (v, w), (v/2, w), (v/4, w), (0, w) after which the robot
+        could still brake to a stop before touching a wall, else (0, 0).
+
+        "Could still brake" is checked by driving a copy of the robot: one
+        step at the command, then (0, 0) until it stands, each step's move
+        checked with the core's exact motion check (and 1 cm past the stop).
+        Braking with (0, 0) is the continuation the previous step checked,
+        so the fallback is always safe; the robot's turn while it brakes
+        (its angular speed falls at max_angular_accel) is in the check. The
+        sensor's rays sample the walls; this check does not."""
         r = self.robot
-        dt = self.config.dt
-        here = (r.x, r.y)
-        c, s_ = math.cos(th), math.sin(th)
+        if v == 0.0 and r.v == 0.0:
+            return v, w  # turning on the spot moves no part of a disc
         if not self.static.workspace.is_valid(r.x, r.y):
-            return v  # already touching: the speed law decides
-        for u in (v, v / 2, v / 4):
-            if u < 0.02:
+            return v, w  # already touching: the speed law decides
+        tries = [(u, w) for u in (v, v / 2, v / 4) if abs(u) >= 0.02] + [(0.0, w)]
+        for u, uw in tries:
+            if self._stops_clear(u, uw):
+                return u, uw
+        return 0.0, 0.0
+
+    def _stops_clear(self, v: float, w: float) -> bool:
+        """Whether one step at (v, w), then braking with (0, 0), keeps the
+        robot's disc off the walls (see :meth:`_wall_safe`)."""
+        dt = self.config.dt
+        bot = replace(self.robot)
+        pts = [(bot.x, bot.y)]
+        bot.step(v, w, dt)
+        pts.append((bot.x, bot.y))
+        for _ in range(100):  # a stop takes |v| / max_decel / dt steps
+            if bot.v == 0.0:
                 break
-            d = u * dt + u * u / (2 * (r.max_decel or r.max_accel)) + 0.01
-            if self.static.visible(here, (r.x + d * c, r.y + d * s_)):
-                return u
-        return 0.0
+            bot.step(0.0, 0.0, dt)
+            pts.append((bot.x, bot.y))
+        x, y = pts[-1]
+        ahead = 0.01 if v >= 0 else -0.01
+        pts.append((x + ahead * math.cos(bot.theta), y + ahead * math.sin(bot.theta)))
+        length = sum(math.dist(a, b) for a, b in pairwise(pts))
+        if self.static.clearance(*pts[0]) - bot.radius > length + 1e-6:
+            return True  # nothing within reach
+        return all(self.static.visible(a, b) for a, b in pairwise(pts) if a != b)
 
     # -- recovery behaviours -----------------------------------------------------------
 

@@ -358,3 +358,33 @@ def test_a_walker_turning_at_the_robot_in_the_sandbox_meets_it_standing():
     m = simulate(mission, cfg, baseline=False).metrics
     assert m.success, m.summary()
     assert m.collisions_robot_moving_towards == [], m.collisions
+
+
+@pytest.mark.parametrize("turn", [-1.5, -0.8, 0.8, 1.5])
+@pytest.mark.parametrize("side", [0.005, 0.02, 0.06])
+def test_turning_into_a_wall_at_full_speed_the_robot_stops_short_of_it(side, turn):
+    """The wall monitor keeps the robot off walls however it is steered:
+    a robot told every step to drive at full speed while turning (towards
+    the door's wall or away from it, starting beside it or heading at it)
+    never touches the wall, without a safety margin. The monitor used to
+    check a straight braking distance at the step's heading and let the
+    robot brake while it still turned: in the sandbox it grazed a pillar
+    0.6 mm deep."""
+    nav = Simulation(
+        door_world(),
+        straight_legs(),
+        SimConfig(safety_margin=0.0),
+        start=(1.0, 3.0, 0.0),
+        robot_radius=0.3,
+    ).navigator
+    robot, static = nav.robot, nav.static
+    worst = math.inf
+    # Beside the wall's east face (x = 10.2), heading north along it, and
+    # in front of its west face heading at it from 45 degrees.
+    for x, y, theta in [(10.5 + side, 1.0, math.pi / 2), (9.3 - side, 1.5, math.radians(45))]:
+        robot.x, robot.y, robot.theta, robot.v, robot.w = x, y, theta, 0.6, turn
+        for _ in range(60):
+            v, w = nav._wall_safe(robot.max_speed, turn)
+            robot.step(v, w, nav.config.dt)
+            worst = min(worst, static.clearance(robot.x, robot.y) - robot.radius)
+    assert worst >= -1e-6
