@@ -683,9 +683,6 @@ class Navigator:
         x, y = pts[-1]
         ahead = 0.01 if v >= 0 else -0.01
         pts.append((x + ahead * math.cos(bot.theta), y + ahead * math.sin(bot.theta)))
-        length = sum(math.dist(a, b) for a, b in pairwise(pts))
-        if self.static.clearance(*pts[0]) - bot.radius > length + 1e-6:
-            return True  # nothing within reach
         return all(self.static.visible(a, b) for a, b in pairwise(pts) if a != b)
 
     # -- recovery behaviours -----------------------------------------------------------
