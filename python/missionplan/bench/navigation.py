@@ -48,7 +48,7 @@ WALL_KEYS = ("wall_s", "speedup")
 SPARSE = 0.1
 
 _PLANS: dict[str, Any] = {}
-_EMPTY: dict[str, float | None] = {}
+_EMPTY: dict[tuple[str, str], float | None] = {}
 
 
 def _planned(path: str):
@@ -61,14 +61,19 @@ def _planned(path: str):
     return _PLANS[path]
 
 
-def _empty_time(path: str) -> float | None:
+def _empty_time(path: str, config: dict[str, Any] | None = None) -> float | None:
+    """The plan's run with nobody about, with the same settings as the
+    job's (``config``: the ``--set`` fields), so that a time ratio compares
+    like with like (a faster robot is faster in the empty world too)."""
     from ..sim import SimConfig, simulate
 
-    if path not in _EMPTY:
+    key = (path, repr(sorted((config or {}).items())))
+    if key not in _EMPTY:
         planned = _planned(path)
-        m = simulate(planned.scenario, SimConfig(), planned=planned, baseline=False).metrics
-        _EMPTY[path] = m.time if m.success else None
-    return _EMPTY[path]
+        cfg = SimConfig(**(config or {}))
+        m = simulate(planned.scenario, cfg, planned=planned, baseline=False).metrics
+        _EMPTY[key] = m.time if m.success else None
+    return _EMPTY[key]
 
 
 _AREA: dict[str, float] = {}
@@ -101,7 +106,7 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
     os.environ.setdefault("SKBUILD_EDITABLE_VERBOSE", "0")
     path = scenario_path(job["scenario"])
     planned = _planned(path)
-    empty = _empty_time(path)
+    empty = _empty_time(path, job.get("config"))
     cfg = SimConfig(
         people=job["people"], seed=job["seed"], people_model=job["model"], **job.get("config", {})
     )

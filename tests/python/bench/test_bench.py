@@ -277,6 +277,13 @@ def test_bench_navigation_rows_and_summary(tmp_path, capsys):
     assert {k: v for k, v in a.items() if k not in navigation.WALL_KEYS} == {
         k: v for k, v in b.items() if k not in navigation.WALL_KEYS
     }
+    # The empty world's time is with the same settings as the run's: with
+    # the robot at half speed nobody about still gives a time ratio of 1.
+    slow = navigation.run_job(
+        navigation.jobs(["office8"], [0], [1], ["walkers"], {"max_speed": 0.4})[0]
+    )
+    assert slow["success"] and slow["time_ratio"] == 1.0
+    assert slow["time_empty"] > 1.5 * float(empty[0]["time_empty"])
     assert main(["bench", "navigation", "--scenarios", "nope"]) == 2
     assert main(["bench", "navigation", "--set", "predict_time=-1"]) == 2
     assert "--set predict_time: must be >= 0" in capsys.readouterr().err
