@@ -675,14 +675,16 @@ class Navigator:
         pts = [(bot.x, bot.y)]
         bot.step(v, w, dt)
         pts.append((bot.x, bot.y))
+        going = bot.v  # forwards or backwards
         for _ in range(100):  # a stop takes |v| / max_decel / dt steps
             if bot.v == 0.0:
                 break
             bot.step(0.0, 0.0, dt)
             pts.append((bot.x, bot.y))
-        x, y = pts[-1]
-        ahead = 0.01 if v >= 0 else -0.01
-        pts.append((x + ahead * math.cos(bot.theta), y + ahead * math.sin(bot.theta)))
+        if going:
+            x, y = pts[-1]
+            ahead = math.copysign(0.01, going)
+            pts.append((x + ahead * math.cos(bot.theta), y + ahead * math.sin(bot.theta)))
         return all(self.static.visible(a, b) for a, b in pairwise(pts) if a != b)
 
     # -- recovery behaviours -----------------------------------------------------------

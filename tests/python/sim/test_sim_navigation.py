@@ -368,8 +368,9 @@ def test_turning_into_a_wall_at_full_speed_the_robot_stops_short_of_it(side, tur
     the door's wall or away from it, starting beside it or heading at it)
     never touches the wall, without a safety margin. The monitor used to
     check a straight braking distance at the step's heading and let the
-    robot brake while it still turned: in the sandbox it grazed a pillar
-    0.6 mm deep."""
+    robot brake while it still turned, and once it touched let any
+    command through: here it drove into the wall (and in a trial in the
+    sandbox without the margin it grazed a pillar 0.6 mm deep)."""
     nav = Simulation(
         door_world(),
         straight_legs(),
