@@ -389,3 +389,24 @@ def test_turning_into_a_wall_at_full_speed_the_robot_stops_short_of_it(side, tur
             robot.step(v, w, nav.config.dt)
             worst = min(worst, static.clearance(robot.x, robot.y) - robot.radius)
     assert worst >= -1e-6
+
+
+def test_the_wall_monitor_looks_past_the_stop_in_the_direction_of_travel():
+    """3 mm from a wall in front, backing up slowly is allowed and driving
+    on is not; and stopping from a backup there, the robot may turn as it
+    stops (the check of where braking ends looks 1 cm on the way the robot
+    moves; it used to look forwards when a backing robot was told to stop,
+    into the wall, and refused the turn)."""
+    nav = Simulation(
+        door_world(),
+        straight_legs(),
+        SimConfig(safety_margin=0.0),
+        start=(1.0, 3.0, 0.0),
+        robot_radius=0.3,
+    ).navigator
+    robot = nav.robot
+    robot.x, robot.y, robot.theta, robot.v, robot.w = 9.8 - 0.3 - 0.003, 1.5, 0.0, 0.0, 0.0
+    assert nav._wall_safe(-0.05, 0.0) == (-0.05, 0.0)
+    assert nav._wall_safe(0.05, 0.0) == (0.0, 0.0)
+    robot.v = -0.05  # backing up
+    assert nav._wall_safe(0.0, 0.5) == (0.0, 0.5)
