@@ -275,11 +275,12 @@ def test_a_dense_crowd_in_the_pillar_sandbox_seed_10_now_succeeds():
     assert m.collisions_by_robot == [] and m.collisions_robot_moving_towards == []
 
 
-def cap_navigator():
-    """The navigator of a robot of radius 0.3 m at (1, 3) heading east, for
-    the contact cap's tests."""
+def cap_navigator(**cfg):
+    """The navigator of a robot of radius 0.3 m at (1, 3) heading east in
+    the door world, for the tests of the contact cap and the wall monitor
+    (``cfg``: simulation settings)."""
     return Simulation(
-        door_world(), straight_legs(), SimConfig(), start=(1.0, 3.0, 0.0), robot_radius=0.3
+        door_world(), straight_legs(), SimConfig(**cfg), start=(1.0, 3.0, 0.0), robot_radius=0.3
     ).navigator
 
 
@@ -371,13 +372,7 @@ def test_turning_into_a_wall_at_full_speed_the_robot_stops_short_of_it(side, tur
     robot brake while it still turned, and once it touched let any
     command through: here it drove into the wall (and in a trial in the
     sandbox without the margin it grazed a pillar 0.6 mm deep)."""
-    nav = Simulation(
-        door_world(),
-        straight_legs(),
-        SimConfig(safety_margin=0.0),
-        start=(1.0, 3.0, 0.0),
-        robot_radius=0.3,
-    ).navigator
+    nav = cap_navigator(safety_margin=0.0)
     robot, static = nav.robot, nav.static
     worst = math.inf
     # Beside the wall's east face (x = 10.2), heading north along it, and
@@ -397,13 +392,7 @@ def test_the_wall_monitor_looks_past_the_stop_in_the_direction_of_travel():
     stops (the check of where braking ends looks 1 cm on the way the robot
     moves; it used to look forwards when a backing robot was told to stop,
     into the wall, and refused the turn)."""
-    nav = Simulation(
-        door_world(),
-        straight_legs(),
-        SimConfig(safety_margin=0.0),
-        start=(1.0, 3.0, 0.0),
-        robot_radius=0.3,
-    ).navigator
+    nav = cap_navigator(safety_margin=0.0)
     robot = nav.robot
     robot.x, robot.y, robot.theta, robot.v, robot.w = 9.8 - 0.3 - 0.003, 1.5, 0.0, 0.0, 0.0
     assert nav._wall_safe(-0.05, 0.0) == (-0.05, 0.0)
