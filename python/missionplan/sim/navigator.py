@@ -661,10 +661,9 @@ class Navigator:
             return v, w  # turning on the spot moves no part of a disc
         if not self.static.workspace.is_valid(r.x, r.y):
             return v, w  # already touching: the speed law decides
-        tries = [(u, w) for u in (v, v / 2, v / 4) if abs(u) >= 0.02] + [(0.0, w)]
-        for u, uw in tries:
-            if self._stops_clear(u, uw):
-                return u, uw
+        for u in [u for u in (v, v / 2, v / 4) if abs(u) >= 0.02] + [0.0]:
+            if self._stops_clear(u, w):
+                return u, w
         return 0.0, 0.0
 
     def _stops_clear(self, v: float, w: float) -> bool:
