@@ -734,14 +734,17 @@ class Navigator:
                     return Command(
                         0.0, cfg.heading_gain * err, rec.heading, goal_t, 0.0, state=state
                     )
+                # It drives on while it turns the last of the error away:
+                # the caps judge the step with that turn.
+                w = cfg.heading_gain * err
                 scan = self.sensor.scan(r.x, r.y, rec.heading, *self._sensed(centers, radii, None))
                 c = float(self._clearances(scan, np.array([rec.heading, r.theta]))[0])
                 v = self._speed(c, err, centers, radii)
                 v = min(v, self._oncoming_cap(centers, radii, velocities))
-                v = min(v, self._contact_cap(0.0, centers, radii, velocities))
-                v = self._monitor(v, 0.0, centers, radii, velocities)
+                v = min(v, self._contact_cap(w, centers, radii, velocities))
+                v = self._monitor(v, w, centers, radii, velocities)
                 if v > 1e-3:
-                    return Command(v, cfg.heading_gain * err, rec.heading, goal_t, c, scan, state)
+                    return Command(v, w, rec.heading, goal_t, c, scan, state)
         elif name == "reroute":
             self._reroute(here)
         rec.finish()
