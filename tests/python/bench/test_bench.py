@@ -284,6 +284,15 @@ def test_bench_navigation_rows_and_summary(tmp_path, capsys):
     )
     assert slow["success"] and slow["time_ratio"] == 1.0
     assert slow["time_empty"] > 1.5 * float(empty[0]["time_empty"])
+    # No run with 20 people who see the robot: the targets at 20 people say
+    # so, rather than print "nan"; nor when none of them succeeded.
+    assert "nan" not in out
+    assert "median time ratio at 20 people (social force): no runs" in out
+    assert "median speed at 20 people (social force): no runs" in out
+    failed = dict(a, people=20, success=False, time_ratio=None)
+    text = navigation.summarise([failed])
+    assert "(social force): no run carried its mission out (target <= 1.5)" in text
+    assert f"{failed['speedup']:.0f}x real time" in text
     assert main(["bench", "navigation", "--scenarios", "nope"]) == 2
     assert main(["bench", "navigation", "--set", "predict_time=-1"]) == 2
     assert "--set predict_time: must be >= 0" in capsys.readouterr().err
