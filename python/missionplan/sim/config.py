@@ -35,6 +35,7 @@ LIMITS = {
     "routes": 500,
     "max_time": 1e6,  # seconds
     "dwell_time": 1e5,
+    "stop_steps": 1000,  # max(max_speed, backup_speed) / (max_decel dt)
 }
 
 
@@ -382,6 +383,17 @@ class SimConfig:
         if lo > hi:
             raise InputError.of("person_speed", f"min {lo:g} > max {hi:g}")
         self.person_speed = (lo, hi)
+        # The wall monitor brakes a copy of the robot to a standstill every
+        # step: that takes top speed / (max_decel dt) steps, bounded here.
+        stop = max(self.max_speed, self.backup_speed) / (self.max_decel * self.dt)
+        if stop > LIMITS["stop_steps"]:
+            raise InputError.of(
+                "max_decel",
+                f"braking from {max(self.max_speed, self.backup_speed):g} m/s at "
+                f"{self.max_decel:g} m/s^2 takes {stop:.3g} steps of {self.dt:g} s "
+                f"(at most {LIMITS['stop_steps']:,}): brake harder, drive slower or "
+                "take longer steps",
+            )
         if self.max_time is not None:
             check_number("max_time", self.max_time, positive=True, maximum=LIMITS["max_time"])
             if self.max_time / self.dt > LIMITS["steps"]:

@@ -675,9 +675,7 @@ class Navigator:
         bot.step(v, w, dt)
         pts.append((bot.x, bot.y))
         going = bot.v  # forwards or backwards
-        for _ in range(100):  # a stop takes |v| / max_decel / dt steps
-            if bot.v == 0.0:
-                break
+        while bot.v != 0.0:  # |v| / (max_decel dt) steps: braking ends at exactly 0
             bot.step(0.0, 0.0, dt)
             pts.append((bot.x, bot.y))
         if going:

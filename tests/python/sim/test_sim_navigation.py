@@ -399,3 +399,19 @@ def test_the_wall_monitor_looks_past_the_stop_in_the_direction_of_travel():
     assert nav._wall_safe(0.05, 0.0) == (0.0, 0.0)
     robot.v = -0.05  # backing up
     assert nav._wall_safe(0.0, 0.5) == (0.0, 0.5)
+
+
+def test_the_wall_monitor_brakes_to_a_standstill_however_weak_the_brakes():
+    """With weak brakes (0.05 m/s^2: 6.4 m to stop from 0.8 m/s) and a wall
+    6 m ahead, no command that keeps the robot at speed passes the wall
+    monitor: it follows the braking to the stop (it used to give up after
+    100 steps, 5.5 m, and let the robot on). Brakes too weak to stop within
+    1,000 steps are refused as bad input."""
+    nav = cap_navigator(safety_margin=0.0, max_decel=0.05)
+    robot = nav.robot
+    robot.x, robot.y, robot.theta, robot.v, robot.w = 9.8 - 0.3 - 6.0, 1.5, 0.0, 0.8, 0.0
+    assert nav._wall_safe(0.8, 0.0) == (0.0, 0.0)
+    robot.x -= 1.0  # 7 m: room to stop
+    assert nav._wall_safe(0.8, 0.0) == (0.8, 0.0)
+    with pytest.raises(InputError, match="max_decel: braking from 0.8 m/s at 0.001 m/s"):
+        SimConfig(max_decel=0.001)
