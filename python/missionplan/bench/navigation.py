@@ -319,15 +319,15 @@ def summarise(rows: list[dict[str, Any]]) -> str:
     sf20, sf40 = pick("social-force", 0, 20), pick("social-force", 40, 40)
     wk20 = pick("walkers", 0, 20)
     at20 = [r for r in rows if r["model"] == "social-force" and r["people"] == 20]
-    ratio20 = _median([r["time_ratio"] for r in at20])
-    speed20 = _median([r["speedup"] for r in at20])
 
-    def ratio(x: float) -> str:
-        """The median, or why there is none (no runs with 20 people who see
-        the robot, or none of them carried its mission out)."""
+    def median20(key: str, fmt: str) -> str:
+        """The median of ``key`` over the runs with 20 people who see the
+        robot, or why there is none (no such runs, or none of them carried
+        its mission out: a failed run has no time ratio)."""
         if not at20:
             return "no runs"
-        return "no run carried its mission out" if math.isnan(x) else f"{x:.3f}"
+        x = _median([r[key] for r in at20])
+        return "no run carried its mission out" if math.isnan(x) else fmt.format(x)
 
     out += [
         f"- social force, up to 20 people: success {rate(sf20)} (target >= 99.5 %); "
@@ -336,9 +336,10 @@ def summarise(rows: list[dict[str, Any]]) -> str:
         f"- social force, 40 people: success {rate(sf40)} (target >= 97 %)",
         f"- walkers, up to 20 people: success {rate(wk20)} (target >= 98 %); collisions while "
         f"the robot moved towards the other {sum(r['moving_towards'] for r in wk20)} (target 0)",
-        f"- median time ratio at 20 people (social force): {ratio(ratio20)} (target <= 1.5)",
-        f"- median speed at 20 people (social force): "
-        f"{f'{speed20:.0f}x real time' if at20 else 'no runs'} "
+        "- median time ratio at 20 people (social force): "
+        f"{median20('time_ratio', '{:.3f}')} (target <= 1.5)",
+        "- median speed at 20 people (social force): "
+        f"{median20('speedup', '{:.0f}x real time')} "
         "(target >= 50x; one process per core, see the machine line)",
         "",
         f"The same success rates where the crowd is at most {SPARSE:g} people per m^2 of free "
